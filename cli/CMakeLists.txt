@@ -1,0 +1,24 @@
+# The gur command-line program.
+find_package(CLI11 2.1 REQUIRED)
+
+# The built-in default task is examples/peg-in-hole.json, embedded verbatim
+# so that `gur describe` with no file shows exactly what the file holds.
+set(GUR_DEFAULT_TASK_JSON "${PROJECT_SOURCE_DIR}/examples/peg-in-hole.json")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${GUR_DEFAULT_TASK_JSON}")
+file(READ "${GUR_DEFAULT_TASK_JSON}" GUR_DEFAULT_TASK_TEXT)
+configure_file(default_task_json.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/default_task_json.cpp" @ONLY)
+
+file(GLOB GUR_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(gur ${GUR_CLI_SOURCES} "${CMAKE_CURRENT_BINARY_DIR}/default_task_json.cpp")
+target_include_directories(gur PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gur PRIVATE gur::io gur::fast CLI11::CLI11)
+if(GUR_BUILD_EXACT)
+  target_link_libraries(gur PRIVATE gur::compare gur::exact)
+  target_compile_definitions(gur PRIVATE GUR_HAVE_EXACT=1)
+endif()
+# The program sits at the top of the build tree: build/<preset>/gur.
+set_target_properties(gur PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
+gur_target_defaults(gur)
+if(GUR_INSTALL)
+  install(TARGETS gur RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -1,0 +1,45 @@
+# The test suite: Catch2 2.13 executables (one per library), RapidCheck
+# properties inside them, CLI tests that run the gur program, and a consumer
+# project built against the installed tree. Everything is registered with
+# CTest; `ctest --preset <preset>` runs it all.
+find_package(Catch2 2.13 REQUIRED)
+find_package(rapidcheck REQUIRED)
+include(Catch)
+
+# Catch2's main() is compiled once and shared by every suite.
+add_library(gur_catch_main OBJECT catch_main.cpp)
+target_link_libraries(gur_catch_main PUBLIC Catch2::Catch2)
+
+set(GUR_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(GUR_EXAMPLES_DIR "${PROJECT_SOURCE_DIR}/examples")
+
+# gur_add_suite(<name> <dir> <libs>...): one Catch2 executable from every
+# .cpp in <dir>, each TEST_CASE registered with CTest on its own.
+function(gur_add_suite name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${name} ${srcs} $<TARGET_OBJECTS:gur_catch_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 rapidcheck ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(${name} PRIVATE
+    GUR_TEST_DATA_DIR="${GUR_TEST_DATA_DIR}"
+    GUR_EXAMPLES_DIR="${GUR_EXAMPLES_DIR}")
+  gur_target_defaults(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS ${dir})
+endfunction()
+
+gur_add_suite(gur_fast_tests float gur::fast)
+if(TARGET gur_io)
+  gur_add_suite(gur_io_tests io gur::io gur::fast)
+endif()
+if(GUR_BUILD_EXACT)
+  gur_add_suite(gur_exact_tests exact gur::exact gur::fast)
+  gur_add_suite(gur_compare_tests compare gur::compare gur::exact gur::fast)
+endif()
+foreach(sub cli install)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
