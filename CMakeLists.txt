@@ -50,7 +50,9 @@ endif()
 
 if(GUR_BUILD_EXACT)
   add_subdirectory(exact)
-  add_subdirectory(compare)
+  if(TARGET gur_exact)
+    add_subdirectory(compare)
+  endif()
 endif()
 
 if(GUR_BUILD_CLI AND TARGET gur_io)

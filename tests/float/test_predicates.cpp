@@ -35,6 +35,14 @@ TEST_CASE("orient2d: the triage gives up near a tie and the exact stage decides"
   CHECK(orient2d(a, b, below) == Sign::negative);
 }
 
+TEST_CASE("orient2d_exact: outside its exact range it says uncertain", "[predicates]") {
+  // A subnormal coordinate beside unit-scale ones: the error-free
+  // transformations would lose bits, so the exact stage refuses.
+  CHECK(orient2d_exact({0, 0}, {1, 0}, {0, 0x1p-1074}) == Sign::uncertain);
+  // The same shape at a common tiny scale is fine (scaling is exact).
+  CHECK(orient2d_exact({0, 0}, {0x1p-1000, 0}, {0, 0x1p-1000}) == Sign::positive);
+}
+
 TEST_CASE("orient2d_exact: non-finite inputs are uncertain, never a sign", "[predicates]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
@@ -61,6 +69,8 @@ TEST_CASE("orient2d: a decided triage always equals the exact sign", "[predicate
     const double t = (k % 1000) / 997.0;
     Vec2 c = a + t * (b - a);
     c.y = std::nextafter(c.y, (k & 1) ? 1e300 : -1e300);
+    // orient2d_exact's documented range: no subnormal next to unit scale.
+    RC_PRE(std::fabs(c.y) >= 0x1p-400 || c.y == 0.0);
     const Sign tri = orient2d_triage(a, b, c);
     const Sign ex = orient2d_exact(a, b, c);
     RC_ASSERT(ex != Sign::uncertain);
