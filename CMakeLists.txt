@@ -64,7 +64,10 @@ if(GUR_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(GUR_BUILD_FUZZERS)
+# tests/fuzz builds the libFuzzer targets (GUR_BUILD_FUZZERS, clang) and, in
+# ordinary test builds, the same targets with a replay driver that runs their
+# seed corpus under CTest.
+if((GUR_BUILD_FUZZERS OR GUR_BUILD_TESTS) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
   add_subdirectory(tests/fuzz)
 endif()
 
