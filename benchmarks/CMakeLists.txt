@@ -1,0 +1,17 @@
+# Google Benchmark programs: every benchmarks/bench_*.cpp is one executable
+# (built with the same -ffp-contract=off as the library it times).
+find_package(benchmark 1.7 REQUIRED)
+file(GLOB GUR_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${GUR_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE gur::fast benchmark::benchmark)
+  if(name MATCHES "exact|compare|slice" )
+    if(TARGET gur_compare)
+      target_link_libraries(${name} PRIVATE gur::compare gur::exact)
+    else()
+      set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+    endif()
+  endif()
+  gur_target_defaults(${name})
+endforeach()

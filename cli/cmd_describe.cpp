@@ -1,0 +1,140 @@
+// gur describe [FILE]: the features of a task (vertices, edges, normals,
+// lengths, ε's) and all its basic contacts with their labels. With no FILE,
+// the built-in peg-in-hole.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "format.hpp"
+#include "gur/fast/task.hpp"
+#include "gur/io/json.hpp"
+
+namespace gur::cli {
+
+namespace {
+
+using gur::fast::Contact;
+using gur::fast::ContactType;
+using gur::fast::EdgeFeature;
+using gur::fast::Polygon;
+using gur::fast::Task;
+using gur::fast::VertexFeature;
+using gur::io::Json;
+
+struct DescribeOptions {
+  std::string file;
+  bool json = false;
+};
+
+Json polygon_json(const Polygon& p) {
+  Json vs = Json::array();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const VertexFeature v = gur::fast::vertex_feature(p, i);
+    vs.push_back({{"index", v.index},
+                  {"position", {v.p.x, v.p.y}},
+                  {"eps", v.eps},
+                  {"eps_t", v.eps_t},
+                  {"h", v.h},
+                  {"gamma", v.gamma}});
+  }
+  Json es = Json::array();
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    const EdgeFeature e = gur::fast::edge_feature(p, j);
+    es.push_back({{"index", e.index},
+                  {"from", e.index},
+                  {"to", (e.index + 1) % p.size()},
+                  {"length", e.length},
+                  {"direction", {e.direction.x, e.direction.y}},
+                  {"normal", {e.normal.x, e.normal.y}},
+                  {"psi", e.psi},
+                  {"d", e.d},
+                  {"eps", e.eps},
+                  {"eps_t", e.eps_t},
+                  {"orientation_bounded", e.orientation_bounded}});
+  }
+  return {{"vertices", vs}, {"edges", es}};
+}
+
+std::string contact_text(const Contact& c) {
+  if (c.type == ContactType::B) {
+    return strf("vertex %u of A against edge %u of B%u", c.vertex, c.edge, c.object);
+  }
+  return strf("edge %u of A against vertex %u of B%u", c.edge, c.vertex, c.object);
+}
+
+void print_polygon(std::ostream& os, const Polygon& p) {
+  os << "  vertex           x            y        eps      eps_t            h      gamma\n";
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const VertexFeature v = gur::fast::vertex_feature(p, i);
+    os << strf("  v%-5u %12.6g %12.6g %10.4g %10.4g %12.6g %10.6f\n", v.index, v.p.x, v.p.y, v.eps,
+               v.eps_t, v.h, v.gamma);
+  }
+  os << "  edge   from  to       length   normal psi            d      eps_e     eps_te  "
+        "orientation\n";
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    const EdgeFeature e = gur::fast::edge_feature(p, j);
+    os << strf("  e%-5u v%-4u v%-4u %10.6g %12.6f %12.6g %10.4g %10.4g  %s\n", e.index, e.index,
+               static_cast<unsigned>((e.index + 1) % p.size()), e.length, e.psi, e.d, e.eps,
+               e.eps_t, e.orientation_bounded ? "bounded" : "UNBOUNDED (length <= 2 eps)");
+  }
+}
+
+int run_describe(const DescribeOptions& o) {
+  const auto loaded = load_task(o.file, std::cerr);
+  if (!loaded) return kExitBadInput;
+  const Task& t = loaded->task;
+  const std::vector<Contact> contacts = gur::fast::enumerate_contacts(t);
+
+  if (o.json) {
+    Json statics = Json::array();
+    for (const Polygon& b : t.statics) statics.push_back(polygon_json(b));
+    Json cs = Json::array();
+    for (const Contact& c : contacts) {
+      Json cj = gur::io::contact_to_json(c);
+      cj["label"] = gur::fast::label(c);
+      cs.push_back(std::move(cj));
+    }
+    const Json out = {{"source", loaded->source},         {"name", t.name},    {"units", t.units},
+                      {"moving", polygon_json(t.moving)}, {"static", statics}, {"contacts", cs}};
+    std::cout << out.dump(2) << '\n';
+    return kExitOk;
+  }
+
+  std::cout << "task \"" << t.name << "\" (units: " << t.units << "), from " << loaded->source
+            << "\n\n";
+  std::cout << "moving object A (vertices in {T}): " << t.moving.size() << " vertices\n";
+  print_polygon(std::cout, t.moving);
+  for (std::size_t k = 0; k < t.statics.size(); ++k) {
+    std::cout << "\nstatic object B" << k << " (vertices in {W}): " << t.statics[k].size()
+              << " vertices\n";
+    print_polygon(std::cout, t.statics[k]);
+  }
+  std::size_t type_a = 0;
+  for (const Contact& c : contacts) type_a += c.type == ContactType::A ? 1 : 0;
+  std::cout << "\nbasic contacts: " << contacts.size() << " (" << type_a << " type-A, "
+            << contacts.size() - type_a << " type-B)\n";
+  for (const Contact& c : contacts) {
+    std::cout << strf("  %-16s %s\n", gur::fast::label(c).c_str(), contact_text(c).c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_describe(CLI::App& parent) {
+  auto o = std::make_shared<DescribeOptions>();
+  CLI::App* cmd = parent.add_subcommand(
+      "describe",
+      "Show a task's features (vertices, edges, outward normals, lengths, eps) and all its basic "
+      "contacts with their labels. With no FILE, the built-in peg-in-hole task.");
+  cmd->add_option("FILE", o->file,
+                  "Task file (gur-task/1), or - for standard input; default: the built-in "
+                  "peg-in-hole (examples/peg-in-hole.json)");
+  add_json_flag(*cmd, o->json);
+  return {cmd, [o] { return run_describe(*o); }};
+}
+
+}  // namespace gur::cli

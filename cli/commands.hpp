@@ -1,0 +1,22 @@
+// The gur subcommands. Each add_* function declares one subcommand on the
+// parent app (options, help text) and returns it with the function that runs
+// it after parsing; main() runs the one the user chose.
+#pragma once
+
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace gur::cli {
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+Command add_validate(CLI::App& parent);
+Command add_describe(CLI::App& parent);
+
+}  // namespace gur::cli

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Fails when a C++ file of the repository is not clang-formatted (the root
+# .clang-format). With --fix, formats them in place instead.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+mapfile -t files < <(git ls-files -- '*.cpp' '*.hpp' '*.h')
+if [[ ${1:-} == --fix ]]; then
+  clang-format -i "${files[@]}"
+  exit 0
+fi
+clang-format --dry-run --Werror "${files[@]}"
+echo "check-format: ${#files[@]} files are formatted"

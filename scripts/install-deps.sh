@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that gur's build, tests, fuzzers and
+# benchmarks need, from Debian's archive only (nothing is downloaded from
+# anywhere else). Idempotent: packages already installed are left alone, and
+# apt-get runs only when something is missing. Run as root (or with sudo).
+set -euo pipefail
+
+packages=(
+  # toolchain
+  g++ cmake ninja-build ccache make pkg-config
+  clang libclang-rt-14-dev clang-format clang-tidy
+  # float/ and the CLI
+  nlohmann-json3-dev libcli11-dev
+  # exact/ (CGAL reference)
+  libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost-dev libboost-graph-dev
+  # tests and benchmarks
+  catch2 librapidcheck-dev libbenchmark-dev valgrind python3
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "install-deps: all ${#packages[@]} packages are already installed"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then
+  SUDO="sudo"
+fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install-deps: done"

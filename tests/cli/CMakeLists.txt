@@ -1,0 +1,59 @@
+# Tests of the gur program: exit codes, messages and output contracts.
+# gur_cli_test(<name> EXIT <n> [STDOUT re] [STDERR re] [STDOUT_NOT re] [STDIN file] ARGS ...)
+function(gur_cli_test name)
+  cmake_parse_arguments(T "" "EXIT;STDOUT;STDERR;STDOUT_NOT;STDIN" "ARGS" ${ARGN})
+  string(REPLACE ";" "|" cmd "$<TARGET_FILE:gur>;${T_ARGS}")
+  set(defs -DCMD=${cmd} -DEXIT=${T_EXIT})
+  if(DEFINED T_STDOUT)
+    list(APPEND defs "-DSTDOUT_MATCH=${T_STDOUT}")
+  endif()
+  if(DEFINED T_STDERR)
+    list(APPEND defs "-DSTDERR_MATCH=${T_STDERR}")
+  endif()
+  if(DEFINED T_STDOUT_NOT)
+    list(APPEND defs "-DSTDOUT_NOT=${T_STDOUT_NOT}")
+  endif()
+  if(DEFINED T_STDIN)
+    list(APPEND defs "-DSTDIN_FILE=${T_STDIN}")
+  endif()
+  add_test(NAME "gur_cli: ${name}"
+           COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+  set_tests_properties("gur_cli: ${name}" PROPERTIES LABELS cli)
+endfunction()
+
+set(example ${PROJECT_SOURCE_DIR}/examples/peg-in-hole.json)
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+gur_cli_test("no command is a usage error" EXIT 2 STDERR "subcommand" ARGS)
+gur_cli_test("--help lists the commands" EXIT 0 STDOUT "validate.*describe" ARGS --help)
+gur_cli_test("--version" EXIT 0 STDOUT "gur 0\\.1" ARGS --version)
+gur_cli_test("unknown option is a usage error" EXIT 2 ARGS describe --no-such-option)
+
+# validate
+gur_cli_test("validate --help" EXIT 0 STDOUT "--strict" ARGS validate --help)
+gur_cli_test("validate accepts the example" EXIT 0 STDOUT "valid.*64 basic contacts" ARGS validate ${example})
+gur_cli_test("validate reads standard input" EXIT 0 STDOUT "<stdin>: valid" STDIN ${example} ARGS validate -)
+gur_cli_test("validate names the path of a bad number" EXIT 2
+  STDERR "static\\[0\\]\\.vertices\\[3\\]\\[1\\]: expected a finite number, got \"abc\""
+  ARGS validate ${data}/bad-number.json)
+gur_cli_test("validate reports a clockwise polygon" EXIT 2 STDERR "moving.*clockwise.*reverse"
+  ARGS validate ${data}/clockwise.json)
+gur_cli_test("validate reports a missing file" EXIT 2 STDERR "no-such-file.json"
+  ARGS validate ${data}/no-such-file.json)
+gur_cli_test("validate --json reports diagnostics" EXIT 2
+  STDOUT "\"valid\": false.*\"path\": \"static\\[0\\]\\.vertices\\[3\\]\\[1\\]\""
+  ARGS validate --json ${data}/bad-number.json)
+gur_cli_test("validate: a warning alone keeps exit 0" EXIT 0 STDOUT "warning: .*orientation_unbounded|warning: .*2 ?[*·]? ?eps|warning"
+  ARGS validate ${data}/short-edge.json)
+gur_cli_test("validate --strict fails on a warning" EXIT 2 ARGS validate --strict ${data}/short-edge.json)
+
+# describe
+gur_cli_test("describe --help" EXIT 0 STDOUT "FILE" ARGS describe --help)
+gur_cli_test("describe uses the built-in peg-in-hole" EXIT 0
+  STDOUT "peg-in-hole.*built-in.*basic contacts: 64 \\(32 type-A, 32 type-B\\).*B:A\\.v0-B0\\.e3"
+  ARGS describe)
+gur_cli_test("describe a file" EXIT 0 STDOUT "from .*peg-in-hole\\.json" ARGS describe ${example})
+gur_cli_test("describe --json" EXIT 0
+  STDOUT "\"label\": \"A:A\\.e0-B0\\.v0\".*\"units\": \"mm\""
+  ARGS describe --json)
+gur_cli_test("describe rejects an invalid file" EXIT 2 STDERR "clockwise" ARGS describe ${data}/clockwise.json)

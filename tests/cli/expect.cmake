@@ -1,0 +1,27 @@
+# Script mode: runs a command and checks its exit code and output.
+#   -DCMD=<;-list>      the command line
+#   -DEXIT=<n>          expected exit code
+#   -DSTDOUT_MATCH=<re> regex standard output must match (optional)
+#   -DSTDERR_MATCH=<re> regex standard error must match (optional)
+#   -DSTDOUT_NOT=<re>   regex standard output must not match (optional)
+#   -DSTDIN_FILE=<f>    file fed to standard input (optional)
+string(REPLACE "|" ";" cmd "${CMD}")
+if(STDIN_FILE)
+  execute_process(COMMAND ${cmd} INPUT_FILE "${STDIN_FILE}" RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+else()
+  execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+endif()
+message(STATUS "exit ${rc}\n--- stdout\n${out}\n--- stderr\n${err}")
+if(NOT "${rc}" STREQUAL "${EXIT}")
+  message(FATAL_ERROR "expected exit code ${EXIT}, got ${rc}")
+endif()
+if(DEFINED STDOUT_MATCH AND NOT out MATCHES "${STDOUT_MATCH}")
+  message(FATAL_ERROR "stdout does not match: ${STDOUT_MATCH}")
+endif()
+if(DEFINED STDERR_MATCH AND NOT err MATCHES "${STDERR_MATCH}")
+  message(FATAL_ERROR "stderr does not match: ${STDERR_MATCH}")
+endif()
+if(DEFINED STDOUT_NOT AND out MATCHES "${STDOUT_NOT}")
+  message(FATAL_ERROR "stdout matches what it must not: ${STDOUT_NOT}")
+endif()
