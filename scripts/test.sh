@@ -2,6 +2,8 @@
 # The whole test suite: the README's second quick-start command, and what CI
 # runs (.ci/run). Stages, each timed:
 #   release     configure + build the `release` preset, run CTest
+#   tidy        clang-tidy over gur's own sources (scripts/lint.sh), using
+#               the release build's compile_commands.json
 #   asan-ubsan  the same under AddressSanitizer + UndefinedBehaviorSanitizer
 #   float-only  GUR_BUILD_EXACT=OFF: float/ and its tests with CGAL, Boost,
 #               GMP and MPFR headers made unreachable, then a check that no
@@ -15,14 +17,14 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 werror="${GUR_WERROR:-OFF}"
-stages="release,asan-ubsan,float-only,fuzz"
+stages="release,tidy,asan-ubsan,float-only,fuzz"
 fuzz_seconds=60
 while (($#)); do
   case "$1" in
     --werror) werror=ON ;;
     --only) stages="$2"; shift ;;
     --fuzz-seconds) fuzz_seconds="$2"; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "test.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -50,6 +52,12 @@ build_and_test() {
 }
 
 if want release; then build_and_test release; fi
+if want tidy; then
+  t0=$(stamp)
+  echo "==> [tidy] clang-tidy"
+  bash scripts/lint.sh build/release
+  finish tidy "$t0"
+fi
 if want asan-ubsan; then build_and_test asan-ubsan; fi
 
 if want float-only; then
