@@ -6,6 +6,7 @@
 
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gur/fast/task.hpp"
@@ -37,6 +38,47 @@ inline constexpr std::size_t kMaxTotalVertices = 100'000;
 
 /// Checks a task model; returns every finding, errors and warnings, in path
 /// order. An empty result or warnings only: the task is usable.
+/// It is validate_polygon() on A ("moving") and on each B_k ("static[k]"),
+/// then validate_static_layout() when every polygon is free of errors; a task
+/// with more than kMaxTotalVertices vertices gets that one error alone.
 std::vector<Diagnostic> validate(const Task& task);
+
+/// How a polygon's radii were written in the task file: one number for every
+/// vertex (`"eps": 0.05`) or one per vertex (`"eps": [...]`). It only decides
+/// the paths of findings about them: "moving.eps" for one number,
+/// "moving.eps[2]" for an entry of an array.
+struct RadiiForm {
+  bool eps_scalar = false;
+  bool eps_t_scalar = false;
+};
+
+/// The form serialize_task writes: one number when every entry has the same
+/// bits (and there is at least one entry).
+RadiiForm radii_form(const Polygon& poly) noexcept;
+
+/// Every check of one polygon on its own, findings in path order under
+/// `path` ("moving", "static[2]"): vertex count and finiteness, radii
+/// (sizes, signs, eps_t <= eps), repeated consecutive vertices, simplicity,
+/// counter-clockwise order, and the warnings `collinear_vertex` and
+/// `orientation_unbounded`. Geometric checks run only when the vertices are
+/// finite and at least 3; they use the exact predicates of predicates.hpp and
+/// report `predicate_uncertain` when those cannot decide.
+std::vector<Diagnostic> validate_polygon(const Polygon& poly, const std::string& path,
+                                         RadiiForm form);
+
+/// The relation between static objects: `objects_overlap` (at "static[l]",
+/// naming the earlier object k < l) when their interiors meet. Touching along
+/// boundaries is allowed. Precondition: every polygon passed
+/// validate_polygon without errors (simple, counter-clockwise).
+std::vector<Diagnostic> validate_static_layout(std::span<const Polygon> statics);
+
+/// Document order of two JSON paths: component by component, array indices
+/// by value, keys in the order of the format (format, name, units, moving,
+/// static; vertices, eps, eps_t; type, vertex, object, edge), other keys
+/// after them by name; a path comes before the paths inside it.
+bool path_before(std::string_view a, std::string_view b);
+
+/// Stable sort of diagnostics into document order of their paths.
+void sort_by_path(std::vector<Diagnostic>& ds);
 
 }  // namespace gur::fast
