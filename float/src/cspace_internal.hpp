@@ -1,0 +1,24 @@
+// Private helpers shared by the C-space sources (cface.cpp, cedge.cpp,
+// carc.cpp). Not installed, not part of the API.
+#pragma once
+
+#include "gur/fast/cspace.hpp"
+#include "gur/fast/geometry.hpp"
+
+namespace gur::fast::detail {
+
+/// Finite and within ±kMaxMagnitude.
+bool finite_in_range(double v) noexcept;
+bool finite_in_range(Vec2 p) noexcept;
+
+/// (cos φ, sin φ) for the double φ: exactly (1, 0) at φ = 0, (1, φ) for
+/// 0 < |φ| < kTinyAngle, libm otherwise; each component within
+/// kLibmRelative of the real value (see cface.cpp).
+Rotation rotation_of(double phi) noexcept;
+
+/// cedge(gi, gj, φ, ei, ej) from already computed faces fi = cface(gi, φ, ei)
+/// and fj = cface(gj, φ, ej), so a C-item computes its own face once.
+CEdge cedge_of(const ContactGeometry& gi, const CFace& fi, const GeometryError& ei,
+               const ContactGeometry& gj, const CFace& fj, const GeometryError& ej) noexcept;
+
+}  // namespace gur::fast::detail
