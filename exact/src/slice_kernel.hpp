@@ -1,0 +1,93 @@
+// Internal to gur::exact: the exact kernel shared by the slice, the Minkowski
+// second opinion and the partition (Epeck; conversions between the
+// CGAL-free public numbers and CGAL's; the candidate C-face segments; the
+// exact overlap predicates). Included only by exact/src/*.cpp.
+#pragma once
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "gur/exact/slice.hpp"
+#include "gur/fast/task.hpp"
+
+namespace gur::exact::detail {
+
+using K = CGAL::Epeck;
+using FT = K::FT;
+using Q = FT::Exact_type;  // an exact rational (GMP)
+using Point_2 = K::Point_2;
+using Vector_2 = K::Vector_2;
+using Segment_2 = K::Segment_2;
+
+Q to_q(const Rational& r);
+Rational from_q(const Q& q);
+inline FT to_ft(const Rational& r) { return FT(to_q(r)); }
+inline Rational from_ft(const FT& x) { return from_q(CGAL::exact(x)); }
+inline Point_2 to_point(const Point& p) { return Point_2(to_ft(p.x), to_ft(p.y)); }
+inline Point from_point(const Point_2& p) { return {from_ft(p.x()), from_ft(p.y())}; }
+
+/// A polygon with exact vertices and, per vertex, whether it is convex or
+/// straight (interior angle ≤ π: the only vertices that can touch from
+/// outside).
+struct ExactPolygon {
+  std::vector<Point_2> v;
+  std::vector<bool> convex;
+  std::size_t size() const noexcept { return v.size(); }
+  const Point_2& at(std::size_t i) const { return v[i % v.size()]; }
+};
+
+/// A task with every double converted to the rational it is.
+struct ExactTask {
+  ExactPolygon a;               ///< moving, in {T}
+  std::vector<ExactPolygon> b;  ///< static, in {W}
+};
+ExactTask exact_task(const fast::Task& task);
+
+/// R(φ) at a rational t (or t = ∞), exactly.
+struct ExactRotation {
+  FT c = 1;
+  FT s = 0;
+  Vector_2 apply(const Vector_2& v) const {
+    return Vector_2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+  }
+};
+ExactRotation rotation(const HalfAngle& t);
+
+/// The outward normal of edge i of a CCW polygon (not normalized): the edge
+/// direction turned by −90°.
+inline Vector_2 outward_normal(const ExactPolygon& p, std::size_t i) {
+  const Vector_2 d = p.at(i + 1) - p.at(i);
+  return Vector_2(d.y(), -d.x());
+}
+
+/// Whether u lies in the closed cone spanned by m1 then m2 counter-clockwise,
+/// whose opening angle is in [0, π) (the normal cone of a convex or straight
+/// vertex).
+bool in_closed_cone(const Vector_2& m1, const Vector_2& m2, const Vector_2& u);
+
+/// A candidate C-face segment (see CFaceSegment).
+struct Candidate {
+  fast::Contact contact;
+  Point_2 source;
+  Point_2 target;
+};
+
+/// Every candidate segment of the task at rotation r, in the order of
+/// fast::enumerate_contacts.
+std::vector<Candidate> candidates(const ExactTask& task, const ExactRotation& r);
+
+/// The vertices of A placed at position p with rotation r: p + R a_i.
+std::vector<Point_2> placed_moving(const ExactPolygon& a, const ExactRotation& r, const Point_2& p);
+
+/// Interiors of two simple CCW polygons overlap: exact in every case
+/// (touching along edges or at vertices included), by a vertical slab sweep.
+bool interiors_overlap_exact(const std::vector<Point_2>& p, const std::vector<Point_2>& q);
+
+/// The closed polygons intersect. Equals interiors_overlap_exact whenever the
+/// placement is not a contact configuration (a point off every candidate
+/// segment); much cheaper.
+bool closed_polygons_intersect(const std::vector<Point_2>& p, const std::vector<Point_2>& q);
+
+}  // namespace gur::exact::detail
