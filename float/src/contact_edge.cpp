@@ -1,0 +1,372 @@
+#include "gur/fast/contact_edge.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "uncertainty_internal.hpp"
+
+namespace gur::fast {
+
+using unc::eup;
+using unc::next_down;
+using unc::next_up;
+using unc::u;
+
+const char* to_string(PairKind k) noexcept {
+  switch (k) {
+    case PairKind::bounds:
+      return "bounds";
+    case PairKind::no_bound:
+      return "no_bound";
+    case PairKind::uncertain:
+      return "uncertain";
+  }
+  return "unknown";
+}
+
+const char* to_string(RangeKind k) noexcept {
+  switch (k) {
+    case RangeKind::nonempty:
+      return "nonempty";
+    case RangeKind::empty:
+      return "empty";
+    case RangeKind::uncertain:
+      return "uncertain";
+  }
+  return "unknown";
+}
+
+namespace {
+
+constexpr double kLam = kLibmRelative / (1.0 - kLibmRelative);
+constexpr double kG2 = 2.0 * kUnitRoundoff / (1.0 - 2.0 * kUnitRoundoff);
+const double kPiUp = std::nextafter(unc::kPi, 4.0);  // π_d < π < kPiUp
+
+bool finite_all(std::initializer_list<double> xs) noexcept {
+  for (double x : xs) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+// Bounds of one pair (docs/float-uncertainty.md, "R_β, one pair"):
+//   |r| : r̃ = fl(v − end) is within ρ = vertex_err + edge_err + u|r̃| of r;
+//         hypot adds λ|r̃|.
+//   kind: the margin |r| − fl(ε_e + ε_v) against its bound.
+//   δ   : the angle of (e·r, e×r) is the angle from e to r. Computed from
+//         the rounded ẽ, r̃ each component is within γ₂|ẽ||r̃| (the vector's
+//         length is |ẽ||r̃|), which turns it by at most
+//         angle_perturbation(√2γ₂|ẽ||r̃|, |ẽ||r̃|); ẽ and r̃ themselves are
+//         within 2·edge_err + u|ẽ| and ρ of e and r, turning each by
+//         angle_perturbation(·, |·|); atan2 adds λ|δ|. Negating both
+//         components when e·r < 0 adds exactly π to the angle, so δ is
+//         reduced modulo π with no rounding (and a wrong sign of a tiny e·r
+//         only picks the other representative modulo π).
+//   ξ   : arcsin of the enclosure of (ε_e + ε_v)/|r|, evaluated at both ends
+//         (monotone; honest near 1).
+//   The principal copy [δ − ξ, δ + ξ] is then rounded outward for `outer`
+//   and inward for `inner` with next_down/next_up after each operation.
+PairBound pair_bound(Vec2 edge_a, Vec2 edge_b, Vec2 end, double edge_err, Vec2 v, double vertex_err,
+                     double eps_e, double eps_v) noexcept {
+  PairBound p;
+  const bool ok = finite_all({edge_a.x, edge_a.y, edge_b.x, edge_b.y, end.x, end.y, v.x, v.y,
+                              edge_err, vertex_err, eps_e, eps_v}) &&
+                  eps_e >= 0.0 && eps_v >= 0.0 && edge_err >= 0.0 && vertex_err >= 0.0;
+  if (!ok) {
+    p.kind = PairKind::uncertain;
+    p.r_norm.err = p.delta.err = p.xi.err = p.beta_min.err = p.beta_max.err = kInfinity;
+    p.outer_all = true;
+    p.inner_all = false;
+    p.inner_lo = 1.0;
+    p.inner_hi = 0.0;
+    return p;
+  }
+  using namespace unc;
+  const Vec2 e = edge_b - edge_a;
+  const Vec2 r = v - end;
+  const double ne = std::hypot(e.x, e.y) * (1.0 + kLam);
+  const double nr_raw = std::hypot(r.x, r.y);
+  const double rho = vertex_err + edge_err + u * nr_raw * (1.0 + kLam);
+  p.r_norm = norm_of(r, rho);
+  const Bounded S = add(exact(eps_e), exact(eps_v));
+  const Bounded m = sub(p.r_norm, S);
+  if (m.value > m.err) {
+    p.kind = PairKind::bounds;
+  } else if (m.value <= -m.err) {
+    p.kind = PairKind::no_bound;
+  } else {
+    p.kind = PairKind::uncertain;
+  }
+
+  // δ modulo π.
+  const double dt = dot(e, r);
+  const double cr = cross(e, r);
+  const double sg = dt < 0.0 ? -1.0 : 1.0;
+  const double delta = std::atan2(sg * cr, sg * dt);
+  const double prod = ne * nr_raw * (1.0 - kLam);  // ≤ |ẽ||r̃|
+  const double e_delta =
+      eup(angle_perturbation(1.4142135624 * kG2 * ne * nr_raw * (1.0 + kLam), prod) +
+          angle_perturbation(2.0 * edge_err + u * ne, ne * (1.0 - 2.0 * kLam)) +
+          angle_perturbation(rho, nr_raw * (1.0 - kLam)) + kLam * std::fabs(delta));
+  p.delta = {delta, e_delta};
+
+  if (p.kind == PairKind::no_bound) {
+    p.xi = {0.0, 0.0};
+    p.beta_min = p.beta_max = {delta, e_delta};
+    p.outer_all = p.inner_all = true;
+    return p;
+  }
+  // ξ enclosure.
+  const Bounded x = div(S, p.r_norm);
+  Enclosure xe{0.0, kHalfPi};
+  if (finite(x)) xe = asin_enclosure(x);
+  xe.lo = std::max(xe.lo, 0.0);
+  xe.hi = std::min(xe.hi, next_up(kHalfPi));
+  const double xi = std::asin(std::clamp(x.value, 0.0, 1.0));
+  p.xi = {xi, next_up(std::max(xi - xe.lo, xe.hi - xi))};
+  p.beta_min = sub(p.delta, p.xi);
+  p.beta_max = add(p.delta, p.xi);
+
+  const bool delta_known = std::isfinite(e_delta) && e_delta < kHalfPi;
+  // Outer: [δ_lo − ξ_hi, δ_hi + ξ_hi]; everything when δ is unknown, when
+  // the pair may not bound β at all, or when the copy spans a period.
+  if (!delta_known || p.kind == PairKind::uncertain) {
+    p.outer_all = true;
+  } else {
+    p.outer_lo = next_down(next_down(delta - e_delta) - xe.hi);
+    p.outer_hi = next_up(next_up(delta + e_delta) + xe.hi);
+    p.outer_all = !(p.outer_hi - p.outer_lo < unc::kPi);
+  }
+  // Inner: [δ_hi − ξ_lo, δ_lo + ξ_lo] (a subset whichever way the pair
+  // decision goes: if it does not bound β, every β is in).
+  p.inner_all = false;
+  if (delta_known) {
+    p.inner_lo = next_up(next_up(delta + e_delta) - xe.lo);
+    p.inner_hi = next_down(next_down(delta - e_delta) + xe.lo);
+  } else {
+    p.inner_lo = 1.0;
+    p.inner_hi = 0.0;
+  }
+  return p;
+}
+
+EdgeObservation edge_observation(const ObservedContact& o) noexcept {
+  EdgeObservation obs;
+  obs.input = o.input;
+  if (o.input != InputStatus::ok) return obs;
+  obs.a = pair_bound(o.a, o.b, o.a, o.edge_err, o.v, o.vertex_err, o.eps_e, o.eps_v);
+  obs.b = pair_bound(o.a, o.b, o.b, o.edge_err, o.v, o.vertex_err, o.eps_e, o.eps_v);
+  return obs;
+}
+
+bool BetaSet::contains(double beta) const noexcept {
+  for (std::uint8_t i = 0; i < n; ++i) {
+    if (iv[i].lo <= beta && beta <= iv[i].hi) return true;
+  }
+  return false;
+}
+
+namespace {
+
+// A scratch list of intervals, larger than a BetaSet.
+struct Scratch {
+  std::array<BetaInterval, 2 * kBetaCapacity + 8> iv{};
+  std::size_t n = 0;
+  void push(BetaInterval b) noexcept {
+    if (n < iv.size()) iv[n++] = b;
+  }
+};
+
+// The copies k = −2…2 of a principal interval, shifted by kπ and rounded
+// outward (outer) or inward (inner). kπ lies in [kπ_d, kπ_up] for k > 0 and
+// [kπ_up, kπ_d] for k < 0 (k·π_d and k·π_up are exact for |k| ≤ 2).
+Scratch periodic(double lo, double hi, bool outer) noexcept {
+  Scratch s;
+  for (int k = -2; k <= 2; ++k) {
+    const double kd = k * unc::kPi;
+    const double ku = k * kPiUp;
+    const double shift_low = k >= 0 ? kd : ku;   // ≤ kπ
+    const double shift_high = k >= 0 ? ku : kd;  // ≥ kπ
+    BetaInterval b;
+    if (outer) {
+      b = {next_down(lo + shift_low), next_up(hi + shift_high)};
+    } else {
+      b = {next_up(lo + shift_high), next_down(hi + shift_low)};
+    }
+    if (b.lo <= b.hi && b.hi >= -4.0 && b.lo <= 4.0) {
+      if (s.n > 0 && s.iv[s.n - 1].hi >= b.lo) {
+        s.iv[s.n - 1].hi = std::max(s.iv[s.n - 1].hi, b.hi);  // overlapping copies
+      } else {
+        s.push(b);
+      }
+    }
+  }
+  return s;
+}
+
+// Intersection of a set with a sorted disjoint list.
+Scratch intersect(const BetaSet& a, const Scratch& b) noexcept {
+  Scratch out;
+  std::size_t i = 0, j = 0;
+  while (i < a.n && j < b.n) {
+    const double lo = std::max(a.iv[i].lo, b.iv[j].lo);
+    const double hi = std::min(a.iv[i].hi, b.iv[j].hi);
+    if (lo <= hi) out.push({lo, hi});
+    if (a.iv[i].hi < b.iv[j].hi) {
+      ++i;
+    } else {
+      ++j;
+    }
+  }
+  return out;
+}
+
+// Back to at most kBetaCapacity intervals: outer merges the closest
+// neighbours (a superset), inner drops the shortest (a subset).
+BetaSet reduce(Scratch s, bool outer) noexcept {
+  while (s.n > kBetaCapacity) {
+    if (outer) {
+      std::size_t best = 0;
+      for (std::size_t k = 1; k + 1 < s.n; ++k) {
+        if (s.iv[k + 1].lo - s.iv[k].hi < s.iv[best + 1].lo - s.iv[best].hi) best = k;
+      }
+      s.iv[best].hi = s.iv[best + 1].hi;
+      for (std::size_t k = best + 1; k + 1 < s.n; ++k) s.iv[k] = s.iv[k + 1];
+    } else {
+      std::size_t best = 0;
+      for (std::size_t k = 1; k < s.n; ++k) {
+        if (s.iv[k].hi - s.iv[k].lo < s.iv[best].hi - s.iv[best].lo) best = k;
+      }
+      for (std::size_t k = best; k + 1 < s.n; ++k) s.iv[k] = s.iv[k + 1];
+    }
+    --s.n;
+  }
+  BetaSet out;
+  for (std::size_t k = 0; k < s.n; ++k) out.iv[k] = s.iv[k];
+  out.n = static_cast<std::uint8_t>(s.n);
+  return out;
+}
+
+BetaSet constrain(const BetaSet& set, const PairBound& p, bool outer) noexcept {
+  const bool all = outer ? p.outer_all : p.inner_all;
+  if (all) return set;
+  const double lo = outer ? p.outer_lo : p.inner_lo;
+  const double hi = outer ? p.outer_hi : p.inner_hi;
+  if (!(lo <= hi)) return BetaSet{};  // an empty inner copy
+  return reduce(intersect(set, periodic(lo, hi, outer)), outer);
+}
+
+}  // namespace
+
+BetaRange BetaRange::initial(const BetaMax& bm) noexcept {
+  BetaRange r;
+  r.outer.n = 1;
+  if (bm.input != InputStatus::ok || !std::isfinite(bm.value.value)) {
+    r.outer.iv[0] = {-kPiUp, kPiUp};
+    return r;
+  }
+  const double hi = std::min(kPiUp, next_up(bm.value.value + bm.value.err));
+  const double lo_in = std::max(0.0, std::min(unc::kPi, next_down(bm.value.value - bm.value.err)));
+  r.outer.iv[0] = {-hi, hi};
+  r.inner.n = 1;
+  r.inner.iv[0] = {-lo_in, lo_in};
+  return r;
+}
+
+RangeKind BetaRange::kind() const noexcept {
+  if (outer.empty()) return RangeKind::empty;
+  if (inner.empty()) return RangeKind::uncertain;
+  return RangeKind::nonempty;
+}
+
+Bounded BetaRange::beta_m() const noexcept {
+  if (outer.empty()) return {0.0, kInfinity};
+  if (inner.empty()) return {outer.lo(), kInfinity};
+  return {outer.lo(), next_up(inner.lo() - outer.lo())};
+}
+
+Bounded BetaRange::beta_M() const noexcept {
+  if (outer.empty()) return {0.0, kInfinity};
+  if (inner.empty()) return {outer.hi(), kInfinity};
+  return {outer.hi(), next_up(outer.hi() - inner.hi())};
+}
+
+// β_e = (β_m + β_M)/2 with β_m ∈ [O.lo, I.lo], β_M ∈ [I.hi, O.hi]: the real
+// midpoint is within ½·max(I.lo − O.lo, O.hi − I.hi) of the outer one; the
+// sum rounds once (the halving is exact). With an empty inner, the real
+// hull (if any) is inside the outer one: ½(O.hi − O.lo).
+Bounded BetaRange::beta_e() const noexcept {
+  if (observations == 0) return {0.0, 0.0};
+  if (outer.empty()) return {0.0, kInfinity};
+  const double sum = outer.lo() + outer.hi();
+  const double v = 0.5 * sum;
+  const double spread = inner.empty()
+                            ? 0.5 * (outer.hi() - outer.lo())
+                            : 0.5 * std::max(inner.lo() - outer.lo(), outer.hi() - inner.hi());
+  return {v, eup(spread + 0.5 * u * std::fabs(sum))};
+}
+
+Bounded BetaRange::width() const noexcept {
+  if (outer.empty()) return {0.0, kInfinity};
+  const double w = outer.hi() - outer.lo();
+  const double w_in = inner.empty() ? 0.0 : inner.hi() - inner.lo();
+  return {w, eup(w - w_in + u * w)};
+}
+
+RangeUpdate update(const BetaRange& old, const EdgeObservation& obs) noexcept {
+  RangeUpdate out;
+  out.range = old;
+  out.input = obs.input;
+  if (obs.input != InputStatus::ok) {
+    out.kind = old.kind();
+    return out;
+  }
+  BetaRange r;
+  r.outer = constrain(constrain(old.outer, obs.a, true), obs.b, true);
+  r.inner = constrain(constrain(old.inner, obs.a, false), obs.b, false);
+  r.observations = old.observations + 1;
+  out.range = r;
+  out.kind = r.kind();
+  return out;
+}
+
+// d = n(ψ)·V: n is 1-Lipschitz in ψ and |n| = 1, so the errors of ψ and V
+// cost err_ψ·|V| + err_V; evaluating fl(fl(cos ψ̃·x) + fl(sin ψ̃·y)) costs γ₅
+// on each product (libm 4u and the product u) and u on the sum:
+//   |d̃ − d| ≤ err_ψ(|Ṽ| + err_V) + err_V + γ₅|Ṽ| + u|d̃|.
+namespace {
+Bounded line_distance(const Bounded& psi, const BoundedPoint& v) noexcept {
+  const double c = std::cos(psi.value);
+  const double s = std::sin(psi.value);
+  const double d = c * v.p.x + s * v.p.y;
+  const double nv = std::hypot(v.p.x, v.p.y) * (1.0 + kLam);
+  const double g5 = 5.0 * u / (1.0 - 5.0 * u);
+  return {d, eup(psi.err * (nv + v.err) + v.err + g5 * nv + u * std::fabs(d))};
+}
+}  // namespace
+
+EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
+                             const BoundedPoint& vertex_estimate_W) noexcept {
+  EstimatedEdge out;
+  auto refuse = [&out](InputStatus s) noexcept {
+    out = EstimatedEdge{};
+    out.input = s;
+    out.psi_W.err = out.d_W.err = out.psi_T.err = out.d_T.err = kInfinity;
+    return out;
+  };
+  if (o.input != InputStatus::ok) return refuse(o.input);
+  if (!finite_all({beta_e.value, vertex_estimate_W.p.x, vertex_estimate_W.p.y}) ||
+      std::isnan(beta_e.err) || std::isnan(vertex_estimate_W.err)) {
+    return refuse(InputStatus::not_finite);
+  }
+  out.psi_W = unc::reduce_angle(unc::add(o.psi_W, beta_e));
+  out.psi_T = unc::reduce_angle(unc::add(o.psi_T, beta_e));
+  out.d_W = line_distance(out.psi_W, vertex_estimate_W);
+  const PointInT vt = to_frame_T(o.c_o, vertex_estimate_W);
+  out.d_T = line_distance(out.psi_T, vt.p);
+  return out;
+}
+
+}  // namespace gur::fast
