@@ -22,7 +22,7 @@ using gur::fast::EdgeFeature;
 using gur::fast::Polygon;
 using gur::fast::Task;
 using gur::fast::VertexFeature;
-using gur::io::Json;
+using Json = OJson;
 
 struct DescribeOptions {
   std::string file;
@@ -93,8 +93,10 @@ int run_describe(const DescribeOptions& o) {
     for (const Polygon& b : t.statics) statics.push_back(polygon_json(b));
     Json cs = Json::array();
     for (const Contact& c : contacts) {
-      Json cj = gur::io::contact_to_json(c);
-      cj["label"] = gur::fast::label(c);
+      // The label first, then the contact as the task format writes it.
+      Json cj = {{"label", gur::fast::label(c)}};
+      const gur::io::Json as_written = gur::io::contact_to_json(c);
+      for (auto it = as_written.begin(); it != as_written.end(); ++it) cj[it.key()] = *it;
       cs.push_back(std::move(cj));
     }
     const Json out = {{"source", loaded->source},         {"name", t.name},    {"units", t.units},

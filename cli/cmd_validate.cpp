@@ -38,7 +38,7 @@ int run_validate(const ValidateOptions& o) {
   const bool valid = !errors && !(o.strict && warnings);
 
   if (o.json) {
-    gur::io::Json out = {
+    OJson out = {
         {"file", source}, {"valid", valid}, {"diagnostics", diagnostics_json(parsed.diagnostics)}};
     if (parsed.ok()) {
       const gur::fast::Task& t = *parsed.task;

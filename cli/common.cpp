@@ -30,8 +30,8 @@ void print_diagnostics(std::ostream& os, std::string_view source, std::span<cons
   for (const Diagnostic& d : ds) os << source << ": " << gur::fast::to_string(d) << '\n';
 }
 
-gur::io::Json diagnostics_json(std::span<const Diagnostic> ds) {
-  gur::io::Json arr = gur::io::Json::array();
+OJson diagnostics_json(std::span<const Diagnostic> ds) {
+  OJson arr = OJson::array();
   for (const Diagnostic& d : ds) {
     arr.push_back({{"severity", d.severity == Severity::error ? "error" : "warning"},
                    {"path", d.path},

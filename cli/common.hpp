@@ -19,6 +19,10 @@ class App;
 
 namespace gur::cli {
 
+/// JSON written by the commands keeps its keys in the order they are set
+/// (the documented order), unlike gur::io::Json, which sorts them.
+using OJson = nlohmann::ordered_json;
+
 /// Exit codes of every gur command.
 enum Exit : int {
   kExitOk = 0,        ///< success
@@ -52,7 +56,7 @@ void print_diagnostics(std::ostream& os, std::string_view source,
                        std::span<const gur::fast::Diagnostic> ds);
 
 /// The diagnostics as a JSON array of {"severity", "path", "code", "message"}.
-gur::io::Json diagnostics_json(std::span<const gur::fast::Diagnostic> ds);
+OJson diagnostics_json(std::span<const gur::fast::Diagnostic> ds);
 
 /// Adds the common --json flag to a subcommand.
 void add_json_flag(CLI::App& cmd, bool& json);

@@ -13,7 +13,8 @@ VertexFeature vertex_feature(const Polygon& poly, std::size_t i) {
   v.eps = poly.eps[i];
   v.eps_t = poly.eps_t[i];
   v.h = norm(v.p);
-  v.gamma = std::atan2(v.p.y, v.p.x);
+  // + 0.0 turns a −0 into +0 (round to nearest), keeping γ in (−π, π].
+  v.gamma = std::atan2(v.p.y + 0.0, v.p.x);
   return v;
 }
 
@@ -27,9 +28,12 @@ EdgeFeature edge_feature(const Polygon& poly, std::size_t j) {
   const Vec2 v = e.b - e.a;
   e.length = norm(v);
   e.direction = (1.0 / e.length) * v;
-  e.normal = perp_cw(e.direction);
+  // + 0.0 turns −0 components into +0 (round to nearest), so that ψ lies in
+  // (−π, π] (atan2(−0, −1) would be −π) and d is never printed as −0.
+  const Vec2 outward = perp_cw(e.direction);
+  e.normal = {outward.x + 0.0, outward.y + 0.0};
   e.psi = std::atan2(e.normal.y, e.normal.x);
-  e.d = dot(e.a, e.normal);
+  e.d = dot(e.a, e.normal) + 0.0;
   e.eps = std::max(poly.eps[j], poly.eps[k]);
   e.eps_t = std::max(poly.eps_t[j], poly.eps_t[k]);
   e.orientation_bounded = e.length > 2.0 * e.eps;

@@ -1,5 +1,7 @@
 # Tests of the gur program: exit codes, messages and output contracts.
 # gur_cli_test(<name> EXIT <n> [STDOUT re] [STDERR re] [STDOUT_NOT re] [STDIN file] ARGS ...)
+# (Regexes avoid double quotes, which do not survive CTest's quoting: match
+# them with '.'.)
 function(gur_cli_test name)
   cmake_parse_arguments(T "" "EXIT;STDOUT;STDERR;STDOUT_NOT;STDIN" "ARGS" ${ARGN})
   string(REPLACE ";" "|" cmd "$<TARGET_FILE:gur>;${T_ARGS}")
@@ -34,14 +36,14 @@ gur_cli_test("validate --help" EXIT 0 STDOUT "--strict" ARGS validate --help)
 gur_cli_test("validate accepts the example" EXIT 0 STDOUT "valid.*64 basic contacts" ARGS validate ${example})
 gur_cli_test("validate reads standard input" EXIT 0 STDOUT "<stdin>: valid" STDIN ${example} ARGS validate -)
 gur_cli_test("validate names the path of a bad number" EXIT 2
-  STDERR "static\\[0\\]\\.vertices\\[3\\]\\[1\\]: expected a finite number, got \"abc\""
+  STDERR "static\\[0\\]\\.vertices\\[3\\]\\[1\\]: expected a finite number, got .abc."
   ARGS validate ${data}/bad-number.json)
 gur_cli_test("validate reports a clockwise polygon" EXIT 2 STDERR "moving.*clockwise.*reverse"
   ARGS validate ${data}/clockwise.json)
 gur_cli_test("validate reports a missing file" EXIT 2 STDERR "no-such-file.json"
   ARGS validate ${data}/no-such-file.json)
 gur_cli_test("validate --json reports diagnostics" EXIT 2
-  STDOUT "\"valid\": false.*\"path\": \"static\\[0\\]\\.vertices\\[3\\]\\[1\\]\""
+  STDOUT ".valid.: false.*.path.: .static\\[0\\]\\.vertices\\[3\\]\\[1\\]."
   ARGS validate --json ${data}/bad-number.json)
 gur_cli_test("validate: a warning alone keeps exit 0" EXIT 0 STDOUT "warning: .*orientation_unbounded|warning: .*2 ?[*·]? ?eps|warning"
   ARGS validate ${data}/short-edge.json)
@@ -54,6 +56,6 @@ gur_cli_test("describe uses the built-in peg-in-hole" EXIT 0
   ARGS describe)
 gur_cli_test("describe a file" EXIT 0 STDOUT "from .*peg-in-hole\\.json" ARGS describe ${example})
 gur_cli_test("describe --json" EXIT 0
-  STDOUT "\"label\": \"A:A\\.e0-B0\\.v0\".*\"units\": \"mm\""
+  STDOUT ".name.: .peg-in-hole.,.*.units.: .mm.*.label.: .A:A\\.e0-B0\\.v0."
   ARGS describe --json)
 gur_cli_test("describe rejects an invalid file" EXIT 2 STDERR "clockwise" ARGS describe ${data}/clockwise.json)

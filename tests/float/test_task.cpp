@@ -87,3 +87,19 @@ TEST_CASE("contact_features: type-B takes A's vertex and B's edge", "[task]") {
   CHECK(g.vertex.p == Vec2{5.2, 0});
   CHECK(g.edge.a == Vec2{-5, 0});
 }
+
+TEST_CASE("features: angles lie in (-pi, pi] and no signed zero leaks out", "[task]") {
+  const Task t = default_task();
+  // Edge 3 of the peg runs straight down, (-5,40) -> (-5,0): its outward
+  // normal is (-1, 0), whose angle is +pi, not -pi.
+  const EdgeFeature e = edge_feature(t.moving, 3);
+  CHECK(e.psi == M_PI);
+  CHECK_FALSE(std::signbit(e.normal.y));
+  // Edge 0 lies on y = 0: d = 0 exactly, and +0.
+  CHECK_FALSE(std::signbit(edge_feature(t.moving, 0).d));
+  Polygon p;
+  p.vertices = {{-1, -0.0}, {0, -1}, {1, 1}};
+  p.eps = {0, 0, 0};
+  p.eps_t = {0, 0, 0};
+  CHECK(vertex_feature(p, 0).gamma == M_PI);
+}
