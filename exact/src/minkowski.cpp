@@ -1,0 +1,275 @@
+// The second opinion on the exact C-slice: CGAL's Minkowski sums by several
+// strategies, their union over the static objects, and an exact comparison
+// of boundaries in canonical form (docs/cell-partition.md §4).
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_vertical_decomposition_2.h>
+#include <CGAL/Small_side_angle_bisector_decomposition_2.h>
+#include <CGAL/convex_hull_2.h>
+#include <CGAL/minkowski_sum_2.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <tuple>
+
+#include "gur/exact/slice_minkowski.hpp"
+#include "slice_kernel.hpp"
+
+namespace gur::exact {
+
+namespace {
+
+using namespace detail;
+using Polygon_2 = CGAL::Polygon_2<K>;
+using Polygon_with_holes_2 = CGAL::Polygon_with_holes_2<K>;
+
+// A supporting line a x + b y + c = 0, normalized so that the first non-zero
+// of (a, b) is 1: a canonical key.
+struct LineKey {
+  FT a, b, c;
+  bool operator<(const LineKey& o) const {
+    if (a != o.a) return a < o.a;
+    if (b != o.b) return b < o.b;
+    return c < o.c;
+  }
+};
+
+using Interval = std::pair<FT, FT>;
+
+LineKey key_of(const Point_2& p, const Point_2& q) {
+  FT a = p.y() - q.y();
+  FT b = q.x() - p.x();
+  FT c = p.x() * q.y() - q.x() * p.y();
+  const FT n = a != 0 ? a : b;
+  return {a / n, b / n, c / n};
+}
+
+// The parameter of a point along its line: x, or y on a vertical line (b = 0).
+FT param(const LineKey& k, const Point_2& p) { return k.b != 0 ? p.x() : p.y(); }
+
+Point_2 at(const LineKey& k, const FT& s) {
+  if (k.b != 0) return Point_2(s, -(k.a * s + k.c) / k.b);
+  return Point_2(-(k.b * s + k.c) / k.a, s);
+}
+
+using Canonical = std::map<LineKey, std::vector<Interval>>;
+
+Canonical canonical(const std::vector<std::pair<Point_2, Point_2>>& segs) {
+  Canonical m;
+  for (const auto& [p, q] : segs) {
+    if (p == q) continue;
+    const LineKey k = key_of(p, q);
+    FT s0 = param(k, p), s1 = param(k, q);
+    if (s1 < s0) std::swap(s0, s1);
+    m[k].push_back({s0, s1});
+  }
+  for (auto& [k, iv] : m) {
+    std::sort(iv.begin(), iv.end(),
+              [](const Interval& x, const Interval& y) { return x.first < y.first; });
+    std::vector<Interval> merged;
+    for (const Interval& i : iv) {
+      if (!merged.empty() && i.first <= merged.back().second) {
+        if (i.second > merged.back().second) merged.back().second = i.second;
+      } else {
+        merged.push_back(i);
+      }
+    }
+    iv = std::move(merged);
+  }
+  return m;
+}
+
+std::vector<BoundarySegment> to_segments(const Canonical& m) {
+  std::vector<BoundarySegment> out;
+  for (const auto& [k, iv] : m) {
+    for (const Interval& i : iv)
+      out.push_back({from_point(at(k, i.first)), from_point(at(k, i.second))});
+  }
+  return out;
+}
+
+// x \ y for sorted disjoint closed interval lists; pieces of zero length are dropped.
+std::vector<Interval> subtract(const std::vector<Interval>& x, const std::vector<Interval>& y) {
+  std::vector<Interval> out;
+  for (Interval cur : x) {
+    bool alive = true;
+    for (const Interval& h : y) {
+      if (!alive) break;
+      if (h.second <= cur.first || h.first >= cur.second) continue;
+      if (h.first > cur.first) out.push_back({cur.first, h.first});
+      if (h.second < cur.second) {
+        cur.first = h.second;
+      } else {
+        alive = false;
+      }
+    }
+    if (alive && cur.first < cur.second) out.push_back(cur);
+  }
+  return out;
+}
+
+Canonical difference(const Canonical& x, const Canonical& y) {
+  Canonical out;
+  for (const auto& [k, iv] : x) {
+    const auto it = y.find(k);
+    std::vector<Interval> d = it == y.end() ? iv : subtract(iv, it->second);
+    if (!d.empty()) out[k] = std::move(d);
+  }
+  return out;
+}
+
+std::vector<std::pair<Point_2, Point_2>> edges_of(const std::vector<Polygon_with_holes_2>& ps) {
+  std::vector<std::pair<Point_2, Point_2>> segs;
+  const auto add = [&](const Polygon_2& p) {
+    for (auto e = p.edges_begin(); e != p.edges_end(); ++e)
+      segs.push_back({e->source(), e->target()});
+  };
+  for (const Polygon_with_holes_2& p : ps) {
+    if (!p.is_unbounded()) add(p.outer_boundary());
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) add(*h);
+  }
+  return segs;
+}
+
+// The union over objects of the per-object sums.
+std::vector<Polygon_with_holes_2> union_of(const std::vector<Polygon_with_holes_2>& sums) {
+  if (sums.size() == 1) return sums;
+  CGAL::Polygon_set_2<K> set;
+  for (const Polygon_with_holes_2& s : sums) set.join(s);
+  std::vector<Polygon_with_holes_2> out;
+  set.polygons_with_holes(std::back_inserter(out));
+  return out;
+}
+
+Polygon_with_holes_2 sum_by(MinkowskiStrategy s, const Polygon_2& b, const Polygon_2& ma) {
+  switch (s) {
+    case MinkowskiStrategy::reduced_convolution:
+      return CGAL::minkowski_sum_by_reduced_convolution_2(b, ma);
+    case MinkowskiStrategy::full_convolution:
+      return CGAL::minkowski_sum_by_full_convolution_2(b, ma);
+    case MinkowskiStrategy::vertical_decomposition:
+      return CGAL::minkowski_sum_2(b, ma, CGAL::Polygon_vertical_decomposition_2<K>());
+    case MinkowskiStrategy::small_side_angle_bisector:
+      return CGAL::minkowski_sum_2(b, ma, CGAL::Small_side_angle_bisector_decomposition_2<K>());
+    case MinkowskiStrategy::convex_hull: {
+      std::vector<Point_2> sums;
+      for (const Point_2& p : b.vertices()) {
+        for (const Point_2& q : ma.vertices()) sums.push_back(p + (q - CGAL::ORIGIN));
+      }
+      std::vector<Point_2> hull;
+      CGAL::convex_hull_2(sums.begin(), sums.end(), std::back_inserter(hull));
+      return Polygon_with_holes_2(Polygon_2(hull.begin(), hull.end()));
+    }
+  }
+  throw std::logic_error("sum_by: unknown strategy");
+}
+
+}  // namespace
+
+std::string_view name(MinkowskiStrategy s) noexcept {
+  switch (s) {
+    case MinkowskiStrategy::reduced_convolution:
+      return "reduced_convolution";
+    case MinkowskiStrategy::full_convolution:
+      return "full_convolution";
+    case MinkowskiStrategy::vertical_decomposition:
+      return "vertical_decomposition";
+    case MinkowskiStrategy::small_side_angle_bisector:
+      return "small_side_angle_bisector";
+    case MinkowskiStrategy::convex_hull:
+      return "convex_hull";
+  }
+  return "?";
+}
+
+bool MinkowskiCheck::all_agree() const noexcept {
+  return std::all_of(strategies.begin(), strategies.end(),
+                     [](const StrategyResult& r) { return !r.applicable || r.agrees; });
+}
+
+std::string MinkowskiCheck::summary() const {
+  std::string s;
+  const auto plural = [](std::size_t n, const char* w) {
+    return std::to_string(n) + " " + w + (n == 1 ? "" : "s");
+  };
+  for (const StrategyResult& r : strategies) {
+    s += std::string(name(r.strategy)) + ": ";
+    if (!r.applicable) {
+      s += "not applicable\n";
+      continue;
+    }
+    if (r.agrees) {
+      s += "agrees (" + plural(r.polygons, "polygon") + ", " + plural(r.holes, "hole") + ")\n";
+    } else {
+      s += "DISAGREES, " + std::to_string(r.missing.size()) + " missing, " +
+           std::to_string(r.extra.size()) + " extra segments (" + plural(r.polygons, "polygon") +
+           ", " + plural(r.holes, "hole") + "; slice: " + plural(slice_holes, "hole") + ")\n";
+    }
+  }
+  return s;
+}
+
+std::vector<BoundarySegment> canonical_boundary(const std::vector<BoundarySegment>& segments) {
+  std::vector<std::pair<Point_2, Point_2>> segs;
+  for (const BoundarySegment& s : segments) segs.push_back({to_point(s.a), to_point(s.b)});
+  return to_segments(canonical(segs));
+}
+
+MinkowskiCheck check_minkowski(const fast::Task& task, const HalfAngle& t) {
+  return check_minkowski(task, compute_slice(task, t));
+}
+
+MinkowskiCheck check_minkowski(const fast::Task& task, const Slice& slice) {
+  const ExactTask et = exact_task(task);
+  const ExactRotation r = rotation(slice.t);
+
+  MinkowskiCheck out;
+  out.t = slice.t;
+  std::vector<std::pair<Point_2, Point_2>> mine;
+  for (const ContactPiece& p : slice.pieces) {
+    if (p.kind != PieceKind::boundary) continue;
+    mine.push_back({to_point(slice.vertices[p.source].p), to_point(slice.vertices[p.target].p)});
+  }
+  const Canonical reference = canonical(mine);
+  out.slice_boundary = to_segments(reference);
+  out.slice_holes = slice.free_components > 0 ? slice.free_components - 1 : 0;
+
+  // −R(φ)A: the point reflection of the rotated A, still counter-clockwise.
+  std::vector<Point_2> neg;
+  for (const Point_2& v : et.a.v) neg.push_back(CGAL::ORIGIN - r.apply(v - CGAL::ORIGIN));
+  const Polygon_2 minus_a(neg.begin(), neg.end());
+  const bool all_convex =
+      std::all_of(et.a.convex.begin(), et.a.convex.end(), [](bool c) { return c; }) &&
+      std::all_of(et.b.begin(), et.b.end(), [](const ExactPolygon& p) {
+        return std::all_of(p.convex.begin(), p.convex.end(), [](bool c) { return c; });
+      });
+
+  for (MinkowskiStrategy s :
+       {MinkowskiStrategy::reduced_convolution, MinkowskiStrategy::full_convolution,
+        MinkowskiStrategy::vertical_decomposition, MinkowskiStrategy::small_side_angle_bisector,
+        MinkowskiStrategy::convex_hull}) {
+    StrategyResult res;
+    res.strategy = s;
+    if (s == MinkowskiStrategy::convex_hull && !all_convex) {
+      res.applicable = false;
+      out.strategies.push_back(res);
+      continue;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<Polygon_with_holes_2> sums;
+    for (const ExactPolygon& b : et.b)
+      sums.push_back(sum_by(s, Polygon_2(b.v.begin(), b.v.end()), minus_a));
+    const std::vector<Polygon_with_holes_2> u = union_of(sums);
+    res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    res.polygons = u.size();
+    for (const Polygon_with_holes_2& p : u) res.holes += p.number_of_holes();
+    const Canonical theirs = canonical(edges_of(u));
+    res.missing = to_segments(difference(reference, theirs));
+    res.extra = to_segments(difference(theirs, reference));
+    res.agrees = res.missing.empty() && res.extra.empty();
+    out.strategies.push_back(std::move(res));
+  }
+  return out;
+}
+
+}  // namespace gur::exact
