@@ -55,20 +55,31 @@ inline bool finite(const Bounded& a) noexcept {
 }
 inline bool finite(Vec2 p) noexcept { return std::isfinite(p.x) && std::isfinite(p.y); }
 
-/// a ± b: |fl(â ± b̂) − (x ± y)| ≤ u·|fl(â ± b̂)| + a.err + b.err.
+/// a ± b. The rounding error of fl(â ± b̂) is computed exactly by Knuth's
+/// two-sum (exact for every finite sum, subnormals included), so
+/// |fl(â ± b̂) − (x ± y)| ≤ |two-sum error| + a.err + b.err, and an exact sum
+/// of exact operands has error 0.
+inline double two_sum_error(double a, double b, double s) noexcept {
+  const double bv = s - a;
+  const double av = s - bv;
+  return (a - av) + (b - bv);
+}
 inline Bounded add(const Bounded& a, const Bounded& b) noexcept {
   const double v = a.value + b.value;
-  return {v, eup(a.err + b.err + u * std::fabs(v))};
+  const double r = std::fabs(two_sum_error(a.value, b.value, v));
+  if (a.err == 0.0 && b.err == 0.0) return {v, r};
+  return {v, eup(a.err + b.err + r)};
 }
 inline Bounded sub(const Bounded& a, const Bounded& b) noexcept {
-  const double v = a.value - b.value;
-  return {v, eup(a.err + b.err + u * std::fabs(v))};
+  return add(a, Bounded{-b.value, b.err});
 }
 
 /// a·b: â·b̂ − x·y = â·η + y·ξ with |η| ≤ b.err, |ξ| ≤ a.err, |y| ≤ |b̂| + b.err:
 /// |fl(â·b̂) − x·y| ≤ u·|fl(â·b̂)| + |â|·b.err + |b̂|·a.err + a.err·b.err.
+/// A product with an exact zero is an exact zero.
 inline Bounded mul(const Bounded& a, const Bounded& b) noexcept {
   const double v = a.value * b.value;
+  if ((a.value == 0.0 && a.err == 0.0) || (b.value == 0.0 && b.err == 0.0)) return {v, 0.0};
   return {v, eup(std::fabs(a.value) * b.err + std::fabs(b.value) * a.err + a.err * b.err +
                  u * std::fabs(v))};
 }
