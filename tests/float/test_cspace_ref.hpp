@@ -32,6 +32,9 @@ inline std::ostream& operator<<(std::ostream& os, const ContactGeometry& g) {
             << ", normal " << g.edge_normal << ", d " << std::hexfloat << g.edge_d
             << std::defaultfloat << '}';
 }
+inline std::ostream& operator<<(std::ostream& os, const Bounded& b) {
+  return os << std::hexfloat << b.value << " ± " << b.err << std::defaultfloat;
+}
 inline std::ostream& operator<<(std::ostream& os, const Config& c) {
   return os << std::hexfloat << '(' << c.x << ", " << c.y << ", " << c.phi << ')'
             << std::defaultfloat;

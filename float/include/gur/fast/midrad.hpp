@@ -94,6 +94,12 @@ inline bool nonzero(const Bounded& b) noexcept { return std::fabs(b.value) > b.e
 /// |y| ≥ |b̂| − b.err > 0). With â = x + ξ, b̂ = y + η:
 ///   â/b̂ − x/y = ξ/b̂ − (x/y)·η/b̂,   |x/y| ≤ X := (|â| + a.err)/(|b̂| − b.err),
 ///   |fl(â/b̂) − x/y| ≤ u·|fl(â/b̂)| + 2⁻¹⁰⁷⁵ + (a.err + X·b.err)/|b̂|.
+/// The second term is evaluated as X·ρ with ρ = b.err/|b̂| < 1, so that no
+/// underflowed intermediate is later divided by a small |b̂| (which would
+/// amplify its loss beyond kEta): an underflow of X costs at most 2⁻¹⁰⁷⁵·ρ,
+/// and ρ itself, when not exactly 0, is raised to at least 2⁻¹⁰⁰⁰ (its
+/// computed value is below that only if it might have underflowed; the
+/// overestimate X·2⁻¹⁰⁰⁰ is negligible beside u·|v| ≈ u·X).
 /// Error expression: the addition and the subtraction of X's terms, 3
 /// quotients, 1 product, 3 additions → k = 9 (the subtraction |b̂| − b.err
 /// rounds a denominator: its relative error u enters as a factor (1 ± u)
@@ -102,7 +108,9 @@ inline Bounded div(const Bounded& a, const Bounded& b) noexcept {
   const double v = a.value / b.value;
   const double ab = std::fabs(b.value);
   const double x_max = (std::fabs(a.value) + a.err) / (ab - b.err);
-  return {v, up((a.err + x_max * b.err) / ab + kUnitRoundoff * std::fabs(v) + kEta)};
+  double rho = b.err / ab;
+  if (b.err > 0.0) rho = std::max(rho, 0x1p-1000);
+  return {v, up(a.err / ab + x_max * rho + kUnitRoundoff * std::fabs(v) + kEta)};
 }
 
 /// √a for a real argument x ≥ 0 (a sum of squares, say); â may be a rounded
