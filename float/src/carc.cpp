@@ -47,7 +47,6 @@ Bounded dot_b(const BVec& a, const BVec& b) noexcept {
   return mr::add(mr::mul(a.x, b.x), mr::mul(a.y, b.y));
 }
 
-
 // The C-item's face and its two C-edges at one orientation.
 struct Slice {
   CStatus status = CStatus::invalid_input;

@@ -191,6 +191,10 @@ CFace cface(const ContactGeometry& g, double phi, const GeometryError& input) no
     input_normal = kPropagateNormalA * input.normal;
   }
 
+  // Evaluating these bounds: every term is a product of non-negative doubles
+  // and passes through at most 8 roundings on its way into the sum, which
+  // up() covers (it covers 12, see midrad.hpp); the constants' own slack over
+  // their derivations (≥ 64u, test_cspace_bounds.cpp) comes on top.
   const double propagated =
       kPropagate * (input.normal * big_p + input.vertex) + 2.0 * input.normal * input.vertex;
   f.normal_err = mr::up(normal_err + input_normal);

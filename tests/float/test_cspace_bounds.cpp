@@ -72,9 +72,9 @@ TEST_CASE("cspace_bounds: the shipped constants are at least their derivations",
   CHECK(static_cast<ld>(kUnderflow) >= 8.0L * 0x1p-1075L);
   // Tiny angles: (1, φ) is within relative φ²/2 of (cos φ, sin φ).
   CHECK(static_cast<ld>(kTinyAngle) * kTinyAngle / 2.0L <= kLambda);
-  // Every error expression is evaluated with ≤ 16 roundings and every
-  // constant above has a relative slack far larger than 16u over its
-  // derivation (the smallest, kPropagate over √2μ, is 4·10⁻³).
+  // Each term of a C-face bound passes through at most 8 roundings, which
+  // mr::up covers; the constants' slack over their derivations (at least
+  // 64u; the smallest, kPropagate over √2μ, is 4·10⁻³) comes on top.
   CHECK(static_cast<ld>(kPropagate) / (std::sqrt(2.0L) * kMu) - 1.0L >= 64.0L * kU);
   CHECK(static_cast<ld>(kDistanceP) / (monomial(5) * kMu) - 1.0L >= 64.0L * kU);
   CHECK(static_cast<ld>(kSlopeP) / (monomial(4) * kMu) - 1.0L >= 64.0L * kU);
