@@ -106,11 +106,11 @@ std::string string(const std::string& s) {
   return Json(s).dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
-std::string radii(const std::vector<double>& r, bool scalar) {
+std::string radii(const std::vector<double>& r, bool scalar, std::string_view sep) {
   if (scalar) return number(r[0]);
   std::string s = "[";
   for (std::size_t i = 0; i < r.size(); ++i) {
-    if (i > 0) s += ", ";
+    if (i > 0) s += sep;
     s += number(r[i]);
   }
   return s + "]";
@@ -152,8 +152,8 @@ class Writer {
     vs += "]";
     raw("{");
     member(level + 1, "vertices", vs, false);
-    member(level + 1, "eps", radii(p.eps, form.eps_scalar), false);
-    member(level + 1, "eps_t", radii(p.eps_t, form.eps_t_scalar), true);
+    member(level + 1, "eps", radii(p.eps, form.eps_scalar, sep()), false);
+    member(level + 1, "eps_t", radii(p.eps_t, form.eps_t_scalar, sep()), true);
     newline(level);
     raw("}");
   }

@@ -428,19 +428,22 @@ std::optional<Contact> contact_from_json(const Json& j, const Task& task,
     const std::string b_what = b ? "edge" : "vertex";
     const auto& a_index = b ? vertex : edge;
     const auto& b_index = b ? edge : vertex;
+    auto plural = [](const std::string& what, std::size_t n) {
+      if (n == 1) return what;
+      return what == "vertex" ? std::string("vertices") : what + "s";
+    };
     if (a_index && *a_index >= na) {
       r.error(path_key(base, a_what), "index_out_of_range",
               a_what + " " + std::to_string(*a_index) + " of A does not exist: A has " +
-                  std::to_string(na) + " " + a_what + (na == 1 ? "" : "s") + " (" + range(na) +
-                  ")");
+                  std::to_string(na) + " " + plural(a_what, na) + " (" + range(na) + ")");
     }
     if (b_index && object_ok) {
       const std::size_t nb = task.statics[*object].size();
       if (*b_index >= nb) {
         r.error(path_key(base, b_what), "index_out_of_range",
                 b_what + " " + std::to_string(*b_index) + " of static[" + std::to_string(*object) +
-                    "] does not exist: it has " + std::to_string(nb) + " " + b_what +
-                    (nb == 1 ? "" : "s") + " (" + range(nb) + ")");
+                    "] does not exist: it has " + std::to_string(nb) + " " + plural(b_what, nb) +
+                    " (" + range(nb) + ")");
       }
     }
   }
