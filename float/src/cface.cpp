@@ -113,6 +113,20 @@ GeometryError contact_geometry_error_from_angle() noexcept {
   return {0.0, mr::up(kLibmRelative / (1.0 - kLibmRelative) + mr::kEta), 0.0};
 }
 
+// R(β)m: per component two monomials (c m.x, −s m.y, resp. s m.x, c m.y) on
+// paths of 2 roundings and one libm factor, Σ|monomials| ≤ |(c, s)||m| ≤ μ:
+// ((1 + λ)(1 + u)² − 1)μ ≤ kNormalA, as for the type-A C-face normal; exact
+// at β = 0 ((c, s) = (1, 0)); kEta for the underflow of s·m when β is tiny.
+ContactGeometry estimated_geometry(const ContactGeometry& nominal, Vec2 vertex, double beta_e,
+                                   double edge_d) noexcept {
+  const Rotation r = std::isfinite(beta_e) ? detail::rotation_of(beta_e) : Rotation{beta_e, beta_e};
+  return {nominal.type, vertex, r.apply(nominal.edge_normal), edge_d};
+}
+
+GeometryError estimated_geometry_error(double beta_e) noexcept {
+  return {0.0, beta_e == 0.0 ? 0.0 : kNormalA + mr::kEta, 0.0};
+}
+
 // The C-face. With m = g.edge_normal, p = g.vertex, d = g.edge_d:
 //
 // Type-B. n_W = m exactly (no error). q = R(φ)p:

@@ -332,3 +332,29 @@ TEST_CASE("(34): the modified C-edge of two contacts observed at c_o is c_o", "[
     }
   });
 }
+
+TEST_CASE("zero ε: an estimate equal to the nominal geometry keeps the nominal C-space bit for bit",
+          "[cedge][modified][degenerate]") {
+  // With ε = 0 the estimator's β_e is 0 and its estimates are the nominal
+  // vertex and distance: estimated_geometry() then returns the nominal
+  // geometry exactly (R(0)n = n), so the modified C-faces and C-edges are
+  // the nominal ones, and the certain parallelism at φ = 0 on the
+  // axis-aligned peg-in-hole survives. (Building the estimate from the angle
+  // instead, (cos(−π/2), sin(−π/2)) = (6.1e-17, −1), loses it: uncertain.)
+  const ContactGeometry a = peg(ContactType::A, 4, 0), b = peg(ContactType::B, 1, 4);
+  const ContactGeometry ea = estimated_geometry(a, a.vertex, 0.0, a.edge_d);
+  const ContactGeometry eb = estimated_geometry(b, b.vertex, 0.0, b.edge_d);
+  CHECK(ea == a);
+  CHECK(eb == b);
+  CHECK(estimated_geometry_error(0.0).normal == 0.0);
+  CHECK(cedge(ea, eb, 0.0, estimated_geometry_error(0.0), estimated_geometry_error(0.0)).status ==
+        CStatus::parallel);
+  const CEdge e = cedge(ea, peg(ContactType::B, 1, 3), 0.1);
+  const CEdge n = cedge(a, peg(ContactType::B, 1, 3), 0.1);
+  CHECK(e.point == n.point);
+  CHECK(e.point_err == n.point_err);
+  const double psi_a = std::atan2(a.edge_normal.y, a.edge_normal.x);
+  const ContactGeometry from_angle = contact_geometry(ContactType::A, a.vertex, psi_a, a.edge_d);
+  CHECK(cedge(from_angle, eb, 0.0, contact_geometry_error_from_angle(), {}).status ==
+        CStatus::uncertain);
+}

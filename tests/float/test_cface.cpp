@@ -417,3 +417,28 @@ TEST_CASE("(32) needs d_Te in {T}: the printed (30) with {W} coordinates misses 
   CHECK(f_printed.d.value == Approx(0.0).margin(1e-12));
   CHECK(std::fabs(cface_residual(f_printed, co).value) == Approx(15.0));
 }
+
+TEST_CASE("estimated_geometry (31): the nominal normal turned by β_e, within its bound",
+          "[cface][modified]") {
+  rc::prop("R(β_e)·n is within estimated_geometry_error(β_e), exactly n at β_e = 0", [] {
+    const ContactGeometry nominal = *gen_geometry();
+    const double beta = *gen_angle();
+    const Vec2 v{*gen_coord(), *gen_coord()};
+    const double d = *gen_coord();
+    const ContactGeometry e = estimated_geometry(nominal, v, beta, d);
+    const GeometryError err = estimated_geometry_error(beta);
+    RC_ASSERT(e.type == nominal.type);
+    RC_ASSERT(e.vertex == v);
+    RC_ASSERT(e.edge_d == d);
+    RC_ASSERT(is_valid(e));
+    const LVec n = rot(beta, lvec(nominal.edge_normal));
+    RC_ASSERT(within(e.edge_normal.x, n.x, err.normal));
+    RC_ASSERT(within(e.edge_normal.y, n.y, err.normal));
+    if (beta == 0.0) RC_ASSERT(e.edge_normal == nominal.edge_normal);
+  });
+  // A non-finite β_e gives a geometry that every function refuses.
+  const ContactGeometry bad = estimated_geometry(peg(ContactType::B, 1, 4), {5, 0},
+                                                 std::numeric_limits<double>::infinity(), -15.0);
+  CHECK_FALSE(is_valid(bad));
+  CHECK(cface(bad, 0.0).status == CStatus::invalid_input);
+}

@@ -125,6 +125,23 @@ ContactGeometry contact_geometry(ContactType type, Vec2 vertex, double edge_psi,
 /// on the estimate to this before passing it on.
 GeometryError contact_geometry_error_from_angle() noexcept;
 
+/// The estimated geometry of a basic contact, for (31)–(34): the nominal
+/// edge normal turned by β_e, n_e = R(β_e)·nominal.edge_normal (normal angle
+/// ψ + β_e, (31)), the estimated vertex (in the vertex's own frame, as in
+/// ContactGeometry) and the estimated distance d_e. Preferred over
+/// contact_geometry(type, vertex, ψ + β_e, d_e): at β_e = 0 the normal is the
+/// nominal one bit for bit, so an axis-aligned edge stays exact and the
+/// certain parallelism of the nominal C-space (φ = 0 on the peg-in-hole)
+/// survives in the modified one.
+ContactGeometry estimated_geometry(const ContactGeometry& nominal, Vec2 vertex, double beta_e,
+                                   double edge_d) noexcept;
+
+/// The error of estimated_geometry()'s normal against the exact
+/// R(β_e)·nominal normal: kNormalA = 7u per component, 0 at β_e = 0; the
+/// vertex and d are taken as given. Add the estimator's bounds on β_e (per
+/// component |Δn| ≤ |Δβ_e|), on the vertex and on d_e.
+GeometryError estimated_geometry_error(double beta_e) noexcept;
+
 // ---------------------------------------------------------------------------
 // C-faces (1)–(6)
 // ---------------------------------------------------------------------------
