@@ -9,8 +9,8 @@
 // supporting line n·p = d in the edge's own frame. contact_geometry(features)
 // builds the nominal one; the estimator builds the estimated one from the
 // estimated vertex and the estimated edge (normal angle ψ + β_e, distance
-// d_e) with contact_geometry(type, vertex, psi, d). (31)–(34) are then the
-// very same functions, cface / cedge / carc, on the estimated inputs.
+// d_e) with estimated_geometry(nominal, vertex, β_e, d_e). (31)–(34) are then
+// the very same functions, cface / cedge / carc, on the estimated inputs.
 //
 // Error bounds. Every result carries an a priori bound on its forward error:
 // |value − exact| ≤ err, where exact is the same quantity in real arithmetic
@@ -112,10 +112,10 @@ ContactGeometry contact_geometry(const ContactFeatures& f) noexcept;
 GeometryError contact_geometry_error(const ContactFeatures& f) noexcept;
 
 /// The geometry whose edge normal has angle `edge_psi` (radians, in the
-/// edge's own frame) and distance `edge_d`: normal (cos ψ, sin ψ). This is
-/// how the estimator builds the estimated contact: vertex = the estimated
-/// vertex (in {T} for type-B, in {W} for type-A), edge_psi = ψ + β_e,
-/// edge_d = d_e (29)/(30).
+/// edge's own frame) and distance `edge_d`: normal (cos ψ, sin ψ). An
+/// estimated contact can be built this way (vertex = the estimated vertex,
+/// in {T} for type-B, in {W} for type-A; edge_psi = ψ + β_e; edge_d = d_e of
+/// (29)/(30)), but estimated_geometry() below keeps axis-aligned normals exact.
 ContactGeometry contact_geometry(ContactType type, Vec2 vertex, double edge_psi,
                                  double edge_d) noexcept;
 
@@ -212,9 +212,10 @@ struct CEdge {
 CEdge cedge(const CFace& fi, const CFace& fj) noexcept;
 
 /// The C-edge of basic contacts gi and gj at φ. Also reports `parallel` when
-/// the two are certainly parallel for every φ: the same type and bitwise the
-/// same edge normal with no normal error (two type-A contacts on one edge of
-/// A, or two type-B contacts on parallel edges of B).
+/// the two are certainly parallel for every φ: the same type and bitwise
+/// equal or opposite edge normals with no normal error (two type-A contacts
+/// on one edge of A or on two opposite edges, two type-B contacts on
+/// parallel edges of B).
 CEdge cedge(const ContactGeometry& gi, const ContactGeometry& gj, double phi,
             const GeometryError& ei = {}, const GeometryError& ej = {}) noexcept;
 
