@@ -1,0 +1,576 @@
+// R_β (17)–(28) from the definition: the exact set of deviations β such that
+// a line of orientation (nominal + β) meets the three disks of every
+// observation, with |β| ≤ β_max. See contact_edge.hpp for the method.
+#include "beta_range.hpp"
+
+#include <CGAL/CORE_Expr.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace gur::exact::inline online {
+
+const char* to_string(PairKind k) noexcept { return k == PairKind::bounds ? "bounds" : "no_bound"; }
+
+const char* to_string(RangeKind k) noexcept {
+  return k == RangeKind::nonempty ? "nonempty" : "empty";
+}
+
+namespace detail {
+
+Pair::Pair() : eta(64) {}
+Breakpoint::Breakpoint() : angle(64), widening(64) {}
+
+namespace {
+
+// An enclosure of an exact value whose sign is right: a non-zero value is
+// never enclosed by an interval containing 0 (the precision is raised).
+Ival sure(const QS& x, mpfr_prec_t p) {
+  Ival r(x, p);
+  if (sign(x) == 0) return r;
+  while (r.has_zero()) {
+    p *= 2;
+    if (p > (1 << 22)) throw std::runtime_error("gur::exact: cannot separate a value from 0");
+    r = Ival(x, p);
+  }
+  return r;
+}
+
+// sign(√z·B − T) for z ≥ 0 (any Q(√k)), B rational, T in any Q(√k').
+int sign_sqrt_times(const QS& z, const Q& B, const QS& T) {
+  const int sl = sign(z) > 0 ? sign(B) : 0;
+  const int st = sign(T);
+  if (sl == 0) return -st;
+  if (st == 0) return sl;
+  if (sl != st) return sl;
+  const int s = compare((B * B) * z, T * T);  // |√z·B|² against |T|²
+  if (s > 0) return sl;
+  if (s < 0) return -sl;
+  return 0;
+}
+
+CORE::Expr expr(const Q& q) { return CORE::Expr(CORE::BigRat(q.mpq())); }
+
+// The free compare of Q(√k) numbers (RangeState::compare hides the name).
+int qs_compare(const QS& x, const QS& y) { return compare(x, y); }
+
+}  // namespace
+
+RangeState::RangeState(const Q2& a, const Q2& b, const Q& eps_e, const Q& eps_te, mpfr_prec_t prec)
+    : a_(a),
+      b_(b),
+      e_(b - a),
+      m_(norm2(b - a)),
+      eps_e_(eps_e),
+      eps_te_(eps_te),
+      prec_(prec),
+      bm_(beta_max_data(a, b, eps_e, eps_te, prec)) {
+  ends_.push_back(window(Breakpoint::window_lo));
+  ends_.push_back(window(Breakpoint::window_hi));
+}
+
+Breakpoint RangeState::window(Breakpoint::Kind k) const {
+  Breakpoint x;
+  x.kind = k;
+  x.angle = k == Breakpoint::window_lo ? -bm_.value : bm_.value;
+  x.widening = Ival(Q(0), prec_);
+  return x;
+}
+
+// 0: β ∈ (−π, 0); 1: β ∈ [0, π); 2: β = π.
+int RangeState::half(const Dir& d) const {
+  const int sc = -sign(cross(d.v, e_));  // sign of e × d
+  if (sc < 0) return 0;
+  if (sc > 0) return 1;
+  return sign(dot(d.v, e_)) > 0 ? 1 : 2;
+}
+
+// sign(e·d − C·|d|), C = l₀ cos β_max: > 0 iff |β(d)| < β_max.
+int RangeState::cos_cmp(const Dir& d) const {
+  const QS& C = bm_.C;
+  if (d.unit) return qs_compare(dot(d.v, e_), C);
+  const Q d0 = dot(d.v, e_).a;
+  return sign2(d0, Q(0), -C.a, -C.b, C.k, d.n2);
+}
+
+bool RangeState::in_window(const Dir& d) const { return bm_.pi || cos_cmp(d) >= 0; }
+
+bool RangeState::in_pair(const Dir& d, const Pair& p) const {
+  if (!p.bounds) return true;
+  const QS c = cross(d.v, p.w);
+  if (d.unit) return qs_compare(c * c, qs(p.rho * p.rho)) <= 0;
+  return c.a * c.a <= p.rho * p.rho * d.n2;
+}
+
+// The window end R(side·β_max)ê meets the pair iff |C·X − side·√S2·Y| ≤ ρ·m
+// with X = e × w, Y = e·w (l₀²·(u × w) for u = (C·e + side·√S2·e⊥)/m).
+bool RangeState::window_in_pair(int side, const Pair& p) const {
+  if (!p.bounds) return true;
+  const Q X = cross(e_, p.w);
+  const Q Y = dot(e_, p.w);
+  const QS cx = X * bm_.C;
+  const QS t1 = cx - qs(p.rho * m_);
+  const QS t2 = cx + qs(p.rho * m_);
+  const Q B = side > 0 ? Y : -Y;
+  return sign_sqrt_times(bm_.S2, B, t1) >= 0 && sign_sqrt_times(bm_.S2, B, t2) <= 0;
+}
+
+bool RangeState::point_in(const Breakpoint& x, const std::vector<Pair>& pairs) const {
+  if (x.kind == Breakpoint::dir) {
+    if (!in_window(x.d)) return false;
+    for (const Pair& p : pairs) {
+      if (!in_pair(x.d, p)) return false;
+    }
+    return true;
+  }
+  const int side = x.kind == Breakpoint::window_hi ? 1 : -1;
+  for (const Pair& p : pairs) {
+    if (!window_in_pair(side, p)) return false;
+  }
+  return true;
+}
+
+int RangeState::compare(const Breakpoint& x, const Breakpoint& y) const {
+  if (x.kind != Breakpoint::dir && y.kind != Breakpoint::dir) {
+    if (x.kind == y.kind || bm_.zero) return 0;
+    return x.kind == Breakpoint::window_lo ? -1 : 1;
+  }
+  if (x.kind == Breakpoint::dir && y.kind == Breakpoint::dir) {
+    const int hx = half(x.d);
+    const int hy = half(y.d);
+    if (hx != hy) return hx < hy ? -1 : 1;
+    if (hx == 2) return 0;
+    return -cross_sign(x.d.v, y.d.v);  // x × y > 0: y is counter-clockwise of x
+  }
+  const bool flip = x.kind != Breakpoint::dir;
+  const Dir& d = flip ? y.d : x.d;
+  const Breakpoint::Kind w = flip ? x.kind : y.kind;
+  int sb = -sign(cross(d.v, e_));  // sign of β(d), with β = π counted positive
+  if (sb == 0 && sign(dot(d.v, e_)) < 0) sb = 1;
+  const int cc = cos_cmp(d);
+  int r;
+  if (w == Breakpoint::window_hi) {
+    if (sb < 0)
+      r = -1;
+    else if (sb == 0)
+      r = bm_.zero ? 0 : -1;
+    else
+      r = cc > 0 ? -1 : (cc == 0 ? 0 : 1);
+  } else {
+    if (sb > 0)
+      r = 1;
+    else if (sb == 0)
+      r = bm_.zero ? 0 : 1;
+    else
+      r = cc > 0 ? 1 : (cc == 0 ? 0 : -1);
+  }
+  return flip ? -r : r;
+}
+
+bool RangeState::in_current(const Breakpoint& x) const {
+  for (std::size_t i = 0; i + 1 < ends_.size(); i += 2) {
+    if (compare(ends_[i], x) <= 0 && compare(x, ends_[i + 1]) <= 0) return true;
+  }
+  return false;
+}
+
+bool RangeState::contains(const Dir& d) const {
+  Breakpoint x;
+  x.kind = Breakpoint::dir;
+  x.d = d;
+  return in_current(x);
+}
+
+Ival RangeState::angle_of(const Dir& d, mpfr_prec_t p) const {
+  const QS X = dot(d.v, e_);
+  const QS Y = -cross(d.v, e_);
+  const int sx = sign(X);
+  const int sy = sign(Y);
+  const Ival half_pi = pi(p) / Ival(Q(2), p);
+  if (sx == 0) return sy > 0 ? half_pi : -half_pi;
+  if (sx > 0) return atan2(sure(Y, p), sure(X, p));
+  if (sy == 0) return pi(p);
+  const Ival base = atan2(-sure(Y, p), -sure(X, p));
+  return sy > 0 ? base + pi(p) : base - pi(p);
+}
+
+std::vector<Pair> RangeState::pairs_of(const Obs& o) const {
+  std::vector<Pair> out;
+  const Q rho_v = o.eps_e + o.eps_v;
+  auto make = [&](const Q2& w, const Q& rho, const Ival& eta, bool implied) {
+    Pair p;
+    p.implied = implied;
+    p.w = w;
+    p.rho = rho;
+    const Q w2 = norm2(w);
+    p.bounds = w2 > rho * rho;
+    p.k = w2 - rho * rho;
+    p.eta = eta;
+    out.push_back(p);
+  };
+  // (V_a, V_b): |sin β| ≤ 2ε_e/l₀, implied by |β| ≤ β_max in every case of
+  // (11) (β_max ≤ asin(2ε_e/l₀) when l₀ > 2ε_e; no bound otherwise): kept
+  // for the membership tests and the definition check, but it adds no
+  // breakpoint.
+  make(o.b - o.a, Q(2) * o.eps_e, Ival(Q(0), prec_), true);
+  make(o.v - o.a, rho_v, o.eta, false);
+  make(o.v - o.b, rho_v, o.eta, false);
+  return out;
+}
+
+Q2 RangeState::sample_at_angle(const Ival& lo_excl, const Ival& hi_excl, int toward) const {
+  // θ strictly inside (hi(lo_excl), lo(hi_excl)); then τ = tan(θ/2) as a
+  // rational and the rational direction R(2·atan τ)·e, whose angle is
+  // checked (by MPFI) to lie strictly inside the gap.
+  const Q l = hi_q(lo_excl);
+  const Q h = lo_q(hi_excl);
+  if (!(l < h)) throw std::logic_error("gur::exact: empty gap for a sample");
+  const Q gap = h - l;
+  Q theta;
+  const Q near = to_q(0x1p-40);
+  if (toward > 0) {
+    theta = h - std::min(gap / Q(2), near);
+  } else if (toward < 0) {
+    theta = l + std::min(gap / Q(2), near);
+  } else {
+    theta = (l + h) / Q(2);
+  }
+  for (mpfr_prec_t p = prec_;; p *= 2) {
+    if (p > (1 << 22)) throw std::runtime_error("gur::exact: cannot place a sample direction");
+    Ival half(theta, p);
+    mpfi_div_2ui(half.get(), half.get(), 1);
+    const Q tau = mid_q(tan(half));
+    const Ival ang = Ival(Q(2), p) * atan(Ival(tau, p));
+    if ((ang - Ival(l, p)).positive() && (Ival(h, p) - ang).positive()) {
+      return rotate_by_tan(tau, e_);
+    }
+  }
+}
+
+Q2 RangeState::sample_between(const Breakpoint& x, const Breakpoint& y, int toward) const {
+  for (mpfr_prec_t p = prec_;; p *= 2) {
+    if (p > (1 << 22)) throw std::runtime_error("gur::exact: cannot separate two breakpoints");
+    auto angle_at = [&](const Breakpoint& z) -> Ival {
+      if (z.kind == Breakpoint::dir) return angle_of(z.d, p);
+      if (p == prec_) return z.angle;
+      const BetaMaxData d = beta_max_data(a_, b_, eps_e_, eps_te_, p);
+      return z.kind == Breakpoint::window_lo ? -d.value : d.value;
+    };
+    const Ival ax = angle_at(x);
+    const Ival ay = angle_at(y);
+    if (hi_q(ax) < lo_q(ay)) return sample_at_angle(ax, ay, toward);
+  }
+}
+
+bool RangeState::feasible_direction(const Q2& v) const {
+  // A segment with endpoints in D(V_a, ε_e), D(V_b, ε_e) and length in
+  // [L, L₂] has the difference vector λv (λ > 0) iff λv ∈ D(e, 2ε_e) and
+  // L ≤ λ|v| ≤ L₂: N λ² − 2(v·e)λ + m − 4ε_e² ≤ 0 with λ in range.
+  const Q N = norm2(v);
+  const Q d0 = dot(v, e_);
+  const Q c0 = m_ - Q(4) * eps_e_ * eps_e_;
+  const Q disc = d0 * d0 - N * c0;
+  if (sign(disc) < 0) return false;
+  const CORE::Expr sd = CORE::sqrt(expr(disc));
+  const CORE::Expr l = CORE::sqrt(expr(m_));
+  const CORE::Expr sn = CORE::sqrt(expr(N));
+  const CORE::Expr L = l - expr(Q(2) * eps_te_);
+  const CORE::Expr L2 = l + expr(Q(2) * eps_te_);
+  const CORE::Expr lp = (expr(d0) + sd) / expr(N);
+  const CORE::Expr lm = (expr(d0) - sd) / expr(N);
+  return lp.sign() > 0 && (lp * sn).cmp(L) >= 0 && (lm * sn).cmp(L2) <= 0;
+}
+
+bool RangeState::member_by_definition(const Q2& v) const {
+  Dir d;
+  d.v = to_qs2(v);
+  d.unit = false;
+  d.n2 = norm2(v);
+  for (const Pair& p : pairs_) {
+    if (!in_pair(d, p)) return false;  // |v × w| ≤ ρ|v|: both disks met (Helly, pairwise)
+  }
+  return feasible_direction(v);
+}
+
+RangeState RangeState::with(const Obs& o) const {
+  RangeState r = *this;
+  ++r.observations_;
+  for (const fast::Config& c : seen_) {
+    if (c.x == o.c_o.x && c.y == o.c_o.y && c.phi == o.c_o.phi) return r;  // the same constraints
+  }
+  r.seen_.push_back(o.c_o);
+  if (empty()) return r;
+  const std::vector<Pair> fresh = pairs_of(o);
+  const int base = static_cast<int>(r.pairs_.size());
+  r.pairs_.insert(r.pairs_.end(), fresh.begin(), fresh.end());
+
+  // Candidates: the current ends and every boundary direction of the new
+  // pairs inside the window.
+  std::vector<Breakpoint> cand = ends_;
+  for (std::size_t j = 0; j < fresh.size(); ++j) {
+    const Pair& p = fresh[j];
+    if (!p.bounds || p.implied) continue;
+    const Q w2 = norm2(p.w);
+    const Q2 wp = perp_ccw(p.w);
+    // Λ: |Δω| ≤ asin(η/|w|), |Δξ| ≤ ξ(|w| − η) − ξ(|w|) (ξ = asin(ρ/|w|)
+    // decreasing and convex in |w|).
+    Ival lambda(Q(0), prec_);
+    if (hi_q(p.eta) != Q(0)) {
+      const Ival wn = sqrt(Ival(w2, prec_));
+      const Ival rho(p.rho, prec_);
+      const Ival one(Q(1), prec_);
+      if ((wn - upper(p.eta) - rho).positive()) {
+        const Ival turn = asin(min(one, upper(p.eta) / wn));
+        const Ival grow = asin(rho / (wn - upper(p.eta))) - asin(rho / wn);
+        lambda = upper(turn + grow);
+      } else {
+        lambda = upper(Ival(Q(7), prec_));  // more than 2π: no structure survives
+      }
+    }
+    for (int s : {1, -1}) {
+      Dir d;
+      d.unit = true;
+      d.v = {qs(Q(s) * wp.x * p.rho / w2, p.w.x / w2, p.k),
+             qs(Q(s) * wp.y * p.rho / w2, p.w.y / w2, p.k)};
+      for (int flip : {1, -1}) {
+        Dir dd = d;
+        if (flip < 0) dd.v = -d.v;
+        if (!in_window(dd)) continue;
+        Breakpoint x;
+        x.kind = Breakpoint::dir;
+        x.d = dd;
+        x.pair = base + static_cast<int>(j);
+        x.angle = angle_of(dd, prec_);
+        x.widening = lambda;
+        cand.push_back(x);
+      }
+    }
+  }
+  std::sort(cand.begin(), cand.end(),
+            [this](const Breakpoint& x, const Breakpoint& y) { return compare(x, y) < 0; });
+  // Merge exact duplicates (keeping the larger widening).
+  std::vector<Breakpoint> pts;
+  bool tie = false;
+  for (Breakpoint& x : cand) {
+    if (!pts.empty() && compare(pts.back(), x) == 0) {
+      tie = true;
+      if (hi_q(x.widening) > hi_q(pts.back().widening)) pts.back().widening = x.widening;
+      if (pts.back().kind == Breakpoint::dir && x.kind != Breakpoint::dir) {
+        const Ival w = pts.back().widening;
+        pts.back() = x;
+        pts.back().widening = w;
+      }
+      continue;
+    }
+    pts.push_back(x);
+  }
+
+  // Membership of each candidate and of each open gap between two.
+  const std::size_t n = pts.size();
+  std::vector<char> at(n), gap(n > 0 ? n - 1 : 0);
+  for (std::size_t i = 0; i < n; ++i) at[i] = in_current(pts[i]) && point_in(pts[i], fresh);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Q2 s = sample_between(pts[i], pts[i + 1], 0);
+    Breakpoint x;
+    x.kind = Breakpoint::dir;
+    x.d.v = to_qs2(s);
+    x.d.unit = false;
+    x.d.n2 = norm2(s);
+    gap[i] = in_current(x) && point_in(x, fresh);
+  }
+  r.ends_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!at[i]) continue;
+    const bool open_left = i > 0 && gap[i - 1];
+    const bool open_right = i + 1 < n && gap[i];
+    if (!open_left) r.ends_.push_back(pts[i]);
+    if (!open_right) r.ends_.push_back(pts[i]);
+  }
+  if (r.ends_.size() % 2 != 0) throw std::logic_error("gur::exact: R_β lost an end");
+
+  // Decided at φ_o: all widenings zero, or no two breakpoints whose widened
+  // enclosures meet (and no exact tie between different sources).
+  bool all_exact = true;
+  for (const Breakpoint& x : pts) {
+    if (hi_q(x.widening) != Q(0)) all_exact = false;
+  }
+  if (!all_exact) {
+    bool ok = !tie;
+    for (std::size_t i = 0; ok && i + 1 < n; ++i) {
+      const Ival a = widen(pts[i].angle, pts[i].widening);
+      const Ival b = widen(pts[i + 1].angle, pts[i + 1].widening);
+      ok = hi_q(a) < lo_q(b);
+    }
+    r.decided_ = r.decided_ && ok;
+  }
+  return r;
+}
+
+BetaRange RangeState::result(bool verify) const {
+  BetaRange out;
+  out.observations = observations_;
+  out.decided_at_phi = decided_;
+  if (ends_.empty()) {
+    out.kind = RangeKind::empty;
+    out.verified = true;
+    return out;
+  }
+  out.kind = RangeKind::nonempty;
+  std::vector<Ival> w;
+  for (const Breakpoint& x : ends_) w.push_back(widen(x.angle, x.widening));
+  for (std::size_t i = 0; i + 1 < ends_.size(); i += 2) {
+    BetaInterval iv;
+    iv.lo = to_enclosure(w[i]);
+    iv.hi = to_enclosure(w[i + 1]);
+    iv.lo_is_window = ends_[i].kind != Breakpoint::dir;
+    iv.hi_is_window = ends_[i + 1].kind != Breakpoint::dir;
+    out.intervals.push_back(iv);
+  }
+  const Ival& bm = w.front();
+  const Ival& bM = w.back();
+  out.beta_m = to_enclosure(bm);
+  out.beta_M = to_enclosure(bM);
+  if (observations_ == 0) {
+    out.beta_e = {0.0, 0.0};
+  } else {
+    out.beta_e = to_enclosure((bm + bM) / Ival(Q(2), prec_));
+  }
+  out.width = to_enclosure(max(Ival(Q(0), prec_), bM - bm));
+  if (!verify) return out;
+
+  // Every end against the definition: just inside it, a rational direction
+  // meets the disks of every observation and is a feasible edge direction;
+  // just outside it, it is not.
+  bool ok = true;
+  const Ival pi_iv = pi(prec_);
+  const std::size_t pieces = ends_.size() / 2;
+  for (std::size_t i = 0; i < pieces && ok; ++i) {
+    const Breakpoint& lo = ends_[2 * i];
+    const Breakpoint& hi = ends_[2 * i + 1];
+    if (compare(lo, hi) < 0) {
+      ok = ok && member_by_definition(sample_between(lo, hi, -1));
+      ok = ok && member_by_definition(sample_between(lo, hi, 1));
+    }
+    if (i + 1 < pieces) {
+      // The gap to the next piece holds no member: near both of its sides.
+      const Breakpoint& next = ends_[2 * i + 2];
+      ok = ok && !member_by_definition(sample_between(hi, next, -1));
+      ok = ok && !member_by_definition(sample_between(hi, next, 1));
+    }
+  }
+  // Below the first piece and above the last, down to −π and up to π
+  // (nothing to check when the window itself reaches ±π).
+  const Breakpoint& first = ends_.front();
+  const Breakpoint& last = ends_.back();
+  if (ok && !(first.kind == Breakpoint::window_lo && bm_.pi) && hi_q(-pi_iv) < lo_q(first.angle)) {
+    ok = !member_by_definition(sample_at_angle(-pi_iv, first.angle, 1));
+  }
+  if (ok && !(last.kind == Breakpoint::window_hi && bm_.pi) && hi_q(last.angle) < lo_q(pi_iv)) {
+    ok = !member_by_definition(sample_at_angle(last.angle, pi_iv, -1));
+  }
+  out.verified = ok;
+  return out;
+}
+
+}  // namespace detail
+
+using namespace detail;
+
+// ---------------------------------------------------------------------------
+// Public functions
+// ---------------------------------------------------------------------------
+
+namespace {
+
+PairBound pair_bound(const Obs& o, const Q2& end, mpfr_prec_t p) {
+  PairBound out;
+  const Q2 e = o.b - o.a;
+  const Q2 r = o.v - end;
+  const Q rho = o.eps_e + o.eps_v;
+  const Q r2 = norm2(r);
+  const Ival& eta = o.eta;
+  const Ival rn = widen(sqrt(Ival(r2, p)), eta);
+  out.r_norm = to_enclosure(rn);
+  out.kind = r2 > rho * rho ? PairKind::bounds : PairKind::no_bound;
+  // δ: the angle from e to r modulo π, in (−π/2, π/2].
+  const Q X = dot(e, r);
+  const Q Y = cross(e, r);
+  Ival delta(p);
+  const Ival half_pi = pi(p) / Ival(Q(2), p);
+  if (sign(X) == 0) {
+    delta = sign(Y) == 0 ? Ival(Q(0), p) : half_pi;
+  } else if (sign(X) > 0) {
+    delta = atan2(Ival(Y, p), Ival(X, p));
+  } else {
+    delta = atan2(Ival(-Y, p), Ival(-X, p));
+  }
+  // V moves by η: r turns by at most asin(η/|r|).
+  if (!o.rot.exact) {
+    const Ival rt = sqrt(Ival(r2, p));
+    if ((rt - upper(eta)).positive()) {
+      delta = widen(delta, asin(min(Ival(Q(1), p), upper(eta) / rt)));
+    } else {
+      delta = join(-half_pi, half_pi);
+    }
+  }
+  out.delta = to_enclosure(delta);
+  if (out.kind == PairKind::bounds) {
+    const Ival xi = asin(Ival(rho, p) / rn);
+    out.xi = to_enclosure(xi);
+    out.beta_min = to_enclosure(delta - xi);
+    out.beta_max = to_enclosure(delta + xi);
+  } else {
+    out.xi = {0.0, 0.0};
+    out.beta_min = out.delta;
+    out.beta_max = out.delta;
+  }
+  return out;
+}
+
+}  // namespace
+
+EdgeObservation edge_observation(const fast::ContactFeatures& f, const fast::Config& c_o,
+                                 unsigned bits) {
+  EdgeObservation out;
+  const Obs o = place(f, c_o, bits);
+  out.input = o.input;
+  if (o.input != InputStatus::ok) return out;
+  out.orientation = orientation(c_o.phi, bits);
+  out.a = pair_bound(o, o.a, o.prec);
+  out.b = pair_bound(o, o.b, o.prec);
+  if (!o.rot.exact) {
+    const Q rho = o.eps_e + o.eps_v;
+    auto clear = [&](const Q2& end) {
+      const Ival m = sqrt(Ival(norm2(o.v - end), o.prec)) - Ival(rho, o.prec);
+      return (abs(m) - o.eta).positive();
+    };
+    out.decided_at_phi = clear(o.a) && clear(o.b);
+  }
+  return out;
+}
+
+BetaRange beta_range(const fast::ContactFeatures& f, std::span<const fast::Config> observations,
+                     unsigned bits) {
+  const mpfr_prec_t p = working_prec(bits);
+  // The edge and its radii are the same for every observation; check them
+  // with a neutral configuration first.
+  const Obs first = place(f, fast::Config{}, bits);
+  if (first.input != InputStatus::ok) {
+    BetaRange out;
+    out.input = first.input;
+    return out;
+  }
+  RangeState state(first.a, first.b, first.eps_e, first.eps_te, p);
+  for (const fast::Config& c : observations) {
+    const Obs o = place(f, c, bits);
+    if (o.input != InputStatus::ok) {
+      BetaRange out;
+      out.input = o.input;
+      return out;
+    }
+    state = state.with(o);
+  }
+  return state.result(true);
+}
+
+}  // namespace gur::exact::inline online
