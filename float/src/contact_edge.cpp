@@ -86,8 +86,8 @@ PairBound pair_bound(Vec2 edge_a, Vec2 edge_b, Vec2 end, double edge_err, Vec2 v
   using namespace unc;
   const Vec2 e = edge_b - edge_a;
   const Vec2 r = v - end;
-  const double ne = std::hypot(e.x, e.y) * (1.0 + kLam);
-  const double nr_raw = std::hypot(r.x, r.y);
+  const double ne = unc::hyp(e.x, e.y) * (1.0 + kLam);
+  const double nr_raw = unc::hyp(r.x, r.y);
   const double rho = vertex_err + edge_err + u * nr_raw * (1.0 + kLam);
   p.r_norm = norm_of(r, rho);
   const Bounded S = add(exact(eps_e), exact(eps_v));
@@ -170,26 +170,50 @@ bool BetaSet::contains(double beta) const noexcept {
 
 namespace {
 
-// A scratch list of intervals, larger than a BetaSet.
+// A scratch list of intervals, larger than a BetaSet (left uninitialized:
+// only the first n entries are ever read).
+struct RawInterval {
+  double lo;
+  double hi;
+};
 struct Scratch {
-  std::array<BetaInterval, 2 * kBetaCapacity + 8> iv{};
+  RawInterval iv[2 * kBetaCapacity + 8];
   std::size_t n = 0;
-  void push(BetaInterval b) noexcept {
-    if (n < iv.size()) iv[n++] = b;
+  static constexpr std::size_t capacity = 2 * kBetaCapacity + 8;
+  void push(RawInterval b) noexcept {
+    if (n < capacity) iv[n++] = b;
   }
 };
 
 // The copies k = −2…2 of a principal interval, shifted by kπ and rounded
 // outward (outer) or inward (inner). kπ lies in [kπ_d, kπ_up] for k > 0 and
 // [kπ_up, kπ_d] for k < 0 (k·π_d and k·π_up are exact for |k| ≤ 2).
-Scratch periodic(double lo, double hi, bool outer) noexcept {
+// Only the copies that can meet [lo_set, hi_set] are generated: the k with
+// hi + kπ ≥ lo_set and lo + kπ ≤ hi_set, i.e. k from ⌈(lo_set − hi)/π⌉ to
+// ⌊(hi_set − lo)/π⌋, within −2…2. The quotients are computed within far
+// less than 2⁻³⁰ of the real ones (|quotient| ≤ 4), so widening them by
+// 2⁻³⁰ before rounding can only add a copy, never drop one that meets the
+// set (intersect() discards the extra).
+int ceil_small(double x) noexcept {
+  const int t = static_cast<int>(x);  // toward zero; |x| ≤ 8 here
+  return t < x ? t + 1 : t;
+}
+int floor_small(double x) noexcept {
+  const int t = static_cast<int>(x);
+  return t > x ? t - 1 : t;
+}
+Scratch periodic(double lo, double hi, bool outer, double lo_set, double hi_set) noexcept {
   Scratch s;
-  for (int k = -2; k <= 2; ++k) {
+  const double q_lo = std::clamp((lo_set - hi) / unc::kPi, -8.0, 8.0) - 0x1p-30;
+  const double q_hi = std::clamp((hi_set - lo) / unc::kPi, -8.0, 8.0) + 0x1p-30;
+  const int k_lo = std::max(-2, ceil_small(q_lo));
+  const int k_hi = std::min(2, floor_small(q_hi));
+  for (int k = k_lo; k <= k_hi; ++k) {
     const double kd = k * unc::kPi;
     const double ku = k * kPiUp;
     const double shift_low = k >= 0 ? kd : ku;   // ≤ kπ
     const double shift_high = k >= 0 ? ku : kd;  // ≥ kπ
-    BetaInterval b;
+    RawInterval b;
     if (outer) {
       b = {next_down(lo + shift_low), next_up(hi + shift_high)};
     } else {
@@ -244,7 +268,7 @@ BetaSet reduce(Scratch s, bool outer) noexcept {
     --s.n;
   }
   BetaSet out;
-  for (std::size_t k = 0; k < s.n; ++k) out.iv[k] = s.iv[k];
+  for (std::size_t k = 0; k < s.n; ++k) out.iv[k] = {s.iv[k].lo, s.iv[k].hi};
   out.n = static_cast<std::uint8_t>(s.n);
   return out;
 }
@@ -254,8 +278,8 @@ BetaSet constrain(const BetaSet& set, const PairBound& p, bool outer) noexcept {
   if (all) return set;
   const double lo = outer ? p.outer_lo : p.inner_lo;
   const double hi = outer ? p.outer_hi : p.inner_hi;
-  if (!(lo <= hi)) return BetaSet{};  // an empty inner copy
-  return reduce(intersect(set, periodic(lo, hi, outer)), outer);
+  if (!(lo <= hi) || set.empty()) return BetaSet{};  // an empty inner copy, or nothing left
+  return reduce(intersect(set, periodic(lo, hi, outer, set.lo(), set.hi())), outer);
 }
 
 }  // namespace
@@ -341,7 +365,7 @@ Bounded line_distance(const Bounded& psi, const BoundedPoint& v) noexcept {
   const double c = std::cos(psi.value);
   const double s = std::sin(psi.value);
   const double d = c * v.p.x + s * v.p.y;
-  const double nv = std::hypot(v.p.x, v.p.y) * (1.0 + kLam);
+  const double nv = unc::hyp(v.p.x, v.p.y) * (1.0 + kLam);
   const double g5 = 5.0 * u / (1.0 - 5.0 * u);
   return {d, eup(psi.err * (nv + v.err) + v.err + g5 * nv + u * std::fabs(d))};
 }

@@ -89,14 +89,14 @@ Foot foot(Vec2 a, Vec2 b, double edge_err, Vec2 p, double p_err) noexcept {
   Foot f;
   f.e = b - a;
   f.r = p - a;
-  f.len = std::hypot(f.e.x, f.e.y);
-  const double nr = std::hypot(f.r.x, f.r.y);
+  f.len = unc::hyp(f.e.x, f.e.y);
+  const double nr = unc::hyp(f.r.x, f.r.y);
   const double ne = f.len * (1.0 + kLam);  // ≥ |ẽ|
   double tau = 0.0;
   if (f.len > 0.0) tau = dot(f.r, f.e) / dot(f.e, f.e);
   const double sigma = std::clamp(tau, 0.0, 1.0);
   f.w = sigma * f.e - f.r;
-  const double dn = std::hypot(f.w.x, f.w.y);
+  const double dn = unc::hyp(f.w.x, f.w.y);
   const double round_w = eup(u * std::fabs(tau) * ne + kG2 / (1.0 - kG2) * 2.0 * nr * (1.0 + kLam) +
                              u * ne + u * dn * (1.0 + kLam));
   const double pm = p_err + u * nr * (1.0 + kLam);
@@ -168,7 +168,7 @@ Membership contains(const VertexRegion& r, Vec2 p) noexcept {
   if (check(r) != InputStatus::ok || !unc::finite(p)) return Membership::uncertain;
   // |p − V|: one rounding per component of the difference, then hypot.
   const Vec2 d = p - r.vertex;
-  const Bounded dv = unc::norm_of(d, r.vertex_err + u * std::hypot(d.x, d.y));
+  const Bounded dv = unc::norm_of(d, r.vertex_err + u * unc::hyp(d.x, d.y));
   const Foot f = foot(r.a, r.b, r.edge_err, p, 0.0);
   if (dv.value - dv.err > r.eps_v || f.D.value - f.D.err > r.eps_e) return Membership::outside;
   if (dv.value + dv.err <= r.eps_v && f.D.value + f.D.err <= r.eps_e) return Membership::inside;
@@ -197,7 +197,7 @@ ContactVertex contact_vertex(const VertexRegion& rg) noexcept {
   // unit, Δs = Δd×r' + d×Δr, |Δd| ≤ 2|Δe|/|e|, with Δr ≤ vertex_err +
   // edge_err + u|r̃| and Δe ≤ 2·edge_err + u|ẽ|.
   {
-    const double nr = std::hypot(f.r.x, f.r.y) * (1.0 + kLam);
+    const double nr = unc::hyp(f.r.x, f.r.y) * (1.0 + kLam);
     const double s = f.len > 0.0 ? -cross(f.e, f.r) / f.len : 0.0;
     const double round_s = kG2 * nr * (1.0 + kLam) + (kLam + u) * std::fabs(s) * (1.0 + kLam);
     const double dr = rg.vertex_err + rg.edge_err + u * nr;
@@ -271,7 +271,7 @@ ContactVertex contact_vertex(const VertexRegion& rg) noexcept {
       e_f = 0.5 * (u * std::fabs(sum) + u * std::fabs(delta)) + kLam * D + kLam * m +
             2.0001 * u * m * (1.0 + kLam);
     }
-    const double nc = std::hypot(c.x, c.y) * (1.0 + kLam);
+    const double nc = unc::hyp(c.x, c.y) * (1.0 + kLam);
     cv.estimate = {c, eup(rg.vertex_err + f.w_err + e_f + u * nc)};
   }
 

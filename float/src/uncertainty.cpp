@@ -40,7 +40,7 @@ const char* to_string(InputStatus s) noexcept {
 BoundedPoint placed_point(const Config& c, Vec2 p_T) noexcept {
   const Vec2 p = place(c, p_T);
   const double err =
-      kPlaceTranslation * std::hypot(c.x, c.y) + kPlaceRotation * std::hypot(p_T.x, p_T.y);
+      kPlaceTranslation * unc::hyp(c.x, c.y) + kPlaceRotation * unc::hyp(p_T.x, p_T.y);
   return {p, eup(err)};
 }
 
@@ -58,7 +58,7 @@ PointInT to_frame_T(const Config& c, const BoundedPoint& p_W) noexcept {
     return out;
   }
   const Vec2 d = p_W.p - c.position();
-  const double nd = std::hypot(d.x, d.y);
+  const double nd = unc::hyp(d.x, d.y);
   const Vec2 pt = Rotation::of(c.phi).apply_inverse(d);
   out.p = {pt, eup(p_W.err + u * nd + kRotateInverse * nd)};
   out.h = unc::norm_of(pt, out.p.err);
@@ -72,7 +72,7 @@ PointInT to_frame_T(const Config& c, const BoundedPoint& p_W) noexcept {
 
 Bounded edge_length(Vec2 a, Vec2 b) noexcept {
   const Vec2 d = b - a;
-  return unc::norm_of(d, u * std::hypot(d.x, d.y));
+  return unc::norm_of(d, u * unc::hyp(d.x, d.y));
 }
 
 namespace {
@@ -102,69 +102,107 @@ bool in_range_all(const ContactFeatures& f, const Config& c) noexcept {
 // adds λ|ψ|.
 Bounded own_normal_angle(Vec2 a, Vec2 b) noexcept {
   const Vec2 d = b - a;
-  const double nd = std::hypot(d.x, d.y);
+  const double nd = unc::hyp(d.x, d.y);
   const double psi = unc::angle_of(-d.x, d.y);
   return {psi, eup(unc::angle_perturbation(u * nd * (1.0 + 8.0 * u), nd * (1.0 - 8.0 * u)) +
                    kLibmRelative * std::fabs(psi) / (1.0 - kLibmRelative))};
 }
 
+bool in_range_all(const Config& c) noexcept {
+  return in_range(c.x) && in_range(c.y) && in_range(c.phi);
+}
+
 }  // namespace
 
-ObservedContact observe_contact(const ContactFeatures& f, const Config& c_o) noexcept {
+PreparedContact prepare_contact(const ContactFeatures& f) noexcept {
+  PreparedContact p;
+  p.type = f.type;
+  auto refuse = [&p](InputStatus s) noexcept {
+    const ContactType t = p.type;
+    p = PreparedContact{};
+    p.type = t;
+    p.input = s;
+    p.l0.err = p.psi_own.err = kInfinity;
+    return p;
+  };
+  const Config origin{};
+  if (f.type != ContactType::A && f.type != ContactType::B) return refuse(InputStatus::not_finite);
+  if (!finite_all(f, origin)) return refuse(InputStatus::not_finite);
+  if (f.vertex.eps < 0.0 || f.edge.eps < 0.0 || f.edge.eps_t < 0.0) {
+    return refuse(InputStatus::negative_radius);
+  }
+  if (f.edge.eps_t > f.edge.eps) return refuse(InputStatus::tolerance_exceeds_radius);
+  if (!in_range_all(f, origin)) return refuse(InputStatus::out_of_range);
+  if (f.edge.a == f.edge.b) return refuse(InputStatus::degenerate_edge);
+  p.vertex = f.vertex.p;
+  p.a_own = f.edge.a;
+  p.b_own = f.edge.b;
+  p.eps_e = f.edge.eps;
+  p.eps_te = f.edge.eps_t;
+  p.eps_v = f.vertex.eps;
+  p.l0 = edge_length(f.edge.a, f.edge.b);
+  p.psi_own = own_normal_angle(f.edge.a, f.edge.b);
+  return p;
+}
+
+ObservedContact observe_contact(const PreparedContact& p, const Config& c_o) noexcept {
   ObservedContact o;
-  o.type = f.type;
+  o.type = p.type;
   o.c_o = c_o;
   auto refuse = [&o](InputStatus s) noexcept {
     const ContactType t = o.type;
+    const Config c = o.c_o;
     o = ObservedContact{};
     o.type = t;
+    o.c_o = c;
     o.input = s;
     o.edge_err = o.vertex_err = kInfinity;
     o.l0.err = o.psi_W.err = o.psi_T.err = kInfinity;
     return o;
   };
-  if (f.type != ContactType::A && f.type != ContactType::B) return refuse(InputStatus::not_finite);
-  if (!finite_all(f, c_o)) return refuse(InputStatus::not_finite);
-  if (f.vertex.eps < 0.0 || f.edge.eps < 0.0 || f.edge.eps_t < 0.0) {
-    return refuse(InputStatus::negative_radius);
+  if (p.input != InputStatus::ok) return refuse(p.input);
+  if (!std::isfinite(c_o.x) || !std::isfinite(c_o.y) || !std::isfinite(c_o.phi)) {
+    return refuse(InputStatus::not_finite);
   }
-  if (f.edge.eps_t > f.edge.eps) return refuse(InputStatus::tolerance_exceeds_radius);
-  if (!in_range_all(f, c_o)) return refuse(InputStatus::out_of_range);
-  if (f.edge.a == f.edge.b) return refuse(InputStatus::degenerate_edge);
+  if (!in_range_all(c_o)) return refuse(InputStatus::out_of_range);
 
-  o.a_own = f.edge.a;
-  o.b_own = f.edge.b;
-  o.eps_e = f.edge.eps;
-  o.eps_te = f.edge.eps_t;
-  o.eps_v = f.vertex.eps;
-  o.l0 = edge_length(f.edge.a, f.edge.b);
-  const Bounded psi_own = own_normal_angle(f.edge.a, f.edge.b);
+  o.a_own = p.a_own;
+  o.b_own = p.b_own;
+  o.eps_e = p.eps_e;
+  o.eps_te = p.eps_te;
+  o.eps_v = p.eps_v;
+  o.l0 = p.l0;
+  const Bounded psi_own = p.psi_own;
   // φ_o + π: one rounding of φ_o + π_d, and |π − π_d| < 1.23·10⁻¹⁶.
   const double shift = c_o.phi + unc::kPi;
   const double shift_err = u * std::fabs(shift) + 1.23e-16;
-  if (f.type == ContactType::B) {
-    const BoundedPoint v = placed_point(c_o, f.vertex.p);
+  if (p.type == ContactType::B) {
+    const BoundedPoint v = placed_point(c_o, p.vertex);
     o.v = v.p;
     o.vertex_err = v.err;
-    o.a = f.edge.a;
-    o.b = f.edge.b;
+    o.a = p.a_own;
+    o.b = p.b_own;
     o.edge_err = 0.0;
     o.psi_W = psi_own;
     const double t = psi_own.value - shift;
     o.psi_T = unc::reduce_angle({t, eup(psi_own.err + shift_err + u * std::fabs(t))});
   } else {
-    const BoundedPoint a = placed_point(c_o, f.edge.a);
-    const BoundedPoint b = placed_point(c_o, f.edge.b);
+    const BoundedPoint a = placed_point(c_o, p.a_own);
+    const BoundedPoint b = placed_point(c_o, p.b_own);
     o.a = a.p;
     o.b = b.p;
     o.edge_err = std::max(a.err, b.err);
-    o.v = f.vertex.p;
+    o.v = p.vertex;
     o.vertex_err = 0.0;
     o.psi_T = psi_own;
     const double t = psi_own.value + shift;
     o.psi_W = unc::reduce_angle({t, eup(psi_own.err + shift_err + u * std::fabs(t))});
   }
   return o;
+}
+
+ObservedContact observe_contact(const ContactFeatures& f, const Config& c_o) noexcept {
+  return observe_contact(prepare_contact(f), c_o);
 }
 
 }  // namespace gur::fast

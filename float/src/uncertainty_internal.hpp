@@ -39,14 +39,14 @@ inline constexpr double kHalfPi = 1.5707963267948966;
 /// An error expression rounded up for its own evaluation (see above).
 inline double eup(double e) noexcept { return e * kUp + kEta; }
 
-/// The next double above / below x (directed rounding of one RN result,
-/// whose error is at most half an ulp).
-inline double next_up(double x) noexcept {
-  return std::nextafter(x, std::numeric_limits<double>::infinity());
-}
-inline double next_down(double x) noexcept {
-  return std::nextafter(x, -std::numeric_limits<double>::infinity());
-}
+/// A double at least one ulp above / below x (directed rounding of one RN
+/// result, whose error is at most half an ulp). Adding |x|·2⁻⁵² ≥ ulp(x)
+/// (plus the smallest subnormal, for x = 0) and rounding to nearest gives at
+/// least the next double, since x ± ulp(x) is representable and rounding is
+/// monotone; this avoids a libm call on the hot path. Infinities and NaN
+/// pass through.
+inline double next_up(double x) noexcept { return x + (std::fabs(x) * 0x1p-52 + 0x1p-1074); }
+inline double next_down(double x) noexcept { return x - (std::fabs(x) * 0x1p-52 + 0x1p-1074); }
 
 inline Bounded exact(double v) noexcept { return {v, 0.0}; }
 
@@ -118,11 +118,25 @@ inline Bounded max(const Bounded& a, const Bounded& b) noexcept {
   return {std::max(a.value, b.value), std::max(a.err, b.err)};
 }
 
+/// √(x² + y²) without hypot's overflow/underflow guards, which the
+/// magnitude range of uncertainty.hpp makes unnecessary (no square overflows
+/// below 2¹⁰⁰², none of a non-zero difference of inputs falls below 2⁻⁹⁰⁴).
+/// Relative error: the squares and the sum are within γ₂ of x² + y², the
+/// square root halves that and rounds once: ≤ (1 + γ₂)^½(1 + u) − 1 < 2.01u,
+/// within the λ = kLibmRelative (4u) that every bound charges for a norm.
+/// Outside that range (a sum of squares below 2⁻⁹⁰⁰ or above 2¹⁰⁰⁰) it falls
+/// back to std::hypot.
+inline double hyp(double x, double y) noexcept {
+  const double s = x * x + y * y;
+  if (!(s >= 0x1p-900 && s <= 0x1p+1000)) return s == 0.0 ? 0.0 : std::hypot(x, y);
+  return std::sqrt(s);
+}
+
 /// Euclidean norm of a computed vector ṽ whose real counterpart v is within
 /// ρ of it: ||ṽ| − |v|| ≤ ρ, and hypot is within λ = kLibmRelative of |ṽ|,
 /// hence |fl(hypot(ṽ)) − |v|| ≤ ρ + λ·|ṽ| ≤ ρ + λ·n/(1 − λ).
 inline Bounded norm_of(Vec2 v, double rho) noexcept {
-  const double n = std::hypot(v.x, v.y);
+  const double n = hyp(v.x, v.y);
   return {n, eup(rho + kLibmRelative * n / (1.0 - kLibmRelative))};
 }
 
@@ -135,7 +149,7 @@ struct BVec {
 };
 inline BVec diff(Vec2 b, double b_err, Vec2 a, double a_err) noexcept {
   const Vec2 d = b - a;
-  return {d, eup(a_err + b_err + u * std::hypot(d.x, d.y))};
+  return {d, eup(a_err + b_err + u * hyp(d.x, d.y))};
 }
 
 /// A lower and an upper bound on the libm result f of a monotone function

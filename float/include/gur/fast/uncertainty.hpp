@@ -101,6 +101,27 @@ struct ObservedContact {
   Bounded psi_T;            ///< ψ_T(φ_o): edge normal orientation in {T}, (2); mod 2π
 };
 
+/// The per-contact part of observe_contact(), computed once: the checked
+/// features, the nominal length and the edge normal's angle in the edge's
+/// own frame. An estimator prepares its contact at construction and calls
+/// observe_contact(prepared, c_o) per observation.
+struct PreparedContact {
+  InputStatus input = InputStatus::ok;
+  ContactType type = ContactType::B;
+  Vec2 vertex;  ///< the vertex in its own frame ({T} for type-B, {W} for type-A)
+  Vec2 a_own;   ///< the edge's endpoints in its own frame
+  Vec2 b_own;
+  double eps_e = 0.0;
+  double eps_te = 0.0;
+  double eps_v = 0.0;
+  Bounded l0;       ///< |b_own − a_own|
+  Bounded psi_own;  ///< outward normal angle of the edge in its own frame, (−π, π]
+};
+PreparedContact prepare_contact(const ContactFeatures& f) noexcept;
+
+/// observe_contact(f, c_o) from a prepared contact (identical results).
+ObservedContact observe_contact(const PreparedContact& p, const Config& c_o) noexcept;
+
 /// Places the features of a basic contact at c_o and checks every input
 /// (finite, ε ≥ 0, ε_te ≤ ε_e, non-degenerate edge, magnitudes in range).
 /// ψ: for type-B ψ_W is B's outward edge normal and ψ_T = ψ_W − φ_o − π; for
