@@ -7,9 +7,18 @@
 #include <CGAL/convex_hull_2.h>
 #include <CGAL/minkowski_sum_2.h>
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <map>
+#include <sstream>
 #include <tuple>
 
 #include "gur/exact/slice_minkowski.hpp"
@@ -164,6 +173,122 @@ Polygon_with_holes_2 sum_by(MinkowskiStrategy s, const Polygon_2& b, const Polyg
   throw std::logic_error("sum_by: unknown strategy");
 }
 
+// The result of one strategy, as text: "P <polygons> <holes>" then one
+// "S x1 y1 x2 y2" per boundary edge, exact rationals. This is what a child
+// process sends back to its parent.
+std::string serialize(const std::vector<Polygon_with_holes_2>& u) {
+  std::size_t holes = 0;
+  for (const Polygon_with_holes_2& p : u) holes += p.number_of_holes();
+  std::string out = "P " + std::to_string(u.size()) + " " + std::to_string(holes) + "\n";
+  for (const auto& [p, q] : edges_of(u)) {
+    out += "S " + from_ft(p.x()).str() + " " + from_ft(p.y()).str() + " " + from_ft(q.x()).str() +
+           " " + from_ft(q.y()).str() + "\n";
+  }
+  return out;
+}
+
+struct Outcome {
+  std::size_t polygons = 0;
+  std::size_t holes = 0;
+  std::vector<std::pair<Point_2, Point_2>> edges;
+};
+
+Outcome deserialize(const std::string& text) {
+  Outcome o;
+  std::istringstream in(text);
+  std::string tag;
+  while (in >> tag) {
+    if (tag == "P") {
+      in >> o.polygons >> o.holes;
+    } else if (tag == "S") {
+      std::string c[4];
+      in >> c[0] >> c[1] >> c[2] >> c[3];
+      o.edges.push_back({Point_2(to_ft(parse_rational(c[0])), to_ft(parse_rational(c[1]))),
+                         Point_2(to_ft(parse_rational(c[2])), to_ft(parse_rational(c[3])))});
+    } else {
+      throw std::runtime_error("check_minkowski: garbled result from a child process");
+    }
+  }
+  return o;
+}
+
+// Runs `work` (which returns the serialized result) in a forked child and
+// collects its output; a crash, an exception or a timeout is reported in
+// `failure`.
+template <class Work>
+std::string run_isolated(Work work, double timeout, std::string& failure) {
+  int fd[2];
+  if (pipe(fd) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fd[0]);
+    close(fd[1]);
+    throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  }
+  if (pid == 0) {
+    close(fd[0]);
+    std::string msg;
+    int code = 0;
+    try {
+      msg = "O" + work();
+    } catch (const std::exception& e) {
+      msg = std::string("E") + e.what();
+      code = 1;
+    } catch (...) {
+      msg = "Eunknown exception";
+      code = 1;
+    }
+    std::size_t off = 0;
+    while (off < msg.size()) {
+      const ssize_t n = write(fd[1], msg.data() + off, msg.size() - off);
+      if (n <= 0) break;
+      off += static_cast<std::size_t>(n);
+    }
+    close(fd[1]);
+    _exit(code);
+  }
+  close(fd[1]);
+  std::string buf;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  bool timed_out = false;
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                          deadline - std::chrono::steady_clock::now())
+                          .count();
+    if (left <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd p{fd[0], POLLIN, 0};
+    const int r = poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) continue;
+    char chunk[65536];
+    const ssize_t n = read(fd[0], chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;  // EOF: the child is done
+    buf.append(chunk, static_cast<std::size_t>(n));
+  }
+  close(fd[0]);
+  if (timed_out) kill(pid, SIGKILL);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (timed_out) {
+    failure = "timeout";
+  } else if (WIFSIGNALED(status)) {
+    failure =
+        "signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+  } else if (!buf.empty() && buf.front() == 'E') {
+    failure = buf.substr(1);
+  } else if (buf.empty() || buf.front() != 'O') {
+    failure = "no result (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
+  } else {
+    return buf.substr(1);
+  }
+  return {};
+}
+
 }  // namespace
 
 std::string_view name(MinkowskiStrategy s) noexcept {
@@ -183,8 +308,9 @@ std::string_view name(MinkowskiStrategy s) noexcept {
 }
 
 bool MinkowskiCheck::all_agree() const noexcept {
-  return std::all_of(strategies.begin(), strategies.end(),
-                     [](const StrategyResult& r) { return !r.applicable || r.agrees; });
+  return std::all_of(strategies.begin(), strategies.end(), [](const StrategyResult& r) {
+    return !r.applicable || (r.agrees && !r.failed);
+  });
 }
 
 std::string MinkowskiCheck::summary() const {
@@ -196,6 +322,10 @@ std::string MinkowskiCheck::summary() const {
     s += std::string(name(r.strategy)) + ": ";
     if (!r.applicable) {
       s += "not applicable\n";
+      continue;
+    }
+    if (r.failed) {
+      s += "FAILED (" + r.failure + ")\n";
       continue;
     }
     if (r.agrees) {
@@ -215,11 +345,13 @@ std::vector<BoundarySegment> canonical_boundary(const std::vector<BoundarySegmen
   return to_segments(canonical(segs));
 }
 
-MinkowskiCheck check_minkowski(const fast::Task& task, const HalfAngle& t) {
-  return check_minkowski(task, compute_slice(task, t));
+MinkowskiCheck check_minkowski(const fast::Task& task, const HalfAngle& t,
+                               const MinkowskiOptions& options) {
+  return check_minkowski(task, compute_slice(task, t), options);
 }
 
-MinkowskiCheck check_minkowski(const fast::Task& task, const Slice& slice) {
+MinkowskiCheck check_minkowski(const fast::Task& task, const Slice& slice,
+                               const MinkowskiOptions& options) {
   const ExactTask et = exact_task(task);
   const ExactRotation r = rotation(slice.t);
 
@@ -255,15 +387,30 @@ MinkowskiCheck check_minkowski(const fast::Task& task, const Slice& slice) {
       out.strategies.push_back(res);
       continue;
     }
+    const auto work = [&] {
+      std::vector<Polygon_with_holes_2> sums;
+      for (const ExactPolygon& b : et.b) {
+        sums.push_back(sum_by(s, Polygon_2(b.v.begin(), b.v.end()), minus_a));
+      }
+      return serialize(union_of(sums));
+    };
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<Polygon_with_holes_2> sums;
-    for (const ExactPolygon& b : et.b)
-      sums.push_back(sum_by(s, Polygon_2(b.v.begin(), b.v.end()), minus_a));
-    const std::vector<Polygon_with_holes_2> u = union_of(sums);
+    std::string text;
+    if (options.isolate) {
+      text = run_isolated(work, options.timeout_seconds, res.failure);
+    } else {
+      text = work();
+    }
     res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    res.polygons = u.size();
-    for (const Polygon_with_holes_2& p : u) res.holes += p.number_of_holes();
-    const Canonical theirs = canonical(edges_of(u));
+    if (!res.failure.empty()) {
+      res.failed = true;
+      out.strategies.push_back(std::move(res));
+      continue;
+    }
+    const Outcome o = deserialize(text);
+    res.polygons = o.polygons;
+    res.holes = o.holes;
+    const Canonical theirs = canonical(o.edges);
     res.missing = to_segments(difference(reference, theirs));
     res.extra = to_segments(difference(theirs, reference));
     res.agrees = res.missing.empty() && res.extra.empty();

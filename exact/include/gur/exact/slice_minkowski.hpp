@@ -37,8 +37,14 @@ struct BoundarySegment {
 
 struct StrategyResult {
   MinkowskiStrategy strategy = MinkowskiStrategy::reduced_convolution;
-  bool applicable = true;                ///< false: convex_hull on a non-convex task (not run)
-  bool agrees = false;                   ///< same boundary as the slice, exactly
+  bool applicable = true;  ///< false: convex_hull on a non-convex task (not run)
+  bool agrees = false;     ///< same boundary as the slice, exactly
+  /// CGAL failed: crashed (CGAL 5.5.1's full convolution can segfault on
+  /// non-convex inputs), threw, or ran out of time. Each strategy runs in a
+  /// child process so that a crash is reported, not inherited; `failure`
+  /// says how ("signal 11 (Segmentation fault)", an exception's text, "timeout").
+  bool failed = false;
+  std::string failure;
   std::size_t polygons = 0;              ///< polygons with holes in CGAL's union
   std::size_t holes = 0;                 ///< holes in CGAL's union
   std::vector<BoundarySegment> missing;  ///< on the slice's boundary, not on this one's
@@ -55,15 +61,25 @@ struct MinkowskiCheck {
   std::vector<StrategyResult> strategies;
 
   bool all_agree() const noexcept;
-  /// One line per strategy: "reduced_convolution: agrees (1 polygon, 2 holes)"
-  /// or "...: DISAGREES, 3 missing, 0 extra segments (1 polygon, 1 hole; slice: 2 holes)".
+  /// One line per strategy: "reduced_convolution: agrees (1 polygon, 2 holes)",
+  /// "...: DISAGREES, 3 missing, 0 extra segments (1 polygon, 1 hole; slice: 2 holes)"
+  /// or "...: FAILED (signal 11 (Segmentation fault))".
   std::string summary() const;
 };
 
+struct MinkowskiOptions {
+  /// Run each strategy in a forked child process (POSIX) so that a CGAL
+  /// crash is reported instead of taking the caller down.
+  bool isolate = true;
+  double timeout_seconds = 120.0;  ///< per strategy, when isolated
+};
+
 /// Runs every applicable strategy at the slice's orientation and compares.
-MinkowskiCheck check_minkowski(const fast::Task& task, const Slice& slice);
+MinkowskiCheck check_minkowski(const fast::Task& task, const Slice& slice,
+                               const MinkowskiOptions& options = {});
 /// As above, computing the slice at t first.
-MinkowskiCheck check_minkowski(const fast::Task& task, const HalfAngle& t);
+MinkowskiCheck check_minkowski(const fast::Task& task, const HalfAngle& t,
+                               const MinkowskiOptions& options = {});
 
 /// The canonical maximal segments of a set of segments (exact).
 std::vector<BoundarySegment> canonical_boundary(const std::vector<BoundarySegment>& segments);
