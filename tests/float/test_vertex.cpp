@@ -151,6 +151,14 @@ TEST_CASE("erratum (13)-(14): the printed d1, d2 put the estimate off the inscri
     CHECK(std::fabs(pr.y - 0.015) < 1e-15);
     CHECK(std::hypot(pr.x - cv.estimate.p.x, pr.y - cv.estimate.p.y) > 0.01);
   }
+  // Where the printed form agrees: s = 0 and ε_e ≤ ε_v. V = (5, 0), ε_v =
+  // 0.05, ε_e = 0.02: d₁ = min{−0.02, −0.05} = −0.05, d₂ = max{−0.02, 0.05} =
+  // 0.05, d₃ = 0: V, which is the centre (D = 0 ≤ ε_v − ε_e: q = V).
+  {
+    const ContactVertex cv = at_identity({5, 0}, 0.05, 0.02);
+    const Vec2 pr = printed_estimate({5, 0}, n, 0.0, 0.05, 0.02);
+    CHECK(std::hypot(pr.x - cv.estimate.p.x, pr.y - cv.estimate.p.y) <= cv.estimate.err);
+  }
   // s ≠ 0: V = (5, 0.03), ε_v = ε_e = 0.05 (the band case above, estimate
   // (5, 0.015)). With s = n·(V − V_a) = −0.03: d₁ = min{−0.08, −0.05} =
   // −0.08, d₂ = max{−0.08, 0.05} = 0.05, d₃ = −0.015, V_e = (5, 0.045): moved
