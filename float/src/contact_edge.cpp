@@ -206,8 +206,10 @@ Scratch periodic(double lo, double hi, bool outer, double lo_set, double hi_set)
   Scratch s;
   const double q_lo = std::clamp((lo_set - hi) / unc::kPi, -8.0, 8.0) - 0x1p-30;
   const double q_hi = std::clamp((hi_set - lo) / unc::kPi, -8.0, 8.0) + 0x1p-30;
-  const int k_lo = std::max(-2, ceil_small(q_lo));
-  const int k_hi = std::min(2, floor_small(q_hi));
+  // (A NaN quotient, impossible for finite sets and copies, takes every copy.)
+  const bool finite_q = std::isfinite(q_lo) && std::isfinite(q_hi);
+  const int k_lo = finite_q ? std::max(-2, ceil_small(q_lo)) : -2;
+  const int k_hi = finite_q ? std::min(2, floor_small(q_hi)) : 2;
   for (int k = k_lo; k <= k_hi; ++k) {
     const double kd = k * unc::kPi;
     const double ku = k * kPiUp;
