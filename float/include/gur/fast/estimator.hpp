@@ -1,0 +1,322 @@
+// The on-line estimator of one basic contact (issue 3, item 8), and the
+// objects that combine the estimators of several basic contacts into the
+// modified C-edge (34), the modified C-arc (8)–(9) and its tangent v_t
+// (issue 3, item 7). Definitions: SPEC §3–§4; the building blocks are
+// uncertainty.hpp, beta_max.hpp, contact_vertex.hpp, contact_edge.hpp and
+// cspace.hpp, whose bounds every estimate carries. docs/estimator.md is the
+// user's guide.
+//
+// One ContactEstimator per basic contact. observe(c_o) takes one observed
+// contact configuration c_o = (x_o, y_o, φ_o) and returns a status:
+//
+//   ok                   the observation is consistent and has been committed;
+//   inconsistent_vertex  V_v ∩ E(0) is certainly empty (12): the contact is
+//                        not the assumed one, or the model is violated;
+//   inconsistent_beta    R_β would certainly be empty after this observation;
+//   invalid_input        a non-finite or out-of-range configuration (or an
+//                        estimate outside the range the C-space accepts);
+//   uncertain            a float decision (the emptiness of V_v ∩ E(0) or of
+//                        R_β) is within its error bound of its threshold, or a
+//                        bound of the estimates is not finite: consult the
+//                        exact reference (gur::exact).
+//
+// Transactional: anything but ok — `uncertain` included — leaves the state
+// bit for bit unchanged (the object is trivially copyable and observe()
+// writes it only on ok). What is accumulated and what is per observation:
+//   accumulated over the accepted observations: R_β (20)–(23) and β_e (28);
+//   of the latest accepted observation: c_o, V_v ∩ E(0) and the vertex
+//   estimate (12)–(16), the estimated edge (29)–(30) (through that vertex
+//   estimate, with the accumulated β_e), the estimated contact geometry and
+//   the modified C-face at φ_o (31)–(33).
+// Before the first accepted observation R_β = [−β_max, β_max] (10), β_e = 0,
+// and the estimated geometry is the nominal one.
+//
+// Precedence of the status: invalid_input, then inconsistent_vertex, then
+// inconsistent_beta (certain findings), then uncertain. Note (proof in
+// docs/estimator.md): an observation whose V_v ∩ E(0) is not empty admits
+// β = 0, so R_β, which always contains 0 after accepted observations, can
+// only become empty through an observation whose region is itself empty or
+// undecided; inconsistent_beta is therefore rare and only ever follows an
+// undecided region.
+//
+// Hot path: observe(), evaluate(), the accessors, CEdgeEstimator and
+// CArcEstimator are noexcept, allocate nothing (tests/float/test_alloc.cpp
+// counts) and are deterministic: the same inputs give a bit-identical state.
+// Construction validates the task and may allocate; it reports failures as
+// typed errors, never by throwing.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "gur/fast/beta_max.hpp"
+#include "gur/fast/bounds.hpp"
+#include "gur/fast/contact_edge.hpp"
+#include "gur/fast/contact_vertex.hpp"
+#include "gur/fast/cspace.hpp"
+#include "gur/fast/geometry.hpp"
+#include "gur/fast/task.hpp"
+#include "gur/fast/uncertainty.hpp"
+
+namespace gur::fast {
+
+/// The outcome of one observation (see the file comment). The names are a
+/// contract (CLI, JSON, the exact twin gur::exact::Status).
+enum class EstimatorStatus : std::uint8_t {
+  ok,
+  inconsistent_vertex,
+  inconsistent_beta,
+  invalid_input,
+  uncertain,
+};
+
+/// "ok", "inconsistent_vertex", "inconsistent_beta", "invalid_input", "uncertain".
+const char* to_string(EstimatorStatus s) noexcept;
+
+/// The status of an observation from its decisions, in the order of
+/// precedence of the file comment: `input` ≠ ok or `face` == invalid_input
+/// → invalid_input; `region` empty → inconsistent_vertex; `range` empty →
+/// inconsistent_beta; `region` or `range` uncertain, or `face` not ok →
+/// uncertain; otherwise ok. (`face` is the status of the modified C-face.)
+EstimatorStatus observation_status(InputStatus input, RegionKind region, RangeKind range,
+                                   CStatus face) noexcept;
+
+/// Why an estimator could not be built.
+enum class EstimatorError : std::uint8_t {
+  none,
+  invalid_task,          ///< validate(task) reports an error
+  contact_out_of_range,  ///< an index of the contact does not exist in the task
+  invalid_label,         ///< the label does not parse (parse_label)
+  invalid_features,      ///< the contact's features are refused (prepare_contact)
+};
+
+/// "none", "invalid_task", "contact_out_of_range", "invalid_label", "invalid_features".
+const char* to_string(EstimatorError e) noexcept;
+
+/// Everything an estimator knows; trivially copyable. same_bits() compares
+/// two states bit for bit.
+struct EstimatorState {
+  /// Accepted observations since construction or reset().
+  std::uint32_t observations = 0;
+  /// R_β accumulated over the accepted observations (outer ⊇ real ⊇ inner);
+  /// [−β_max, β_max] before any. Its hull is the paper's [β_m, β_M].
+  BetaRange beta_range;
+  /// β_e (28): the midpoint of R_β's outer hull; exactly 0 ± 0 before any
+  /// observation.
+  Bounded beta_e;
+
+  // --- The latest accepted observation (meaningful when observations > 0).
+  /// Its configuration c_o.
+  Config c_o;
+  /// V_v ∩ E(0) (12) at c_o: the region, its kind, the vertex estimate V_e in
+  /// {W} (15) with its bound, the inscribed radius, D, the normal width.
+  ContactVertex vertex;
+  /// (16), type-B only: V_e expressed in {T} at c_o, as a point and as
+  /// (h, γ). For type-A (the vertex is B's, in {W}) every bound is +∞.
+  PointInT vertex_T;
+  /// (29)–(30): the line through V_e with normal ψ + β_e, in {W} and {T}.
+  EstimatedEdge edge;
+
+  // --- The estimated contact geometry (the nominal one before any observation).
+  /// For (31)–(34): type-B: V_e in {T}, B's edge line turned by β_e through
+  /// V_e in {W}; type-A: V_e (B's vertex) in {W}, A's edge line turned by β_e
+  /// through V_e in {T}. Built with estimated_geometry().
+  ContactGeometry geometry;
+  /// Its per-component bounds against the same estimates in real arithmetic
+  /// from the task's exact coordinates: vertex = the vertex estimate's
+  /// bound; normal = the nominal normal's (0 for an axis-aligned edge), the
+  /// rotation's (estimated_geometry_error) and β_e's; d = d_e's bound.
+  GeometryError geometry_err;
+  /// The modified C-face (31)–(33) at φ_o (status invalid_input before any
+  /// observation); its d is the paper's d_fe(φ_o).
+  CFace face;
+  /// cface_residual(face, c_o): the modified C-face passes through c_o, so
+  /// |residual.value| ≤ residual.err (SPEC §4; a test checks it).
+  Bounded face_residual;
+};
+
+/// Whether two states are identical bit for bit: every double compared by
+/// its bits (so −0 ≠ +0 and a NaN equals itself), every other field by
+/// value; padding is ignored.
+bool same_bits(const EstimatorState& a, const EstimatorState& b) noexcept;
+
+/// One observation evaluated without committing it.
+struct EstimatorStep {
+  EstimatorStatus status = EstimatorStatus::invalid_input;
+  /// Why the configuration was refused (ok when it was not).
+  InputStatus input = InputStatus::ok;
+  /// Whether V_v ∩ E(0) is empty (uncertain when not computed).
+  RegionKind region = RegionKind::uncertain;
+  /// Whether R_β after this observation is empty (uncertain when not computed).
+  RangeKind range = RangeKind::uncertain;
+  /// The modified C-face's status (invalid_input when not computed).
+  CStatus face = CStatus::invalid_input;
+  /// The state this observation leads to: every stage computed up to the
+  /// first certain rejection holds this observation's values (the vertex
+  /// stage after a valid input; R_β after a non-empty region; the edge,
+  /// geometry and C-face after a non-empty R_β), the others hold the current
+  /// state's. It is exactly what observe() commits when status == ok.
+  EstimatorState state;
+};
+
+struct EstimatorCreated;
+
+/// The on-line estimator of one basic contact.
+class ContactEstimator {
+  struct Key {
+    explicit Key() = default;
+  };
+
+ public:
+  using Status = EstimatorStatus;
+
+  /// The estimator of contact `c` of `task`. The task is validated
+  /// (validate(); warnings are accepted); errors: invalid_task,
+  /// contact_out_of_range, invalid_features.
+  static EstimatorCreated create(const Task& task, const Contact& c);
+  /// The same from a label ("B:A.v0-B0.e5"); invalid_label when it does not parse.
+  static EstimatorCreated create(const Task& task, std::string_view label);
+  /// From features directly (no task to validate; `c` is only recorded as the
+  /// label). Error: invalid_features.
+  static EstimatorCreated from_features(const ContactFeatures& f, const Contact& c = {});
+
+  /// Used by the factories (the Key keeps it private).
+  ContactEstimator(Key, const Contact& c, const ContactFeatures& f,
+                   const PreparedContact& p) noexcept;
+
+  /// Evaluates one observation and commits it when the status is ok; any
+  /// other status leaves the state unchanged.
+  Status observe(const Config& c_o) noexcept;
+  /// The same, also reporting the step (what observe() committed, or would have).
+  Status observe(const Config& c_o, EstimatorStep& step) noexcept;
+  /// The step observe(c_o) would take, without committing anything.
+  EstimatorStep evaluate(const Config& c_o) const noexcept;
+  /// Back to the state after construction (no observation).
+  void reset() noexcept;
+
+  // --- What the estimator was built from.
+  const Contact& contact() const noexcept { return contact_; }
+  ContactType type() const noexcept { return features_.type; }
+  const ContactFeatures& features() const noexcept { return features_; }
+  const PreparedContact& prepared() const noexcept { return prepared_; }
+  /// β_max (10)–(11) of the contact edge.
+  const BetaMax& beta_max() const noexcept { return beta_max_; }
+  /// The nominal geometry and its bounds against the task's exact
+  /// coordinates (0 for an axis-aligned edge).
+  const ContactGeometry& nominal_geometry() const noexcept { return initial_.geometry; }
+  const GeometryError& nominal_geometry_error() const noexcept { return initial_.geometry_err; }
+
+  // --- The state and every estimate with its bound.
+  const EstimatorState& state() const noexcept { return state_; }
+  std::uint32_t observations() const noexcept { return state_.observations; }
+  bool has_estimate() const noexcept { return state_.observations > 0; }
+  /// R_β (accumulated) and its hull [β_m, β_M], each end with its bound.
+  const BetaRange& beta_range() const noexcept { return state_.beta_range; }
+  Bounded beta_m() const noexcept { return state_.beta_range.beta_m(); }
+  Bounded beta_M() const noexcept { return state_.beta_range.beta_M(); }
+  /// β_e (28).
+  Bounded beta_e() const noexcept { return state_.beta_e; }
+  /// The latest accepted configuration.
+  const Config& last_observation() const noexcept { return state_.c_o; }
+  /// V_v ∩ E(0) of the latest observation and its estimate.
+  const ContactVertex& vertex() const noexcept { return state_.vertex; }
+  const VertexRegion& region() const noexcept { return state_.vertex.region; }
+  /// V_e in {W} (15), with its Euclidean bound.
+  const BoundedPoint& vertex_estimate() const noexcept { return state_.vertex.estimate; }
+  /// V_e in {T} (16), type-B only (+∞ bounds for type-A).
+  const PointInT& vertex_estimate_T() const noexcept { return state_.vertex_T; }
+  /// The inscribed radius r* of V_v ∩ E(0).
+  Bounded vertex_radius() const noexcept { return state_.vertex.radius; }
+  /// (29)–(30), in both frames.
+  const EstimatedEdge& edge() const noexcept { return state_.edge; }
+  /// The estimated edge in the frame the edge lives in ({W} for type-B, {T}
+  /// for type-A): its normal ψ + β_e and its distance d_e.
+  Bounded edge_psi() const noexcept;
+  Bounded edge_d() const noexcept;
+  /// The estimated geometry for (31)–(34) and its bounds.
+  const ContactGeometry& geometry() const noexcept { return state_.geometry; }
+  const GeometryError& geometry_error() const noexcept { return state_.geometry_err; }
+  /// The modified C-face at φ_o of the latest observation, and its d_fe(φ_o).
+  const CFace& modified_cface() const noexcept { return state_.face; }
+  Bounded d_f() const noexcept { return state_.face.d; }
+  /// The modified C-face at any φ (the nominal C-face before any observation).
+  CFace cface_at(double phi) const noexcept;
+
+ private:
+  Contact contact_;
+  ContactFeatures features_;
+  PreparedContact prepared_;
+  BetaMax beta_max_;
+  EstimatorState initial_;
+  EstimatorState state_;
+};
+
+/// The result of a factory: an estimator, or a typed error with a message
+/// that names what is wrong.
+struct EstimatorCreated {
+  std::optional<ContactEstimator> estimator;
+  EstimatorError error = EstimatorError::none;
+  std::string message;
+  explicit operator bool() const noexcept { return estimator.has_value(); }
+};
+
+// ---------------------------------------------------------------------------
+// Combining estimators: the modified C-edge, C-arc and v_t
+// ---------------------------------------------------------------------------
+
+/// The modified C-edge (34) of two basic contacts from their estimators'
+/// current estimated geometries (nominal for an estimator without
+/// observations). Holds references: the estimators must outlive it, and
+/// every call reads their current state.
+class CEdgeEstimator {
+ public:
+  CEdgeEstimator(const ContactEstimator& i, const ContactEstimator& j) noexcept : i_(&i), j_(&j) {}
+  /// cedge(g_i, g_j, φ, e_i, e_j): the modified C-edge at φ with its bounds.
+  CEdge at(double phi) const noexcept;
+  const ContactEstimator& first() const noexcept { return *i_; }
+  const ContactEstimator& second() const noexcept { return *j_; }
+
+ private:
+  const ContactEstimator* i_;
+  const ContactEstimator* j_;
+};
+
+/// The modified C-arc (8)–(9) over the C-item of `face` between its C-edges
+/// with `first` (e₁) and `second` (e₂), from n_i to n_g, and its tangent v_t:
+/// the C-item is built from the three estimators' current estimated
+/// geometries, n_i and n_g (nominal configurations) are projected onto it
+/// (carc with face tolerance +∞, docs/float-cspace.md). The arc is computed
+/// by update() — call it after the estimators observe — and tangent() uses
+/// the arc of the last update(). Holds references.
+class CArcEstimator {
+ public:
+  /// length: the L of v_t's normalization (characteristic_length(task.moving)).
+  CArcEstimator(const ContactEstimator& face, const ContactEstimator& first,
+                const ContactEstimator& second, const Config& n_i, const Config& n_g,
+                double length) noexcept;
+  /// The modified C-item from the estimators' current geometries.
+  CItem item() const noexcept;
+  /// Recomputes the arc from the current estimates; returns its status.
+  CStatus update() noexcept;
+  /// The arc of the last update() (status invalid_input before any).
+  const CArcResult& arc() const noexcept { return arc_; }
+  /// v_t at `current` on the arc of the last update() (carc_tangent); its
+  /// status is the arc's when the arc is not ok.
+  Tangent tangent(const Config& current) const noexcept;
+  /// The modified C-edge of `face` and `second` at φ (the arc's goal C-edge).
+  CEdge goal_cedge(double phi) const noexcept;
+  double length() const noexcept { return length_; }
+
+ private:
+  const ContactEstimator* face_;
+  const ContactEstimator* first_;
+  const ContactEstimator* second_;
+  Config n_i_;
+  Config n_g_;
+  double length_;
+  CArcResult arc_;
+};
+
+}  // namespace gur::fast

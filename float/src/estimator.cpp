@@ -1,0 +1,445 @@
+// The on-line estimator of one basic contact, and the objects combining
+// estimators into the modified C-edge, C-arc and v_t (estimator.hpp).
+//
+// The estimator composes the bounded building blocks of uncertainty.hpp,
+// contact_vertex.hpp, contact_edge.hpp and cspace.hpp; it adds no formula of
+// its own except the bound of the estimated geometry's normal (below).
+#include "gur/fast/estimator.hpp"
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "gur/fast/midrad.hpp"
+#include "gur/fast/validate.hpp"
+
+namespace gur::fast {
+
+static_assert(std::is_trivially_copyable_v<EstimatorState>);
+static_assert(std::is_trivially_copyable_v<ContactEstimator>,
+              "the estimator holds no heap memory and is copied by value");
+
+const char* to_string(EstimatorStatus s) noexcept {
+  switch (s) {
+    case EstimatorStatus::ok:
+      return "ok";
+    case EstimatorStatus::inconsistent_vertex:
+      return "inconsistent_vertex";
+    case EstimatorStatus::inconsistent_beta:
+      return "inconsistent_beta";
+    case EstimatorStatus::invalid_input:
+      return "invalid_input";
+    case EstimatorStatus::uncertain:
+      return "uncertain";
+  }
+  return "invalid_input";
+}
+
+const char* to_string(EstimatorError e) noexcept {
+  switch (e) {
+    case EstimatorError::none:
+      return "none";
+    case EstimatorError::invalid_task:
+      return "invalid_task";
+    case EstimatorError::contact_out_of_range:
+      return "contact_out_of_range";
+    case EstimatorError::invalid_label:
+      return "invalid_label";
+    case EstimatorError::invalid_features:
+      return "invalid_features";
+  }
+  return "none";
+}
+
+EstimatorStatus observation_status(InputStatus input, RegionKind region, RangeKind range,
+                                   CStatus face) noexcept {
+  if (input != InputStatus::ok || face == CStatus::invalid_input) {
+    return EstimatorStatus::invalid_input;
+  }
+  if (region == RegionKind::empty) return EstimatorStatus::inconsistent_vertex;
+  if (range == RangeKind::empty) return EstimatorStatus::inconsistent_beta;
+  if (region == RegionKind::uncertain || range == RangeKind::uncertain || face != CStatus::ok) {
+    return EstimatorStatus::uncertain;
+  }
+  return EstimatorStatus::ok;
+}
+
+namespace {
+
+constexpr double kSqrt2Up = 1.4142135623730952;  // √2 rounded up
+
+// The nominal normal and distance against the exact line through the
+// task's vertices a, b. An axis-aligned edge whose computed normal is the
+// exact axis vector (perp_cw of (0, ±1) or (±1, 0)) has an exact normal, and
+// its d = a·n is then one exact product (the other product is ±0): both
+// errors are 0, which keeps the certain parallelism of axis-aligned C-faces
+// (cspace.hpp). Otherwise contact_geometry_error(): 9u per normal component,
+// 11u·|a|₁ for d (derivation in float/src/cface.cpp).
+GeometryError nominal_error(const ContactFeatures& f) noexcept {
+  const Vec2 a = f.edge.a;
+  const Vec2 b = f.edge.b;
+  const Vec2 n = f.edge.normal;
+  bool exact = false;
+  double d_exact = 0.0;
+  if (a.x == b.x && a.y != b.y) {
+    // direction (0, ±1), outward normal perp_cw = (±1, 0).
+    const double nx = b.y > a.y ? 1.0 : -1.0;
+    exact = n.x == nx && n.y == 0.0;
+    d_exact = nx * a.x;
+  } else if (a.y == b.y && a.x != b.x) {
+    // direction (±1, 0), outward normal perp_cw = (0, ∓1).
+    const double ny = b.x > a.x ? -1.0 : 1.0;
+    exact = n.y == ny && n.x == 0.0;
+    d_exact = ny * a.y;
+  }
+  if (exact && f.edge.d == d_exact) return {0.0, 0.0, 0.0};
+  return contact_geometry_error(f);
+}
+
+// Per-observation members before any observation: zero values, +∞ bounds.
+ContactVertex unobserved_vertex() noexcept {
+  ContactVertex v;
+  v.kind = RegionKind::uncertain;
+  v.estimate_case = EstimateCase::uncertain;
+  v.region.vertex_err = v.region.edge_err = kInfinity;
+  v.distance.err = v.offset.err = v.estimate.err = v.radius.err = v.normal_width.err = kInfinity;
+  return v;
+}
+
+PointInT unobserved_point_in_T() noexcept {
+  PointInT p;
+  p.p.err = p.h.err = p.gamma.err = kInfinity;
+  return p;
+}
+
+EstimatedEdge unobserved_edge() noexcept {
+  EstimatedEdge e;
+  e.psi_W.err = e.d_W.err = e.psi_T.err = e.d_T.err = kInfinity;
+  return e;
+}
+
+bool finite(const GeometryError& e) noexcept {
+  return std::isfinite(e.vertex) && std::isfinite(e.normal) && std::isfinite(e.d);
+}
+
+bool finite(const ContactGeometry& g) noexcept {
+  return std::isfinite(g.vertex.x) && std::isfinite(g.vertex.y) && std::isfinite(g.edge_normal.x) &&
+         std::isfinite(g.edge_normal.y) && std::isfinite(g.edge_d);
+}
+
+std::string count_of(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+// Which index of c is out of range, in words.
+std::string out_of_range_message(const Task& task, const Contact& c) {
+  const std::string l = label(c);
+  if (c.object >= task.statics.size()) {
+    return "contact " + l + ": static object " + std::to_string(c.object) +
+           " does not exist (the task has " +
+           count_of(task.statics.size(), "static object", "static objects") + ")";
+  }
+  const std::size_t na = task.moving.size();
+  const std::size_t nb = task.statics[c.object].size();
+  if (c.type == ContactType::B) {
+    if (c.vertex >= na) {
+      return "contact " + l + ": vertex " + std::to_string(c.vertex) +
+             " of the moving object does not exist (it has " + count_of(na, "vertex", "vertices") +
+             ")";
+    }
+    return "contact " + l + ": edge " + std::to_string(c.edge) + " of static object " +
+           std::to_string(c.object) + " does not exist (it has " + count_of(nb, "edge", "edges") +
+           ")";
+  }
+  if (c.edge >= na) {
+    return "contact " + l + ": edge " + std::to_string(c.edge) +
+           " of the moving object does not exist (it has " + count_of(na, "edge", "edges") + ")";
+  }
+  return "contact " + l + ": vertex " + std::to_string(c.vertex) + " of static object " +
+         std::to_string(c.object) + " does not exist (it has " +
+         count_of(nb, "vertex", "vertices") + ")";
+}
+
+}  // namespace
+
+EstimatorCreated ContactEstimator::create(const Task& task, const Contact& c) {
+  EstimatorCreated out;
+  const std::vector<Diagnostic> ds = validate(task);
+  for (const Diagnostic& d : ds) {
+    if (d.severity == Severity::error) {
+      out.error = EstimatorError::invalid_task;
+      out.message = "invalid task: " + to_string(d);
+      return out;
+    }
+  }
+  if (c.type != ContactType::A && c.type != ContactType::B) {
+    out.error = EstimatorError::contact_out_of_range;
+    out.message = "contact: the type is neither A nor B";
+    return out;
+  }
+  if (!in_range(task, c)) {
+    out.error = EstimatorError::contact_out_of_range;
+    out.message = out_of_range_message(task, c);
+    return out;
+  }
+  return from_features(contact_features(task, c), c);
+}
+
+EstimatorCreated ContactEstimator::create(const Task& task, std::string_view text) {
+  const std::optional<Contact> c = parse_label(text);
+  if (!c) {
+    EstimatorCreated out;
+    out.error = EstimatorError::invalid_label;
+    out.message = "contact label \"" + std::string(text) +
+                  "\" does not parse (expected \"B:A.v<i>-B<k>.e<j>\" or \"A:A.e<i>-B<k>.v<j>\")";
+    return out;
+  }
+  return create(task, *c);
+}
+
+EstimatorCreated ContactEstimator::from_features(const ContactFeatures& f, const Contact& c) {
+  EstimatorCreated out;
+  const PreparedContact p = prepare_contact(f);
+  if (p.input != InputStatus::ok) {
+    out.error = EstimatorError::invalid_features;
+    out.message = "contact " + label(c) + ": its features are refused (" + to_string(p.input) + ")";
+    return out;
+  }
+  out.estimator.emplace(Key{}, c, f, p);
+  return out;
+}
+
+ContactEstimator::ContactEstimator(Key, const Contact& c, const ContactFeatures& f,
+                                   const PreparedContact& p) noexcept
+    : contact_(c), features_(f), prepared_(p) {
+  beta_max_ = gur::fast::beta_max(p.l0.value, p.eps_e, p.eps_te, p.l0.err);
+  initial_.observations = 0;
+  initial_.beta_range = BetaRange::initial(beta_max_);
+  initial_.beta_e = {0.0, 0.0};
+  initial_.c_o = Config{};
+  initial_.vertex = unobserved_vertex();
+  initial_.vertex_T = unobserved_point_in_T();
+  initial_.edge = unobserved_edge();
+  initial_.geometry = contact_geometry(f);
+  initial_.geometry_err = nominal_error(f);
+  initial_.face = CFace{};
+  initial_.face_residual = {0.0, kInfinity};
+  state_ = initial_;
+}
+
+// The estimated geometry's bounds (GeometryError, per component):
+//   vertex: the estimate's Euclidean bound (≥ each component's error);
+//   normal: n_e = R(β_e)·n₀ computed with estimated_geometry(). Against the
+//     real R(β)·n with n the exact unit normal and β the real β_e:
+//       |fl(R(β_e)n₀) − R(β_e)n₀|  ≤ estimated_geometry_error(β_e) per component,
+//       |R(β_e)(n₀ − n)|           ≤ |n₀ − n| ≤ √2·e₀ per component (e₀ the
+//                                    nominal normal's per-component bound),
+//       |R(β_e)n − R(β)n|          ≤ |β_e − β| ≤ β_e.err per component;
+//     summed and rounded up with mr::up (three additions, covered);
+//   d: the bound of d_e from estimated_edge() (it already carries β_e's and
+//     the vertex estimate's errors).
+EstimatorStep ContactEstimator::evaluate(const Config& c) const noexcept {
+  EstimatorStep s;
+  s.state = state_;
+  EstimatorState& n = s.state;
+
+  const ObservedContact o = observe_contact(prepared_, c);
+  s.input = o.input;
+  if (o.input != InputStatus::ok) {
+    s.status = EstimatorStatus::invalid_input;
+    return s;
+  }
+
+  // The contact vertex (12)–(16).
+  n.c_o = c;
+  n.vertex = contact_vertex(o);
+  s.region = n.vertex.kind;
+  if (s.region == RegionKind::empty) {
+    s.status = EstimatorStatus::inconsistent_vertex;
+    return s;
+  }
+
+  // The contact edge (17)–(28).
+  const RangeUpdate ru = update(state_.beta_range, edge_observation(o));
+  s.range = ru.kind;
+  n.beta_range = ru.range;
+  if (ru.kind == RangeKind::empty) {
+    s.status = EstimatorStatus::inconsistent_beta;
+    return s;
+  }
+  n.observations = state_.observations + 1;
+  n.beta_e = n.beta_range.beta_e();
+
+  // (16) for type-B, and the estimated edge (29)–(30).
+  const bool type_b = prepared_.type == ContactType::B;
+  n.vertex_T = type_b ? vertex_estimate_in_T(n.vertex, c) : unobserved_point_in_T();
+  n.edge = estimated_edge(o, n.beta_e, n.vertex.estimate);
+
+  // The estimated geometry and the modified C-face (31)–(33).
+  const Vec2 gv = type_b ? n.vertex_T.p.p : n.vertex.estimate.p;
+  const double gv_err = type_b ? n.vertex_T.p.err : n.vertex.estimate.err;
+  const Bounded gd = type_b ? n.edge.d_W : n.edge.d_T;
+  n.geometry = estimated_geometry(initial_.geometry, gv, n.beta_e.value, gd.value);
+  n.geometry_err = {gv_err,
+                    mr::up(kSqrt2Up * initial_.geometry_err.normal +
+                           estimated_geometry_error(n.beta_e.value).normal + n.beta_e.err),
+                    gd.err};
+  if (n.edge.input != InputStatus::ok || !finite(n.geometry) || !finite(n.geometry_err)) {
+    // A value or a bound that is not finite: no bound holds.
+    n.face = CFace{};
+    n.face.status = CStatus::uncertain;
+    n.face_residual = {0.0, kInfinity};
+  } else if (!is_valid(n.geometry)) {
+    // Finite but beyond the magnitudes the C-space accepts (2⁵⁰⁰).
+    n.face = CFace{};
+    n.face_residual = {0.0, kInfinity};
+    s.input = InputStatus::out_of_range;
+  } else {
+    n.face = cface(n.geometry, c.phi, n.geometry_err);
+    n.face_residual = cface_residual(n.face, c);
+  }
+  s.face = n.face.status;
+  s.status = observation_status(s.input, s.region, s.range, s.face);
+  return s;
+}
+
+ContactEstimator::Status ContactEstimator::observe(const Config& c_o) noexcept {
+  const EstimatorStep s = evaluate(c_o);
+  if (s.status == EstimatorStatus::ok) state_ = s.state;
+  return s.status;
+}
+
+ContactEstimator::Status ContactEstimator::observe(const Config& c_o,
+                                                   EstimatorStep& step) noexcept {
+  step = evaluate(c_o);
+  if (step.status == EstimatorStatus::ok) state_ = step.state;
+  return step.status;
+}
+
+void ContactEstimator::reset() noexcept { state_ = initial_; }
+
+Bounded ContactEstimator::edge_psi() const noexcept {
+  return type() == ContactType::B ? state_.edge.psi_W : state_.edge.psi_T;
+}
+
+Bounded ContactEstimator::edge_d() const noexcept {
+  return type() == ContactType::B ? state_.edge.d_W : state_.edge.d_T;
+}
+
+CFace ContactEstimator::cface_at(double phi) const noexcept {
+  return cface(state_.geometry, phi, state_.geometry_err);
+}
+
+// ---------------------------------------------------------------------------
+// Bitwise comparison of states.
+// ---------------------------------------------------------------------------
+namespace {
+
+bool eq(double a, double b) noexcept {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+bool eq(const Vec2& a, const Vec2& b) noexcept { return eq(a.x, b.x) && eq(a.y, b.y); }
+bool eq(const Bounded& a, const Bounded& b) noexcept {
+  return eq(a.value, b.value) && eq(a.err, b.err);
+}
+bool eq(const BoundedPoint& a, const BoundedPoint& b) noexcept {
+  return eq(a.p, b.p) && eq(a.err, b.err);
+}
+bool eq(const Config& a, const Config& b) noexcept {
+  return eq(a.x, b.x) && eq(a.y, b.y) && eq(a.phi, b.phi);
+}
+bool eq(const BetaSet& a, const BetaSet& b) noexcept {
+  if (a.n != b.n) return false;
+  for (std::size_t k = 0; k < kBetaCapacity; ++k) {
+    if (!eq(a.iv[k].lo, b.iv[k].lo) || !eq(a.iv[k].hi, b.iv[k].hi)) return false;
+  }
+  return true;
+}
+bool eq(const BetaRange& a, const BetaRange& b) noexcept {
+  return eq(a.outer, b.outer) && eq(a.inner, b.inner) && a.observations == b.observations;
+}
+bool eq(const VertexRegion& a, const VertexRegion& b) noexcept {
+  return eq(a.vertex, b.vertex) && eq(a.vertex_err, b.vertex_err) && eq(a.eps_v, b.eps_v) &&
+         eq(a.a, b.a) && eq(a.b, b.b) && eq(a.edge_err, b.edge_err) && eq(a.eps_e, b.eps_e);
+}
+// Every field of ContactVertex, PointInT, EstimatedEdge, ContactGeometry,
+// GeometryError and CFace (keep in step with their headers).
+bool eq(const ContactVertex& a, const ContactVertex& b) noexcept {
+  return a.input == b.input && a.kind == b.kind && eq(a.region, b.region) &&
+         eq(a.distance, b.distance) && eq(a.offset, b.offset) &&
+         a.estimate_case == b.estimate_case && eq(a.estimate, b.estimate) &&
+         eq(a.radius, b.radius) && eq(a.normal_width, b.normal_width);
+}
+bool eq(const PointInT& a, const PointInT& b) noexcept {
+  return eq(a.p, b.p) && eq(a.h, b.h) && eq(a.gamma, b.gamma);
+}
+bool eq(const EstimatedEdge& a, const EstimatedEdge& b) noexcept {
+  return a.input == b.input && eq(a.psi_W, b.psi_W) && eq(a.d_W, b.d_W) && eq(a.psi_T, b.psi_T) &&
+         eq(a.d_T, b.d_T);
+}
+bool eq(const ContactGeometry& a, const ContactGeometry& b) noexcept {
+  return a.type == b.type && eq(a.vertex, b.vertex) && eq(a.edge_normal, b.edge_normal) &&
+         eq(a.edge_d, b.edge_d);
+}
+bool eq(const GeometryError& a, const GeometryError& b) noexcept {
+  return eq(a.vertex, b.vertex) && eq(a.normal, b.normal) && eq(a.d, b.d);
+}
+bool eq(const CFace& a, const CFace& b) noexcept {
+  return a.status == b.status && a.type == b.type && eq(a.phi, b.phi) && eq(a.normal, b.normal) &&
+         eq(a.normal_err, b.normal_err) && eq(a.psi, b.psi) && eq(a.d, b.d) &&
+         eq(a.dpsi_dphi, b.dpsi_dphi) && eq(a.dd_dphi, b.dd_dphi);
+}
+
+}  // namespace
+
+bool same_bits(const EstimatorState& a, const EstimatorState& b) noexcept {
+  return a.observations == b.observations && eq(a.beta_range, b.beta_range) &&
+         eq(a.beta_e, b.beta_e) && eq(a.c_o, b.c_o) && eq(a.vertex, b.vertex) &&
+         eq(a.vertex_T, b.vertex_T) && eq(a.edge, b.edge) && eq(a.geometry, b.geometry) &&
+         eq(a.geometry_err, b.geometry_err) && eq(a.face, b.face) &&
+         eq(a.face_residual, b.face_residual);
+}
+
+// ---------------------------------------------------------------------------
+// The modified C-edge, C-arc and v_t.
+// ---------------------------------------------------------------------------
+
+CEdge CEdgeEstimator::at(double phi) const noexcept {
+  return cedge(i_->geometry(), j_->geometry(), phi, i_->geometry_error(), j_->geometry_error());
+}
+
+CArcEstimator::CArcEstimator(const ContactEstimator& face, const ContactEstimator& first,
+                             const ContactEstimator& second, const Config& n_i, const Config& n_g,
+                             double length) noexcept
+    : face_(&face), first_(&first), second_(&second), n_i_(n_i), n_g_(n_g), length_(length) {}
+
+CItem CArcEstimator::item() const noexcept {
+  return {face_->geometry(),       first_->geometry(),       second_->geometry(),
+          face_->geometry_error(), first_->geometry_error(), second_->geometry_error()};
+}
+
+CStatus CArcEstimator::update() noexcept {
+  arc_ = carc(item(), n_i_, n_g_, kInfinity);
+  return arc_.status;
+}
+
+Tangent CArcEstimator::tangent(const Config& current) const noexcept {
+  if (arc_.status != CStatus::ok) {
+    Tangent t;
+    t.status = arc_.status;
+    t.err_xy = t.err_phi = kInfinity;
+    t.length = length_;
+    return t;
+  }
+  return carc_tangent(arc_.arc, current, length_);
+}
+
+CEdge CArcEstimator::goal_cedge(double phi) const noexcept {
+  return cedge(face_->geometry(), second_->geometry(), phi, face_->geometry_error(),
+               second_->geometry_error());
+}
+
+}  // namespace gur::fast
