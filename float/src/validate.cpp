@@ -632,7 +632,10 @@ class LayoutCheck {
   void run() {
     const std::size_t m = statics_.size();
     boxes_.reserve(m);
-    for (const Polygon& p : statics_) boxes_.push_back(box_of(p));
+    for (const Polygon& p : statics_) {
+      // Outside the precondition (fewer than 3 vertices): nothing to compare.
+      boxes_.push_back(p.size() >= 3 ? box_of(p) : Box{INFINITY, -INFINITY, INFINITY, -INFINITY});
+    }
     // Pairs of objects whose boxes meet: sweep the boxes by xmin.
     std::vector<std::size_t> order(m);
     std::iota(order.begin(), order.end(), std::size_t{0});

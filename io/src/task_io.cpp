@@ -42,7 +42,7 @@ TaskParse parse_task(std::string_view json_text) {
 
 namespace {
 
-TaskParse io_failure(std::string message) {
+TaskParse io_failure(const std::string& message) {
   TaskParse r;
   r.diagnostics.push_back({Severity::error, "", "io_error", sanitize_utf8(message)});
   return r;
@@ -123,7 +123,7 @@ class Writer {
   void newline(int level) {
     if (indent_ < 0) return;
     out_ += '\n';
-    out_.append(static_cast<std::size_t>(level * indent_), ' ');
+    out_.append(static_cast<std::size_t>(level) * static_cast<std::size_t>(indent_), ' ');
   }
   void raw(std::string_view s) { out_ += s; }
   void member(int level, std::string_view key, const std::string& value, bool last) {
