@@ -1,0 +1,43 @@
+# Fuzz targets (libFuzzer). Added by the top-level CMakeLists when
+# GUR_BUILD_FUZZERS or GUR_BUILD_TESTS is ON.
+#
+#  GUR_BUILD_FUZZERS=ON (clang): `fuzz_task_parser`, linked with
+#    -fsanitize=fuzzer, or with $ENV{LIB_FUZZING_ENGINE} when that is set (the
+#    OSS-Fuzz way; see build.sh). The `fuzz` preset also instruments every
+#    library (CMAKE_CXX_FLAGS=-fsanitize=address,undefined,fuzzer-no-link):
+#      cmake --preset fuzz && cmake --build --preset fuzz --target fuzz_task_parser
+#      build/fuzz/tests/fuzz/fuzz_task_parser -dict=tests/fuzz/task_parser.dict \
+#          -max_total_time=300 -max_len=4096 corpus-dir tests/fuzz/corpus/task_parser
+#  GUR_BUILD_TESTS=ON (any compiler): the same source with replay_main.cpp,
+#    registered with CTest to replay the seed corpus.
+if(NOT TARGET gur_io)
+  message(STATUS "gur: gur::io is not built; tests/fuzz skipped")
+  return()
+endif()
+
+set(GUR_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+
+if(GUR_BUILD_FUZZERS)
+  add_executable(fuzz_task_parser fuzz_task_parser.cpp)
+  target_link_libraries(fuzz_task_parser PRIVATE gur::io gur::fast)
+  gur_target_defaults(fuzz_task_parser)
+  if(DEFINED ENV{LIB_FUZZING_ENGINE} AND NOT "$ENV{LIB_FUZZING_ENGINE}" STREQUAL "")
+    separate_arguments(_gur_fuzz_engine UNIX_COMMAND "$ENV{LIB_FUZZING_ENGINE}")
+    target_link_libraries(fuzz_task_parser PRIVATE ${_gur_fuzz_engine})
+  elseif(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    target_compile_options(fuzz_task_parser PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_task_parser PRIVATE -fsanitize=fuzzer)
+  else()
+    message(FATAL_ERROR "GUR_BUILD_FUZZERS needs clang (libFuzzer) or LIB_FUZZING_ENGINE; "
+                        "use the `fuzz` preset")
+  endif()
+endif()
+
+if(GUR_BUILD_TESTS)
+  add_executable(fuzz_task_parser_replay fuzz_task_parser.cpp replay_main.cpp)
+  target_link_libraries(fuzz_task_parser_replay PRIVATE gur::io gur::fast)
+  gur_target_defaults(fuzz_task_parser_replay)
+  add_test(NAME fuzz_task_parser_replay
+           COMMAND fuzz_task_parser_replay ${GUR_FUZZ_CORPUS}/task_parser)
+  set_tests_properties(fuzz_task_parser_replay PROPERTIES LABELS fuzz)
+endif()
