@@ -226,6 +226,9 @@ std::string run_isolated(Work work, double timeout, std::string& failure) {
     throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   }
   if (pid == 0) {
+    // The child dies of its own crash: a handler inherited from the caller
+    // (a test framework's, say) must not run the caller's code in the child.
+    for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT}) signal(sig, SIG_DFL);
     close(fd[0]);
     std::string msg;
     int code = 0;

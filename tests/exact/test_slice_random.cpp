@@ -61,6 +61,23 @@ rc::Gen<fast::Polygon> histogram(double x0, double y0, int max_cols, int max_h) 
   });
 }
 
+// A valid task like gur::testing::valid_task() but smaller (3–8 vertices,
+// one or two static objects), to keep the CGAL second opinion affordable.
+rc::Gen<fast::Task> small_task() {
+  return rc::gen::exec([] {
+    fast::Task t;
+    const bool snap = *rc::gen::arbitrary<bool>();
+    const double radius = snap ? 8.0 : 1.0;
+    t.moving = *gur::testing::star_polygon({0.0, 0.5}, radius, 3, 8, snap);
+    const int statics = *rc::gen::inRange(1, 3);
+    for (int k = 0; k < statics; ++k) {
+      const fast::Vec2 c{2.5 * radius * k, *rc::gen::inRange(-3, 4) * 0.25 * radius};
+      t.statics.push_back(*gur::testing::star_polygon(c, radius, 3, 8, snap));
+    }
+    return t;
+  });
+}
+
 std::string describe(const fast::Task& t, const HalfAngle& h) {
   std::ostringstream os;
   os.precision(17);
@@ -123,14 +140,14 @@ void check_slice(const fast::Task& task, const HalfAngle& t) {
 
 }  // namespace
 
-TEST_CASE("random valid tasks: the exact slice is confirmed by placements and by CGAL",
+TEST_CASE("random small valid tasks: the exact slice is confirmed by placements and by CGAL",
           "[slice][random]") {
   rc::prop(
       "at random rational t, every cell sample is free, every face is classified "
       "right, every contact vertex touches, and the boundary of CB equals CGAL's "
       "Minkowski sums",
       [] {
-        const fast::Task task = *gur::testing::valid_task();
+        const fast::Task task = *small_task();
         check_slice(task, *half_angle());
       });
 }
