@@ -424,6 +424,14 @@ Ival acos(const Ival& a) {
 }
 Ival atan2(const Ival& y, const Ival& x) {
   Ival r(pmax(y, x));
+  if (x.negative() && y.has_zero()) {
+    // Across the cut at ±π: π + atan2(−y, −x), an enclosure around π that
+    // may pass it (angles are enclosed modulo 2π).
+    Ival ny = -y;
+    Ival nx = -x;
+    mpfi_atan2(r.get(), ny.get(), nx.get());
+    return r + pi(r.prec());
+  }
   mpfi_atan2(r.get(), y.get(), x.get());
   return r;
 }

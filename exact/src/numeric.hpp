@@ -141,6 +141,8 @@ Ival tan(const Ival& a);
 Ival atan(const Ival& a);
 Ival asin(const Ival& a);  ///< of the part within [−1, 1]
 Ival acos(const Ival& a);  ///< of the part within [−1, 1]
+/// atan2 in (−π, π]; across the cut (x < 0, y ∋ 0) an interval around π
+/// that may pass it: the angle is enclosed modulo 2π.
 Ival atan2(const Ival& y, const Ival& x);
 Ival pi(mpfr_prec_t prec);
 /// The smallest interval holding both.

@@ -336,6 +336,7 @@ BetaMax beta_max(const fast::EdgeFeature& e, unsigned bits) {
 // The contact vertex
 // ---------------------------------------------------------------------------
 
+namespace detail {
 namespace {
 
 // The point of the segment [a, b] nearest p (p ∈ Q(√k)²), exactly.
@@ -354,12 +355,12 @@ const QS& min_qs(const QS& x, const QS& y) { return compare(x, y) <= 0 ? x : y; 
 
 }  // namespace
 
-ContactVertex contact_vertex(const fast::ContactFeatures& f, const fast::Config& c_o,
-                             unsigned bits) {
-  const Obs o = place(f, c_o, bits);
-  ContactVertex out;
+VertexExact vertex_exact(const Obs& o, unsigned bits) {
+  VertexExact result;
+  ContactVertex& out = result.out;
   out.input = o.input;
-  if (o.input != InputStatus::ok) return out;
+  if (o.input != InputStatus::ok) return result;
+  const fast::Config& c_o = o.c_o;
   const mpfr_prec_t p = o.prec;
   out.orientation = orientation(c_o.phi, bits);
   const Q2 e = o.b - o.a;
@@ -490,7 +491,16 @@ ContactVertex contact_vertex(const fast::ContactFeatures& f, const fast::Config&
     ok = ok && clear(proj) && clear(proj - l_iv);
     out.decided_at_phi = ok;
   }
-  return out;
+  result.centre_own = centre;
+  result.radius = radius;
+  return result;
+}
+
+}  // namespace detail
+
+ContactVertex contact_vertex(const fast::ContactFeatures& f, const fast::Config& c_o,
+                             unsigned bits) {
+  return vertex_exact(place(f, c_o, bits), bits).out;
 }
 
 RegionMembership region_contains(const fast::ContactFeatures& f, const fast::Config& c_o,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "gur/exact/beta_max.hpp"
+#include "gur/exact/contact_vertex.hpp"
 #include "gur/exact/numbers.hpp"
 #include "gur/fast/task.hpp"
 #include "numeric.hpp"
@@ -73,5 +74,14 @@ struct BetaMaxData {
 };
 BetaMaxData beta_max_data(const Q2& a, const Q2& b, const Q& eps_e, const Q& eps_te,
                           mpfr_prec_t prec);
+
+/// The contact vertex of a placed observation, with the exact centre (in the
+/// own frame) and radius at φ_t.
+struct VertexExact {
+  ContactVertex out;
+  QS2 centre_own;
+  QS radius;
+};
+VertexExact vertex_exact(const Obs& o, unsigned bits);
 
 }  // namespace gur::exact::inline online::detail
