@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -197,7 +198,8 @@ TEST_CASE("task file: I/O failures have an empty path", "[task_io]") {
 }
 
 TEST_CASE("task file: a file over 64 MiB is refused before it is read", "[task_io]") {
-  const auto path = std::filesystem::temp_directory_path() / "gur-test-too-large.json";
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("gur-test-too-large-" + std::to_string(std::random_device{}()) + ".json");
   {
     std::ofstream f(path, std::ios::binary);
     f << "{}";
