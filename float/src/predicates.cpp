@@ -72,10 +72,6 @@ struct Expansion {
   }
 };
 
-inline Sign sign_of(double v) noexcept {
-  return v > 0.0 ? Sign::positive : (v < 0.0 ? Sign::negative : Sign::zero);
-}
-
 inline bool finite(Vec2 p) noexcept { return std::isfinite(p.x) && std::isfinite(p.y); }
 
 }  // namespace
