@@ -1,0 +1,137 @@
+// The hot path allocates nothing (issue 3 item 8, issue 6 item 4): a
+// counting global allocator around observe(), evaluate(), reset(), every
+// accessor, the C-edge and C-arc objects and identification's span entry
+// point.
+//
+// This translation unit replaces the global operator new and delete for the
+// whole gur_fast_tests program. The replacement only counts and forwards to
+// malloc/free (aligned forms to aligned_alloc/free), so every other test
+// behaves as with the default allocator.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "gur/fast/estimator.hpp"
+#include "gur/fast/identify.hpp"
+#include "gur/fast/task.hpp"
+#include "test_estimator_util.hpp"
+
+namespace {
+std::atomic<std::size_t> g_allocations{0};
+
+void* counted(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+
+void* counted_aligned(std::size_t n, std::align_val_t al) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const std::size_t a = static_cast<std::size_t>(al);
+  const std::size_t size = (n + a - 1) / a * a;  // aligned_alloc wants a multiple
+  if (void* p = std::aligned_alloc(a, size == 0 ? a : size)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return counted(n); }
+void* operator new[](std::size_t n) { return counted(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return counted(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return counted(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new(std::size_t n, std::align_val_t a) { return counted_aligned(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a) { return counted_aligned(n, a); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+using namespace gur::fast;
+using namespace estimator_test;
+
+TEST_CASE("the counting allocator counts", "[alloc]") {
+  const std::size_t before = g_allocations.load();
+  std::vector<int>* v = new std::vector<int>(100);
+  const std::size_t after = g_allocations.load();
+  delete v;
+  CHECK(after - before == 2);  // the vector object and its buffer
+}
+
+TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
+  // Construction may allocate (validation, the identifier's tables).
+  const Task t = default_task();
+  ContactEstimator b = make(t, kLeftWall);
+  ContactEstimator a = make(t, kRightSide);
+  ContactEstimator face = make(t, kBottomV1);
+  ContactEstimator first = make(t, kRightWall);
+  ContactEstimator second = make(t, Contact{ContactType::A, 3, 1, 0});
+  const ContactIdentifier id = *ContactIdentifier::create(t).identifier;
+  std::vector<ContactVerdict> verdicts(id.size());
+  const Config good_b{-0.11, -1.0, 0.0};
+  const Config good_a{0.15, -2.0, -0.001};
+  const Config bad[] = {{NAN, 0.0, 0.0}, {-0.5, -5.0, 0.0}, {0.0, 0x1p600, 0.0}, {-0.1, -5.0, 0.0}};
+  double sink = 0.0;
+  int statuses = 0;
+
+  const std::size_t before = g_allocations.load();
+  for (int round = 0; round < 3; ++round) {
+    statuses += static_cast<int>(b.observe(good_b));
+    statuses += static_cast<int>(a.observe(good_a));
+    for (const Config& c : bad) {
+      statuses += static_cast<int>(b.observe(c));
+      statuses += static_cast<int>(a.observe(c));
+      EstimatorStep step;
+      statuses += static_cast<int>(b.observe(c, step));
+      sink += b.evaluate(c).state.beta_e.value;
+    }
+    statuses += static_cast<int>(face.observe({0.0, -15.0, -0.02}));
+    for (const ContactEstimator* e : {&b, &a, &face}) {
+      sink += e->beta_max().value.value + e->beta_m().value + e->beta_M().value +
+              e->beta_e().value + e->vertex_estimate().p.x + e->vertex_estimate_T().h.value +
+              e->vertex_radius().value + e->edge_psi().value + e->edge_d().value + e->d_f().value +
+              e->geometry().edge_d + e->geometry_error().d + e->modified_cface().d.value +
+              e->cface_at(0.01).d.value + e->last_observation().x + e->region().eps_v +
+              e->edge().d_W.value + e->nominal_geometry().edge_d + e->nominal_geometry_error().d +
+              static_cast<double>(e->observations()) + e->state().face_residual.err +
+              static_cast<double>(e->has_estimate()) + e->features().edge.length +
+              e->prepared().l0.value + static_cast<double>(e->contact().edge);
+    }
+    // The modified C-edge, C-arc and v_t.
+    const CEdgeEstimator ce(b, face);
+    sink += ce.at(-0.01).point.x;
+    CArcEstimator arc(face, first, second, {0.02, -15.0, -0.05}, {0.0, -15.0, -0.08}, 40.0);
+    statuses += static_cast<int>(arc.update());
+    sink += arc.tangent({0.02, -15.0, -0.06}).x + arc.goal_cedge(-0.06).point.y +
+            arc.item().face.edge_d + arc.arc().arc.alpha_start.value;
+    // Identification, the non-allocating entry point and one contact.
+    const IdentifySummary s = id.identify(good_b, verdicts);
+    sink += static_cast<double>(s.compatible) + id.classify(3, good_a).amount;
+    b.reset();
+    a.reset();
+    face.reset();
+  }
+  const std::size_t after = g_allocations.load();
+
+  CHECK(after - before == 0);
+  CHECK(statuses > 0);
+  CHECK(std::isfinite(sink));
+}
