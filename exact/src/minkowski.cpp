@@ -28,7 +28,7 @@ namespace gur::exact {
 
 namespace {
 
-using namespace detail;
+using namespace slice_detail;
 using Polygon_2 = CGAL::Polygon_2<K>;
 using Polygon_with_holes_2 = CGAL::Polygon_with_holes_2<K>;
 

@@ -732,7 +732,7 @@ Partition compute_partition(const fast::Task& task) {
         present[s] = it != st[s].count.end() && it->second >= level;
       }
       const auto make_item = [&](std::size_t sa, std::size_t sb) {
-        CItem item;
+        PartitionItem item;
         item.kind = pi.kind;
         item.face = pi.face;
         item.edge_from = pi.from;
@@ -747,7 +747,7 @@ Partition compute_partition(const fast::Task& task) {
         return item;
       };
       if (std::all_of(present.begin(), present.end(), [](bool b) { return b; })) {
-        CItem item = make_item(1, 1);
+        PartitionItem item = make_item(1, 1);
         item.full_circle = true;
         out.items.push_back(std::move(item));
         continue;
@@ -759,7 +759,7 @@ Partition compute_partition(const fast::Task& task) {
         if (!present[s] || present[(s + ns - 1) % ns]) continue;
         std::size_t e = s;
         while (present[(e + 1) % ns]) e = (e + 1) % ns;
-        CItem item = make_item(s, e);
+        PartitionItem item = make_item(s, e);
         if (s % 2 == 0) {
           item.from = bp_t[s / 2];
           item.from_closed = true;
@@ -776,13 +776,14 @@ Partition compute_partition(const fast::Task& task) {
       }
     }
   }
-  std::stable_sort(out.items.begin(), out.items.end(), [](const CItem& x, const CItem& y) {
-    if (x.face != y.face) {
-      return std::lexicographical_compare(x.face.begin(), x.face.end(), y.face.begin(),
-                                          y.face.end(), contact_less);
-    }
-    return x.from.phi < y.from.phi;
-  });
+  std::stable_sort(
+      out.items.begin(), out.items.end(), [](const PartitionItem& x, const PartitionItem& y) {
+        if (x.face != y.face) {
+          return std::lexicographical_compare(x.face.begin(), x.face.end(), y.face.begin(),
+                                              y.face.end(), contact_less);
+        }
+        return x.from.phi < y.from.phi;
+      });
   out.stats.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
@@ -792,7 +793,7 @@ std::string citem_table(const Partition& p) {
   std::ostringstream os;
   os.precision(17);
   os << "kind\tface\tedge_from\tedge_to\tfrom\tto\tphi_from\tphi_to\n";
-  for (const CItem& c : p.items) {
+  for (const PartitionItem& c : p.items) {
     os << (c.kind == PieceKind::boundary ? "boundary" : "channel") << '\t' << cedge_label(c.face)
        << '\t' << cedge_label(c.edge_from) << '\t' << cedge_label(c.edge_to) << '\t';
     if (c.full_circle) {

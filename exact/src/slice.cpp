@@ -23,7 +23,7 @@ namespace gur::exact {
 
 namespace {
 
-using namespace detail;
+using namespace slice_detail;
 
 using Seg_traits = CGAL::Arr_segment_traits_2<K>;
 using Traits = CGAL::Arr_consolidated_curve_data_traits_2<Seg_traits, std::uint32_t>;

@@ -14,7 +14,7 @@
 
 namespace gur::exact {
 
-using detail::Q;
+using slice_detail::Q;
 
 namespace {
 
@@ -220,13 +220,24 @@ std::string cedge_label(const std::vector<fast::Contact>& contacts) {
 }
 
 bool interiors_overlap(const std::vector<Point>& p, const std::vector<Point>& q) {
-  std::vector<detail::Point_2> pp, qq;
-  for (const Point& x : p) pp.push_back(detail::to_point(x));
-  for (const Point& x : q) qq.push_back(detail::to_point(x));
-  return detail::interiors_overlap_exact(pp, qq);
+  std::vector<slice_detail::Point_2> pp, qq;
+  for (const Point& x : p) pp.push_back(slice_detail::to_point(x));
+  for (const Point& x : q) qq.push_back(slice_detail::to_point(x));
+  return slice_detail::interiors_overlap_exact(pp, qq);
 }
 
-namespace detail {
+bool placement_overlaps(const fast::Task& task, const HalfAngle& t, const Point& position) {
+  const slice_detail::ExactTask et = slice_detail::exact_task(task);
+  const slice_detail::ExactRotation r = slice_detail::rotation(t);
+  const std::vector<slice_detail::Point_2> placed =
+      slice_detail::placed_moving(et.a, r, slice_detail::to_point(position));
+  for (const slice_detail::ExactPolygon& b : et.b) {
+    if (slice_detail::interiors_overlap_exact(placed, b.v)) return true;
+  }
+  return false;
+}
+
+namespace slice_detail {
 
 Q to_q(const Rational& r) { return parse_q(r.str()); }
 Rational from_q(const Q& q) { return make_rational(q); }
@@ -304,10 +315,10 @@ ExactTask exact_task(const fast::Task& task) {
 }
 
 ExactRotation rotation(const HalfAngle& t) {
-  if (t.infinite) return {FT(-1), FT(0)};
-  const FT q = to_ft(t.t);
-  const FT w = FT(1) + q * q;
-  return {(FT(1) - q * q) / w, FT(2) * q / w};
+  if (t.infinite) return {Q(-1), Q(0)};
+  const Q q = to_q(t.t);
+  const Q w = Q(1) + q * q;
+  return {Q((Q(1) - q * q) / w), Q(Q(2) * q / w)};
 }
 
 bool in_closed_cone(const Vector_2& m1, const Vector_2& m2, const Vector_2& u) {
@@ -323,7 +334,6 @@ std::vector<Candidate> candidates(const ExactTask& task, const ExactRotation& r)
   std::vector<Candidate> out;
   const ExactPolygon& a = task.a;
   const std::size_t na = a.size();
-  const auto ra = [&](std::size_t i) { return r.apply(a.at(i) - CGAL::ORIGIN); };
   // Type-A: edge i of A against convex vertex j of B_k; −R m_i in N_B(b_j).
   for (std::size_t i = 0; i < na; ++i) {
     const Vector_2 rm = r.apply(outward_normal(a, i));
@@ -335,8 +345,8 @@ std::vector<Candidate> candidates(const ExactTask& task, const ExactRotation& r)
         if (!in_closed_cone(outward_normal(b, j + nb - 1), outward_normal(b, j), -rm)) continue;
         out.push_back({{fast::ContactType::A, static_cast<std::uint32_t>(j),
                         static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(k)},
-                       b.at(j) - ra(i),
-                       b.at(j) - ra(i + 1)});
+                       r.place_reflected(b.at(j), a.at(i)),
+                       r.place_reflected(b.at(j), a.at(i + 1))});
       }
     }
   }
@@ -351,8 +361,8 @@ std::vector<Candidate> candidates(const ExactTask& task, const ExactRotation& r)
         if (!in_closed_cone(m1, m2, -outward_normal(b, j))) continue;
         out.push_back({{fast::ContactType::B, static_cast<std::uint32_t>(i),
                         static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(k)},
-                       b.at(j) - ra(i),
-                       b.at(j + 1) - ra(i)});
+                       r.place_reflected(b.at(j), a.at(i)),
+                       r.place_reflected(b.at(j + 1), a.at(i))});
       }
     }
   }
@@ -363,7 +373,7 @@ std::vector<Point_2> placed_moving(const ExactPolygon& a, const ExactRotation& r
                                    const Point_2& p) {
   std::vector<Point_2> out;
   out.reserve(a.size());
-  for (const Point_2& v : a.v) out.push_back(p + r.apply(v - CGAL::ORIGIN));
+  for (const Point_2& v : a.v) out.push_back(r.place(p, v));
   return out;
 }
 
@@ -375,16 +385,30 @@ CGAL::Bbox_2 bbox_of(const std::vector<Point_2>& p) {
   return b;
 }
 
+// Exact points without the lazy machinery: the overlap test decides
+// touching configurations, which always need the exact values, so it runs
+// on plain rationals.
+struct QP {
+  Q x, y;
+};
+
+std::vector<QP> exact_points(const std::vector<Point_2>& p) {
+  std::vector<QP> out;
+  out.reserve(p.size());
+  for (const Point_2& v : p) out.push_back({CGAL::exact(v.x()), CGAL::exact(v.y())});
+  return out;
+}
+
 // The ordinates at which the edges of polygon p cross the vertical line x,
 // sorted; x must not be the abscissa of a vertex of p.
-std::vector<FT> crossings_at(const std::vector<Point_2>& p, const FT& x) {
-  std::vector<FT> ys;
+std::vector<Q> crossings_at(const std::vector<QP>& p, const Q& x) {
+  std::vector<Q> ys;
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Point_2& u = p[i];
-    const Point_2& w = p[(i + 1) % n];
-    if ((u.x() < x && x < w.x()) || (w.x() < x && x < u.x())) {
-      ys.push_back(u.y() + (w.y() - u.y()) * (x - u.x()) / (w.x() - u.x()));
+    const QP& u = p[i];
+    const QP& w = p[(i + 1) % n];
+    if ((u.x < x && x < w.x) || (w.x < x && x < u.x)) {
+      ys.push_back(u.y + (w.y - u.y) * (x - u.x) / (w.x - u.x));
     }
   }
   std::sort(ys.begin(), ys.end());
@@ -393,40 +417,48 @@ std::vector<FT> crossings_at(const std::vector<Point_2>& p, const FT& x) {
 
 }  // namespace
 
-bool interiors_overlap_exact(const std::vector<Point_2>& p, const std::vector<Point_2>& q) {
-  if (!CGAL::do_overlap(bbox_of(p), bbox_of(q))) return false;
+bool interiors_overlap_exact(const std::vector<Point_2>& pp, const std::vector<Point_2>& qq) {
+  if (!CGAL::do_overlap(bbox_of(pp), bbox_of(qq))) return false;
+  const std::vector<QP> p = exact_points(pp);
+  const std::vector<QP> q = exact_points(qq);
   // Within an open vertical slab free of vertices and edge crossings, the
   // vertical cross-sections of both polygons keep their combinatorics, so
   // the interiors overlap iff their cross-sections at the slab's middle
   // abscissa overlap, for some slab.
-  std::vector<FT> xs;
-  for (const Point_2& v : p) xs.push_back(v.x());
-  for (const Point_2& v : q) xs.push_back(v.x());
+  std::vector<Q> xs;
+  for (const QP& v : p) xs.push_back(v.x);
+  for (const QP& v : q) xs.push_back(v.x);
   const std::size_t n = p.size();
   const std::size_t m = q.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Segment_2 ep(p[i], p[(i + 1) % n]);
+    const QP& p0 = p[i];
+    const QP& p1 = p[(i + 1) % n];
     for (std::size_t j = 0; j < m; ++j) {
-      const Segment_2 eq(q[j], q[(j + 1) % m]);
-      if (!CGAL::do_intersect(ep, eq)) continue;
-      const auto x = CGAL::intersection(ep, eq);
-      if (!x) continue;
-      if (const Point_2* pt = boost::get<Point_2>(&*x)) xs.push_back(pt->x());
+      const QP& q0 = q[j];
+      const QP& q1 = q[(j + 1) % m];
+      // p0 + s (p1 − p0) = q0 + u (q1 − q0); parallel edges meet, if at all,
+      // in a stretch whose ends are vertices (already events).
+      const Q d = (p1.x - p0.x) * (q1.y - q0.y) - (p1.y - p0.y) * (q1.x - q0.x);
+      if (d == 0) continue;
+      const Q s = ((q0.x - p0.x) * (q1.y - q0.y) - (q0.y - p0.y) * (q1.x - q0.x)) / d;
+      const Q u = ((q0.x - p0.x) * (p1.y - p0.y) - (q0.y - p0.y) * (p1.x - p0.x)) / d;
+      if (s < 0 || s > 1 || u < 0 || u > 1) continue;
+      xs.push_back(p0.x + s * (p1.x - p0.x));
     }
   }
   std::sort(xs.begin(), xs.end());
   xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
   for (std::size_t s = 0; s + 1 < xs.size(); ++s) {
-    const FT xm = (xs[s] + xs[s + 1]) / 2;
-    const std::vector<FT> yp = crossings_at(p, xm);
+    const Q xm = (xs[s] + xs[s + 1]) / 2;
+    const std::vector<Q> yp = crossings_at(p, xm);
     if (yp.empty()) continue;
-    const std::vector<FT> yq = crossings_at(q, xm);
+    const std::vector<Q> yq = crossings_at(q, xm);
     if (yq.empty()) continue;
     // Interior intervals (yp[0], yp[1]), (yp[2], yp[3]), ... ; both lists sorted.
     std::size_t i = 0, j = 0;
     while (i + 1 < yp.size() && j + 1 < yq.size()) {
-      const FT lo = CGAL::max(yp[i], yq[j]);
-      const FT hi = CGAL::min(yp[i + 1], yq[j + 1]);
+      const Q& lo = yp[i] < yq[j] ? yq[j] : yp[i];
+      const Q& hi = yp[i + 1] < yq[j + 1] ? yp[i + 1] : yq[j + 1];
       if (lo < hi) return true;
       if (yp[i + 1] < yq[j + 1]) {
         i += 2;
@@ -453,6 +485,6 @@ bool closed_polygons_intersect(const std::vector<Point_2>& p, const std::vector<
          CGAL::bounded_side_2(p.begin(), p.end(), q.front(), K()) != CGAL::ON_UNBOUNDED_SIDE;
 }
 
-}  // namespace detail
+}  // namespace slice_detail
 
 }  // namespace gur::exact

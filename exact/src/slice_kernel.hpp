@@ -12,7 +12,7 @@
 #include "gur/exact/slice.hpp"
 #include "gur/fast/task.hpp"
 
-namespace gur::exact::detail {
+namespace gur::exact::slice_detail {
 
 using K = CGAL::Epeck;
 using FT = K::FT;
@@ -45,12 +45,30 @@ struct ExactTask {
 };
 ExactTask exact_task(const fast::Task& task);
 
+/// Exact values as leaves of the lazy kernel: computed on Q and wrapped, so
+/// that reading them back (CGAL::exact) costs nothing. Constructions on FT
+/// build lazy DAGs whose exact evaluation dominates the slice's cost.
+inline Point_2 leaf_point(const Q& x, const Q& y) { return Point_2(FT(x), FT(y)); }
+inline Q qx(const Point_2& p) { return CGAL::exact(p.x()); }
+inline Q qy(const Point_2& p) { return CGAL::exact(p.y()); }
+
 /// R(φ) at a rational t (or t = ∞), exactly.
 struct ExactRotation {
-  FT c = 1;
-  FT s = 0;
+  Q c = 1;
+  Q s = 0;
   Vector_2 apply(const Vector_2& v) const {
-    return Vector_2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+    const Q x = CGAL::exact(v.x()), y = CGAL::exact(v.y());
+    return Vector_2(FT(Q(c * x - s * y)), FT(Q(s * x + c * y)));
+  }
+  /// p + R v, as a leaf point.
+  Point_2 place(const Point_2& p, const Point_2& v) const {
+    const Q x = qx(v), y = qy(v);
+    return leaf_point(Q(qx(p) + c * x - s * y), Q(qy(p) + s * x + c * y));
+  }
+  /// p − R v, as a leaf point.
+  Point_2 place_reflected(const Point_2& p, const Point_2& v) const {
+    const Q x = qx(v), y = qy(v);
+    return leaf_point(Q(qx(p) - c * x + s * y), Q(qy(p) - s * x - c * y));
   }
 };
 ExactRotation rotation(const HalfAngle& t);
@@ -90,4 +108,4 @@ bool interiors_overlap_exact(const std::vector<Point_2>& p, const std::vector<Po
 /// segment); much cheaper.
 bool closed_polygons_intersect(const std::vector<Point_2>& p, const std::vector<Point_2>& q);
 
-}  // namespace gur::exact::detail
+}  // namespace gur::exact::slice_detail

@@ -34,7 +34,7 @@ fast::Task triangle_in_square() {
 
 // Whether the orientation φ (a double, away from the ends) lies in the item's
 // interval, which runs counter-clockwise from `from` to `to`.
-bool covers(const exact::CItem& item, double phi) {
+bool covers(const exact::PartitionItem& item, double phi) {
   if (item.full_circle) return true;
   const double a = item.from.phi, b = item.to.phi;
   if (a == b) return false;  // a single orientation
@@ -114,10 +114,11 @@ TEST_CASE("convex-convex: the critical orientations are the parallel-edge ones",
   }
   // At φ = 0 exactly (rational), the bottom edges coincide: a C-item at that
   // orientation only, realizing two contacts at once.
-  const auto at_zero = std::count_if(p.items.begin(), p.items.end(), [](const exact::CItem& c) {
-    return c.from_closed && c.to_closed && c.from.rational && c.from.value.str() == "0" &&
-           c.face.size() == 2;
-  });
+  const auto at_zero =
+      std::count_if(p.items.begin(), p.items.end(), [](const exact::PartitionItem& c) {
+        return c.from_closed && c.to_closed && c.from.rational && c.from.value.str() == "0" &&
+               c.face.size() == 2;
+      });
   CHECK(at_zero >= 1);
   const std::string table = exact::citem_table(p);
   CHECK(table.rfind("kind\tface\tedge_from\tedge_to\tfrom\tto\tphi_from\tphi_to\n", 0) == 0);
@@ -138,7 +139,7 @@ TEST_CASE("peg-in-hole: critical orientations, the double contacts at 0, items m
   CHECK(std::any_of(p.critical.begin(), p.critical.end(),
                     [](const exact::CriticalOrientation& c) { return c.t.infinite; }));
   // The right wall of the slot at φ = 0: an item of the two contacts at once.
-  CHECK(std::any_of(p.items.begin(), p.items.end(), [](const exact::CItem& c) {
+  CHECK(std::any_of(p.items.begin(), p.items.end(), [](const exact::PartitionItem& c) {
     return c.from.rational && c.from.value.str() == "0" && c.from_closed && c.to_closed &&
            exact::cedge_label(c.face) == "{A:A.e1-B0.v3,B:A.v1-B0.e3}";
   }));

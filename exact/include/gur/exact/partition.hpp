@@ -55,7 +55,7 @@ struct CriticalOrientation {
 /// counter-clockwise in φ from `from` to `to` (through φ = π when it wraps);
 /// its ends are included when `from_closed` / `to_closed`. `from == to`
 /// with both closed: a C-item at one (rational) critical orientation only.
-struct CItem {
+struct PartitionItem {
   PieceKind kind = PieceKind::boundary;
   std::vector<fast::Contact> face;       ///< the piece's basic contact(s)
   std::vector<fast::Contact> edge_from;  ///< C-edge at the piece's source end
@@ -84,7 +84,7 @@ struct Partition {
   /// after the first critical orientation); a single sample when there is
   /// no critical orientation.
   std::vector<HalfAngle> samples;
-  std::vector<CItem> items;
+  std::vector<PartitionItem> items;
   PartitionStats stats;
 };
 

@@ -117,7 +117,7 @@ struct SliceFace {
 /// segment through the point), sorted by contact_less. Where two or more
 /// hold, the vertex is a C-edge; the C-edge label is that set (two contacts
 /// in general position, more at degenerate orientations).
-struct ContactVertex {
+struct SliceVertex {
   Point p;
   std::vector<fast::Contact> contacts;
   /// No contact piece ends here: an isolated point of C_free surrounded by CB.
@@ -194,7 +194,7 @@ struct Slice {
   Rational sin;
   std::vector<CFaceSegment> candidates;
   std::vector<SliceFace> faces;
-  std::vector<ContactVertex> vertices;
+  std::vector<SliceVertex> vertices;
   std::vector<ContactPiece> pieces;
   std::vector<FreeCell> cells;
   std::vector<FreeAdjacency> free_adjacency;
@@ -215,6 +215,11 @@ std::string cedge_label(const std::vector<fast::Contact>& contacts);
 /// The signature of a piece, stable across orientations where the piece's
 /// combinatorics do not change: "<kind> <contacts> <C-edge at source> <C-edge at target>".
 std::string piece_signature(const Slice& slice, const ContactPiece& piece);
+
+/// Whether the placement (x, y) at orientation t is in CB(φ): the interiors
+/// of A placed there and of some B_k overlap (exact; a contact placement,
+/// touching only, is not in CB). Throws std::invalid_argument on an invalid task.
+bool placement_overlaps(const fast::Task& task, const HalfAngle& t, const Point& position);
 
 /// Whether the closed polygons P and Q (simple, counter-clockwise, exact)
 /// have intersecting interiors: the exact predicate behind every
