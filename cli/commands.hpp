@@ -18,5 +18,7 @@ struct Command {
 
 Command add_validate(CLI::App& parent);
 Command add_describe(CLI::App& parent);
+Command add_eval(CLI::App& parent);
+Command add_estimate(CLI::App& parent);
 
 }  // namespace gur::cli

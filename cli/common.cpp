@@ -2,8 +2,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <iterator>
+#include <sstream>
 
 #include "gur/io/task_io.hpp"
 
@@ -24,6 +29,29 @@ std::optional<std::string> read_stdin(std::vector<Diagnostic>& out) {
     }
   }
   return text;
+}
+
+std::optional<std::string> read_file(const std::string& path, std::vector<Diagnostic>& out) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) {
+    out.push_back({Severity::error, "", "io_error", path + ": " + ec.message()});
+    return std::nullopt;
+  }
+  if (size > gur::io::kMaxFileBytes) {
+    out.push_back(
+        {Severity::error, "", "file_too_large",
+         path + ": " + std::to_string(size) + " bytes is larger than 64 MiB; refusing to read it"});
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    out.push_back({Severity::error, "", "io_error", path + ": " + std::strerror(errno)});
+    return std::nullopt;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return std::move(ss).str();
 }
 
 void print_diagnostics(std::ostream& os, std::string_view source, std::span<const Diagnostic> ds) {

@@ -44,6 +44,11 @@ struct LoadedTask {
 /// Returns nullopt (with a diagnostic) when the limit is exceeded.
 std::optional<std::string> read_stdin(std::vector<gur::fast::Diagnostic>& out);
 
+/// Reads a whole file, refusing files over io::kMaxFileBytes before reading
+/// them; failures are diagnostics naming the file.
+std::optional<std::string> read_file(const std::string& path,
+                                     std::vector<gur::fast::Diagnostic>& out);
+
 /// Loads a task: `path` empty → the built-in default task; "-" → standard
 /// input; otherwise the file. Prints the diagnostics (warnings too) to
 /// `err` as "source: path: message". Returns nullopt on any error, or on

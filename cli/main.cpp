@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   std::vector<gur::cli::Command> commands = {
       gur::cli::add_validate(app),
       gur::cli::add_describe(app),
+      gur::cli::add_eval(app),
+      gur::cli::add_estimate(app),
   };
 
   try {

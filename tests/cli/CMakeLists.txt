@@ -59,3 +59,35 @@ gur_cli_test("describe --json" EXIT 0
   STDOUT ".name.: .peg-in-hole.,.*.units.: .mm.*.label.: .A:A\\.e0-B0\\.v0."
   ARGS describe --json)
 gur_cli_test("describe rejects an invalid file" EXIT 2 STDERR "clockwise" ARGS describe ${data}/clockwise.json)
+
+# eval
+set(query ${data}/estimate-query.json)
+gur_cli_test("eval --help" EXIT 0 STDOUT "standard input" ARGS eval --help)
+gur_cli_test("eval answers an estimate query" EXIT 0
+  STDOUT ".contact.: .B:A\\.v0-B0\\.e5.*.beta_max.: 0\\.0066.*.steps.*.status.: .ok.*.beta_range.*.beta_e.*.vertex_estimate.*.vertex_radius.*.vertex_estimate_T.*.edge.*.psi.*.d_f.*.status.: .inconsistent_vertex."
+  STDIN ${query} ARGS eval)
+gur_cli_test("eval --input reads a file, --indent -1 writes one line" EXIT 0
+  STDOUT "^[{][^\n]*[}]\n$" ARGS eval --input ${query} --indent -1)
+gur_cli_test("eval names the path of a bad observation" EXIT 2
+  STDOUT ".error.:[{].path.:.estimate\\.observations\\[0\\]\\[2\\]..*finite number"
+  STDIN ${data}/estimate-bad.json ARGS eval --indent -1)
+gur_cli_test("eval refuses malformed JSON with exit 2" EXIT 2 STDOUT ".error.*line 1"
+  STDIN ${data}/observations.csv ARGS eval)
+gur_cli_test("eval refuses a task error at its path" EXIT 2
+  STDOUT ".path.: .task\\.static\\[0\\]\\.vertices\\[3\\]\\[1\\]."
+  STDIN ${data}/estimate-bad-task.json ARGS eval)
+gur_cli_test("eval explains that a task file is not a query" EXIT 2 STDOUT "task file.*wrap"
+  STDIN ${example} ARGS eval)
+
+# estimate
+gur_cli_test("estimate --help" EXIT 0 STDOUT "--observations" ARGS estimate --help)
+gur_cli_test("estimate prints a table" EXIT 0
+  STDOUT "B:A\\.v0-B0\\.e5.*beta_max.*step.*status.*1 ok.*3 inconsistent_vertex.*2 of 3 observations accepted"
+  ARGS estimate --task ${example} --contact "{\"type\": \"B\", \"vertex\": 0, \"object\": 0, \"edge\": 5}"
+       --observations ${data}/observations.csv)
+gur_cli_test("estimate takes a label and --json" EXIT 0 STDOUT ".contact.: .B:A\\.v0-B0\\.e5..*.steps."
+  ARGS estimate --task ${example} --contact B:A.v0-B0.e5 --observations ${data}/observations.csv --json)
+gur_cli_test("estimate names the bad CSV line" EXIT 2 STDERR "observations-bad\\.csv:1: expected 3"
+  ARGS estimate --task ${example} --contact B:A.v0-B0.e5 --observations ${data}/observations-bad.csv)
+gur_cli_test("estimate refuses an out-of-range contact" EXIT 2 STDERR "--contact.*out of range|does not exist"
+  ARGS estimate --task ${example} --contact B:A.v9-B0.e5 --observations ${data}/observations.csv)

@@ -1,0 +1,197 @@
+// gur estimate --task FILE --contact JSON --observations FILE.csv [--json]:
+// runs the on-line estimator of one basic contact over observed
+// configurations (x,y,phi per line) and prints a table, or the `gur eval`
+// answer with --json.
+#include <CLI/CLI.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "format.hpp"
+#include "gur/fast/estimator.hpp"
+#include "gur/io/json.hpp"
+#include "gur/io/query.hpp"
+
+namespace gur::cli {
+
+namespace {
+
+using gur::fast::Config;
+using gur::fast::Diagnostic;
+using gur::fast::Severity;
+
+struct EstimateOptions {
+  std::string task;
+  std::string contact;
+  std::string observations;
+  bool json = false;
+};
+
+// Parses one CSV field as a finite double; the whole field must be a number.
+bool parse_field(const std::string& field, double& out) {
+  std::size_t b = field.find_first_not_of(" \t");
+  std::size_t e = field.find_last_not_of(" \t\r");
+  if (b == std::string::npos) return false;
+  const std::string s = field.substr(b, e - b + 1);
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && errno != ERANGE && std::isfinite(out);
+}
+
+// The observations file: one configuration "x,y,phi" (phi in radians) per
+// line; blank lines and lines starting with '#' are skipped, and a first
+// line "x,y,phi" is taken as a header.
+std::optional<std::vector<Config>> read_observations(const std::string& path,
+                                                     std::vector<Diagnostic>& ds) {
+  const auto text = path == "-" ? read_stdin(ds) : read_file(path, ds);
+  if (!text) return std::nullopt;
+  std::vector<Config> out;
+  std::istringstream in(*text);
+  std::string line;
+  std::size_t lineno = 0;
+  bool any_data = false;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::vector<std::string> fields;
+    std::stringstream ls(line);
+    std::string f;
+    while (std::getline(ls, f, ',')) fields.push_back(f);
+    if (!line.empty() && line.back() == ',') fields.emplace_back();
+    const std::string where = path + ":" + std::to_string(lineno);
+    if (!any_data && fields.size() == 3) {
+      std::string h;
+      for (const auto& x : fields) {
+        for (char ch : x) {
+          if (ch != ' ' && ch != '\t' && ch != '\r') h += ch;
+        }
+        h += ',';
+      }
+      if (h == "x,y,phi,") continue;
+    }
+    any_data = true;
+    if (fields.size() != 3) {
+      ds.push_back({Severity::error, where, "wrong_length",
+                    "expected 3 comma-separated numbers x,y,phi, got " +
+                        std::to_string(fields.size()) + " fields"});
+      continue;
+    }
+    Config c;
+    double* dst[3] = {&c.x, &c.y, &c.phi};
+    static const char* const names[3] = {"x", "y", "phi"};
+    bool ok = true;
+    for (int i = 0; i < 3; ++i) {
+      if (!parse_field(fields[static_cast<std::size_t>(i)], *dst[i])) {
+        ds.push_back({Severity::error, where, "not_finite",
+                      std::string(names[i]) + ": expected a finite number, got \"" +
+                          gur::io::sanitize_utf8(fields[static_cast<std::size_t>(i)]) + "\""});
+        ok = false;
+      }
+    }
+    if (ok) out.push_back(c);
+    if (out.size() > gur::io::kMaxObservations) {
+      ds.push_back({Severity::error, where, "too_large",
+                    "more than " + std::to_string(gur::io::kMaxObservations) + " observations"});
+      return std::nullopt;
+    }
+  }
+  if (gur::fast::has_errors(ds)) return std::nullopt;
+  return out;
+}
+
+std::string cell(const gur::io::OrderedJson& j, const char* fmt) {
+  if (!j.is_number()) return "-";
+  return strf(fmt, j.get<double>());
+}
+
+int run_estimate(const EstimateOptions& o) {
+  const auto loaded = load_task(o.task, std::cerr);
+  if (!loaded) return kExitBadInput;
+  std::vector<Diagnostic> ds;
+  // --contact: a JSON contact object, or a label such as B:A.v0-B0.e3.
+  gur::io::Json contact_json;
+  const auto parsed = gur::io::parse_json(o.contact, ds, "--contact");
+  if (parsed && !gur::fast::has_errors(ds)) {
+    contact_json = *parsed;
+  } else {
+    ds.clear();
+    contact_json = o.contact;  // try it as a label
+  }
+  gur::io::Json body = {{"contact", contact_json}, {"observations", gur::io::Json::array()}};
+  const auto q0 = gur::io::estimate_query_from_json(body, loaded->task, ds, "");
+  for (Diagnostic& d : ds) d.path = d.path == "contact" ? "--contact" : d.path;
+  auto obs = read_observations(o.observations, ds);
+  if (!q0 || !obs) {
+    print_diagnostics(std::cerr, "gur estimate", ds);
+    return kExitBadInput;
+  }
+  gur::io::EstimateQuery q = *q0;
+  q.observations = std::move(*obs);
+  const gur::io::OrderedJson a = gur::io::answer_estimate(loaded->task, q);
+  if (a.contains("error")) {
+    std::cerr << "gur estimate: " << a["error"]["path"].get<std::string>() << ": "
+              << a["error"]["message"].get<std::string>() << '\n';
+    return kExitBadInput;
+  }
+  if (o.json) {
+    std::cout << a.dump(2) << '\n';
+    return kExitOk;
+  }
+  const bool type_b = a["type"] == "B";
+  std::cout << "contact " << a["contact"].get<std::string>() << " (type-" << (type_b ? "B" : "A")
+            << ") of task \"" << loaded->task.name
+            << "\"; beta_max = " << cell(a["beta_max"], "%.6g") << " rad ("
+            << a["beta_max_case"].get<std::string>() << ")\n";
+  std::cout << strf("%5s %-20s %11s %11s %11s %11s %11s %11s %11s %9s %11s %11s\n", "step",
+                    "status", "x", "y", "phi", "beta_m", "beta_M", "beta_e", "vertex_x", "vertex_y",
+                    "radius", "d_f");
+  std::size_t i = 0;
+  for (const auto& s : a["steps"]) {
+    const auto& ob = s["observation"];
+    const auto& br = s["beta_range"];
+    const auto& ve = s["vertex_estimate"];
+    std::cout << strf(
+        "%5zu %-20s %11.6g %11.6g %11.6g %11s %11s %11s %11s %9s %11s %11s\n", ++i,
+        s["status"].get<std::string>().c_str(), ob[0].get<double>(), ob[1].get<double>(),
+        ob[2].get<double>(), br.is_array() ? cell(br[0], "%.4e").c_str() : "-",
+        br.is_array() ? cell(br[1], "%.4e").c_str() : "-", cell(s["beta_e"], "%.4e").c_str(),
+        ve.is_array() ? cell(ve[0], "%.6g").c_str() : "-",
+        ve.is_array() ? cell(ve[1], "%.6g").c_str() : "-", cell(s["vertex_radius"], "%.3e").c_str(),
+        cell(s["d_f"], "%.6g").c_str());
+  }
+  const auto& steps = a["steps"];
+  std::size_t accepted = steps.empty() ? 0 : steps.back()["accepted"].get<std::size_t>();
+  std::cout << accepted << " of " << steps.size() << " observations accepted\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_estimate(CLI::App& parent) {
+  auto o = std::make_shared<EstimateOptions>();
+  CLI::App* cmd = parent.add_subcommand(
+      "estimate",
+      "Run the on-line estimator of one basic contact over observed configurations and print "
+      "the estimates after each observation (a table, or the gur eval answer with --json).");
+  cmd->add_option("--task", o->task, "Task file (gur-task/1), or - for standard input")->required();
+  cmd->add_option("--contact", o->contact,
+                  "The basic contact: JSON such as '{\"type\": \"B\", \"vertex\": 0, \"object\": "
+                  "0, \"edge\": 5}', or its label B:A.v0-B0.e5")
+      ->required();
+  cmd->add_option("--observations", o->observations,
+                  "CSV file of observed configurations, one x,y,phi per line (phi in radians; "
+                  "'#' comments and an x,y,phi header allowed)")
+      ->required();
+  add_json_flag(*cmd, o->json);
+  return {cmd, [o] { return run_estimate(*o); }};
+}
+
+}  // namespace gur::cli

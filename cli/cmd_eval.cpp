@@ -1,0 +1,73 @@
+// gur eval: one JSON query on standard input, one JSON answer on standard
+// output (docs/eval.md). Bad queries get {"error": {"path", "message",
+// "code"}, "errors": [...]} and exit code 2.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "eval_exact.hpp"
+#include "gur/io/query.hpp"
+
+namespace gur::cli {
+
+namespace {
+
+struct EvalOptions {
+  std::string input = "-";
+  int indent = 2;
+};
+
+int answer(const gur::io::OrderedJson& j, int indent, int code) {
+  std::cout << j.dump(indent < 0 ? -1 : indent) << '\n';
+  return code;
+}
+
+int run_eval(const EvalOptions& o) {
+  std::vector<gur::fast::Diagnostic> ds;
+  std::optional<std::string> text;
+  if (o.input == "-") {
+    text = read_stdin(ds);
+  } else {
+    text = read_file(o.input, ds);
+  }
+  if (!text) return answer(gur::io::error_answer(ds), o.indent, kExitBadInput);
+  auto env = gur::io::parse_query(*text, ds);
+  if (!env) return answer(gur::io::error_answer(ds), o.indent, kExitBadInput);
+
+  switch (env->kind) {
+    case gur::io::QueryKind::estimate: {
+      const auto q = gur::io::estimate_query_from_json(env->body, env->task, ds, env->body_path);
+      if (!q) return answer(gur::io::error_answer(ds), o.indent, kExitBadInput);
+      const gur::io::OrderedJson a = gur::io::answer_estimate(env->task, *q);
+      return answer(a, o.indent, a.contains("error") ? kExitBadInput : kExitOk);
+    }
+    case gur::io::QueryKind::slice:
+    case gur::io::QueryKind::partition: {
+      int code = kExitOk;
+      const gur::io::OrderedJson a = answer_exact_query(*env, code);
+      return answer(a, o.indent, code);
+    }
+  }
+  return kExitBadInput;
+}
+
+}  // namespace
+
+Command add_eval(CLI::App& parent) {
+  auto o = std::make_shared<EvalOptions>();
+  CLI::App* cmd = parent.add_subcommand(
+      "eval",
+      "Answer one JSON query read from standard input with one JSON answer on standard output "
+      "(docs/eval.md): {\"task\": {...}, \"estimate\": {\"contact\": {...}, \"observations\": "
+      "[[x, y, phi], ...]}}. A bad query gets {\"error\": {\"path\", \"message\"}} and exit 2.");
+  cmd->add_option("--input", o->input, "Read the query from this file instead of standard input")
+      ->capture_default_str();
+  cmd->add_option("--indent", o->indent, "Indentation of the answer; -1 for one line")
+      ->capture_default_str();
+  return {cmd, [o] { return run_eval(*o); }};
+}
+
+}  // namespace gur::cli
