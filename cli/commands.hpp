@@ -20,5 +20,6 @@ Command add_validate(CLI::App& parent);
 Command add_describe(CLI::App& parent);
 Command add_eval(CLI::App& parent);
 Command add_estimate(CLI::App& parent);
+Command add_demo(CLI::App& parent);
 
 }  // namespace gur::cli

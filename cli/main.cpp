@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
       gur::cli::add_describe(app),
       gur::cli::add_eval(app),
       gur::cli::add_estimate(app),
+      gur::cli::add_demo(app),
   };
 
   try {

@@ -91,3 +91,15 @@ gur_cli_test("estimate names the bad CSV line" EXIT 2 STDERR "observations-bad\\
   ARGS estimate --task ${example} --contact B:A.v0-B0.e5 --observations ${data}/observations-bad.csv)
 gur_cli_test("estimate refuses an out-of-range contact" EXIT 2 STDERR "--contact.*out of range|does not exist"
   ARGS estimate --task ${example} --contact B:A.v9-B0.e5 --observations ${data}/observations.csv)
+
+# demo (the README's main job)
+gur_cli_test("demo --help" EXIT 0 STDOUT "--seed.*--steps" ARGS demo --help)
+gur_cli_test("demo shows the uncertainty shrinking, soundly" EXIT 0
+  STDOUT "seed 1.*approach.*B:A\\.v1-B0\\.e2.*insertion.*B:A\\.v0-B0\\.e5.*A:A\\.e1-B0\\.v3.*summary.*% less.*soundness: every actual vertex"
+  STDOUT_NOT " NO\n" ARGS demo)
+foreach(seed 2 3 5 8 13 21)
+  gur_cli_test("demo is sound for seed ${seed}" EXIT 0 STDOUT "soundness: every" ARGS demo --seed ${seed} --steps 12)
+endforeach()
+gur_cli_test("demo --json" EXIT 0 STDOUT ".seed.: 4.*.tracks.*.beta_width.*.cface_error_modified.*.sound.: true"
+  ARGS demo --json --seed 4)
+gur_cli_test("demo refuses a bad --steps" EXIT 2 STDERR "--steps" ARGS demo --steps 0)
