@@ -1,0 +1,421 @@
+// The float C-slice (docs/cell-partition.md §8): candidates, their
+// crossings, and the pieces of C_contact with their contacts, each decision
+// certified against an a priori error bound or reported as uncertain.
+#include "gur/fast/slice.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <tuple>
+
+#include "gur/fast/bounds.hpp"
+#include "gur/fast/predicates.hpp"
+
+namespace gur::fast {
+
+namespace {
+
+constexpr double u = kUnitRoundoff;
+
+// Every bound below is computed in floating point itself; multiplying it by
+// kSafety (1 + 2⁻⁴⁰) absorbs the rounding of its own evaluation, which is a
+// few u relative.
+constexpr double kSafety = 1.0 + 0x1p-40;
+
+enum class Tri : unsigned char { no, yes, maybe };
+
+Tri positive(double value, double bound) {
+  if (value > bound) return Tri::yes;
+  if (value < -bound) return Tri::no;
+  return Tri::maybe;
+}
+Tri non_negative(double value, double bound) {
+  if (value > bound) return Tri::yes;
+  if (value < -bound) return Tri::no;
+  return Tri::maybe;  // within the bound of 0: the exact value may be 0, ≥ 0 or < 0
+}
+Tri tri_and(Tri a, Tri b) {
+  if (a == Tri::no || b == Tri::no) return Tri::no;
+  if (a == Tri::yes && b == Tri::yes) return Tri::yes;
+  return Tri::maybe;
+}
+Tri tri_or(Tri a, Tri b) {
+  if (a == Tri::yes || b == Tri::yes) return Tri::yes;
+  if (a == Tri::no && b == Tri::no) return Tri::no;
+  return Tri::maybe;
+}
+
+// The orientation det[b − a, c − a] of three computed points, each
+// coordinate within E of the exact point's.
+//   Rounding of the evaluation on the float inputs (Shewchuk 1997,
+//   ccwerrboundA): (3u + 16u²)(|dx1·dy2| + |dy1·dx2|).
+//   Perturbation of the inputs: every difference moves by at most 2E, so the
+//   determinant moves by at most 2E(|dx1| + |dy1| + |dx2| + |dy2|) + 8E².
+struct Orient {
+  double value = 0.0;
+  double bound = 0.0;
+  bool certain() const { return std::fabs(value) > bound; }
+  int sign() const { return value > 0 ? 1 : (value < 0 ? -1 : 0); }
+};
+
+Orient orient(Vec2 a, Vec2 b, Vec2 c, double E) {
+  const double dx1 = b.x - a.x, dy1 = b.y - a.y, dx2 = c.x - a.x, dy2 = c.y - a.y;
+  const double det = dx1 * dy2 - dy1 * dx2;
+  const double perm = std::fabs(dx1 * dy2) + std::fabs(dy1 * dx2);
+  const double sum = std::fabs(dx1) + std::fabs(dy1) + std::fabs(dx2) + std::fabs(dy2);
+  const double bound = kSafety * ((3 * u + 16 * u * u) * perm + 2 * E * sum + 8 * E * E);
+  return {det, bound};
+}
+
+// Relation of two segments, each end within E of the exact one.
+enum class Rel : unsigned char { disjoint, cross, uncertain };
+
+struct Crossing {
+  double s = 0.0, s_err = 0.0;  // parameter along the first segment
+  double r = 0.0, r_err = 0.0;  // parameter along the second
+};
+
+// s = a / (a − b) for a, b of opposite signs, with |Δa| ≤ α, |Δb| ≤ β:
+//   |Δs| ≤ (α|b| + β|a|) / ((|a| + |b|)(|a| + |b| − α − β)), plus 4u for the
+//   evaluation.
+std::pair<double, double> ratio(const Orient& a, const Orient& b) {
+  const double sum = std::fabs(a.value) + std::fabs(b.value);
+  const double s = a.value / (a.value - b.value);
+  const double den = sum * (sum - a.bound - b.bound);
+  const double err =
+      den > 0
+          ? kSafety * ((a.bound * std::fabs(b.value) + b.bound * std::fabs(a.value)) / den + 4 * u)
+          : std::numeric_limits<double>::infinity();
+  return {s, err};
+}
+
+Rel relate(Vec2 p0, Vec2 p1, Vec2 q0, Vec2 q1, double E, Crossing* x) {
+  // Bounding boxes apart by more than both errors: disjoint (this also
+  // separates collinear segments, whose orientations cannot be certified).
+  if (std::max(p0.x, p1.x) + 2 * E < std::min(q0.x, q1.x) ||
+      std::max(q0.x, q1.x) + 2 * E < std::min(p0.x, p1.x) ||
+      std::max(p0.y, p1.y) + 2 * E < std::min(q0.y, q1.y) ||
+      std::max(q0.y, q1.y) + 2 * E < std::min(p0.y, p1.y)) {
+    return Rel::disjoint;
+  }
+  const Orient o1 = orient(p0, p1, q0, E), o2 = orient(p0, p1, q1, E);
+  if (o1.certain() && o2.certain() && o1.sign() == o2.sign()) return Rel::disjoint;
+  const Orient o3 = orient(q0, q1, p0, E), o4 = orient(q0, q1, p1, E);
+  if (o3.certain() && o4.certain() && o3.sign() == o4.sign()) return Rel::disjoint;
+  if (o1.certain() && o2.certain() && o3.certain() && o4.certain() && o1.sign() != o2.sign() &&
+      o3.sign() != o4.sign()) {
+    if (x) {
+      std::tie(x->s, x->s_err) = ratio(o3, o4);
+      std::tie(x->r, x->r_err) = ratio(o1, o2);
+    }
+    return Rel::cross;
+  }
+  return Rel::uncertain;
+}
+
+// A point in a closed polygon (ray casting to +x), for a point and polygon
+// both within E: yes / no / maybe.
+Tri inside(Vec2 p, const std::vector<Vec2>& poly, double E) {
+  bool in = false;
+  const std::size_t n = poly.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const Vec2 a = poly[j], b = poly[(j + 1) % n];
+    // Both comparisons with p.y must be certain (2E: both sides move).
+    if (std::fabs(a.y - p.y) <= 2 * E || std::fabs(b.y - p.y) <= 2 * E) return Tri::maybe;
+    if ((a.y > p.y) == (b.y > p.y)) continue;
+    const Orient o = orient(a, b, p, E);
+    if (!o.certain()) return Tri::maybe;
+    // Edge going up with p on its left, or going down with p on its right:
+    // the edge crosses the ray to the right of p.
+    if ((b.y > a.y) == (o.sign() > 0)) in = !in;
+  }
+  return in ? Tri::yes : Tri::no;
+}
+
+// Whether closed polygons a (vertices within E) and b (exact) intersect, for
+// a placement off every candidate (so the exact answer is overlap or a
+// positive distance).
+Tri polygons_intersect(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double E) {
+  bool all_disjoint = true;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      const Rel r = relate(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()], E, nullptr);
+      if (r == Rel::cross) return Tri::yes;
+      if (r == Rel::uncertain) all_disjoint = false;
+    }
+  }
+  if (!all_disjoint) return Tri::maybe;
+  return tri_or(inside(a.front(), b, E), inside(b.front(), a, E));
+}
+
+bool contact_less(const Contact& a, const Contact& b) {
+  const auto key = [](const Contact& c) {
+    return c.type == ContactType::A ? std::array<std::uint32_t, 4>{0, c.edge, c.object, c.vertex}
+                                    : std::array<std::uint32_t, 4>{1, c.vertex, c.object, c.edge};
+  };
+  return key(a) < key(b);
+}
+
+Vec2 edge_normal(const std::vector<Vec2>& v, std::size_t i) {
+  const Vec2 d = v[(i + 1) % v.size()] - v[i];
+  return perp_cw(d);
+}
+
+// A candidate with its structural end identities: an end of a candidate is
+// the vertex–vertex contact (vertex i of A, object k, vertex j of B_k).
+struct Cand {
+  CFaceSegment seg;
+  std::array<std::uint32_t, 3> end0, end1;
+  std::vector<std::pair<Crossing, std::uint32_t>> crossings;  // with candidate index
+  bool uncertain = false;
+};
+
+}  // namespace
+
+Slice compute_slice(const Task& task, double phi) {
+  return compute_slice(task, Rotation::of(phi), kLibmRelative);
+}
+
+Slice compute_slice(const Task& task, Rotation r, double rho) {
+  Slice out;
+  out.rotation = r;
+  out.rotation_err = rho;
+  const std::vector<Vec2>& a = task.moving.vertices;
+  const std::size_t na = a.size();
+
+  // Error of a rotated vector R v, per coordinate, against the exact
+  // rotation: the float products and sum (γ₂ on |c|·|vx| + |s|·|vy| with
+  // |c|, |s| ≤ 1 + ρ) plus the rotation's own error ρ(|vx| + |vy|).
+  const double rot_rel = kSafety * (gamma(2) * (1 + rho) + rho);
+  double la = 0, lb = 0;
+  for (const Vec2& v : a) la = std::max(la, std::fabs(v.x) + std::fabs(v.y));
+  for (const Polygon& b : task.statics) {
+    for (const Vec2& v : b.vertices) lb = std::max(lb, std::max(std::fabs(v.x), std::fabs(v.y)));
+  }
+  // A candidate end b − R a: the rotation's error, then the subtraction's
+  // rounding u·|b − R a| ≤ u(|b| + (1 + ρ)|a|₁).
+  const double E = kSafety * (u * (lb + (1 + rho) * la) + (1 + u) * rot_rel * la);
+  out.point_err = E;
+  const auto rot = [&](Vec2 v) { return r.apply(v); };
+  const auto convex = [](const std::vector<Vec2>& v, std::size_t i) {
+    const std::size_t n = v.size();
+    return orient2d(v[(i + n - 1) % n], v[i], v[(i + 1) % n]) != Sign::negative;
+  };
+
+  std::vector<Cand> cands;
+  const auto add = [&](Contact c, Tri ok, Vec2 s, Vec2 t, std::array<std::uint32_t, 3> e0,
+                       std::array<std::uint32_t, 3> e1) {
+    if (ok == Tri::no) return;
+    Cand cd;
+    cd.seg = {c, s, t, ok == Tri::maybe};
+    cd.end0 = e0;
+    cd.end1 = e1;
+    cd.uncertain = ok == Tri::maybe;
+    cands.push_back(cd);
+  };
+  // Type-A: edge i of A against convex vertex j of B_k; −R m_i in the closed
+  // cone (n_{j−1}, n_j). cross(n, u) and dot(n, u) with u = −R m (error
+  // rot_rel·|m|₁ per coordinate) and exact n: γ₂ on the float products plus
+  // the perturbation of u times |n|₁.
+  for (std::uint32_t i = 0; i < na; ++i) {
+    const Vec2 m = edge_normal(a, i);
+    const Vec2 uu = -rot(m);
+    const double em = rot_rel * (std::fabs(m.x) + std::fabs(m.y));
+    for (std::uint32_t k = 0; k < task.statics.size(); ++k) {
+      const std::vector<Vec2>& b = task.statics[k].vertices;
+      const std::uint32_t nb = static_cast<std::uint32_t>(b.size());
+      for (std::uint32_t j = 0; j < nb; ++j) {
+        if (!convex(b, j)) continue;
+        const Vec2 n1 = edge_normal(b, (j + nb - 1) % nb), n2 = edge_normal(b, j);
+        const auto bound = [&](Vec2 n) {
+          return kSafety * (gamma(2) * (std::fabs(n.x * uu.y) + std::fabs(n.y * uu.x) +
+                                        std::fabs(n.x * uu.x) + std::fabs(n.y * uu.y)) +
+                            em * (std::fabs(n.x) + std::fabs(n.y)));
+        };
+        const Tri ok = tri_and(
+            tri_and(non_negative(cross(n1, uu), bound(n1)), non_negative(cross(uu, n2), bound(n2))),
+            tri_or(positive(dot(n1, uu), bound(n1)), positive(dot(n2, uu), bound(n2))));
+        add({ContactType::A, j, i, k}, ok, b[j] - rot(a[i]), b[j] - rot(a[(i + 1) % na]), {i, k, j},
+            {static_cast<std::uint32_t>((i + 1) % na), k, j});
+      }
+    }
+  }
+  // Type-B: convex vertex i of A against edge j of B_k; −n_j in the closed
+  // cone (R m_{i−1}, R m_i).
+  for (std::uint32_t i = 0; i < na; ++i) {
+    if (!convex(a, i)) continue;
+    const Vec2 m1r = edge_normal(a, (i + na - 1) % na), m2r = edge_normal(a, i);
+    const Vec2 m1 = rot(m1r), m2 = rot(m2r);
+    const double e1 = rot_rel * (std::fabs(m1r.x) + std::fabs(m1r.y));
+    const double e2 = rot_rel * (std::fabs(m2r.x) + std::fabs(m2r.y));
+    for (std::uint32_t k = 0; k < task.statics.size(); ++k) {
+      const std::vector<Vec2>& b = task.statics[k].vertices;
+      const std::uint32_t nb = static_cast<std::uint32_t>(b.size());
+      for (std::uint32_t j = 0; j < nb; ++j) {
+        const Vec2 uu = -edge_normal(b, j);
+        const auto bound = [&](Vec2 m, double em) {
+          return kSafety * (gamma(2) * (std::fabs(m.x * uu.y) + std::fabs(m.y * uu.x) +
+                                        std::fabs(m.x * uu.x) + std::fabs(m.y * uu.y)) +
+                            em * (std::fabs(uu.x) + std::fabs(uu.y)));
+        };
+        const Tri ok = tri_and(
+            tri_and(non_negative(cross(m1, uu), bound(m1, e1)),
+                    non_negative(cross(uu, m2), bound(m2, e2))),
+            tri_or(positive(dot(m1, uu), bound(m1, e1)), positive(dot(m2, uu), bound(m2, e2))));
+        add({ContactType::B, i, j, k}, ok, b[j] - rot(a[i]), b[(j + 1) % nb] - rot(a[i]), {i, k, j},
+            {i, k, (j + 1) % nb});
+      }
+    }
+  }
+
+  // Pairs: shared structural ends, crossings, and everything else uncertain.
+  const std::size_t nc = cands.size();
+  for (std::size_t i = 0; i < nc; ++i) {
+    for (std::size_t j = i + 1; j < nc; ++j) {
+      Cand& p = cands[i];
+      Cand& q = cands[j];
+      const Vec2 p0 = p.seg.source, p1 = p.seg.target, q0 = q.seg.source, q1 = q.seg.target;
+      const bool shared =
+          p.end0 == q.end0 || p.end0 == q.end1 || p.end1 == q.end0 || p.end1 == q.end1;
+      if (shared) {
+        // They meet at the shared end; anything more is a collinear overlap.
+        const Vec2 other_q = (p.end0 == q.end0 || p.end1 == q.end0) ? q1 : q0;
+        const Vec2 other_p = (p.end0 == q.end0 || p.end0 == q.end1) ? p1 : p0;
+        if (!orient(p0, p1, other_q, E).certain() || !orient(q0, q1, other_p, E).certain()) {
+          p.uncertain = q.uncertain = true;
+        }
+        continue;
+      }
+      Crossing x;
+      const Rel rel = relate(p0, p1, q0, q1, E, &x);
+      if (rel == Rel::disjoint) continue;
+      if (rel == Rel::uncertain) {
+        p.uncertain = q.uncertain = true;
+        continue;
+      }
+      p.crossings.push_back({x, static_cast<std::uint32_t>(j)});
+      Crossing y{x.r, x.r_err, x.s, x.s_err};
+      q.crossings.push_back({y, static_cast<std::uint32_t>(i)});
+    }
+  }
+
+  // Vertices: structural ends and crossings.
+  std::map<std::array<std::uint32_t, 3>, std::uint32_t> end_vertex;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> cross_vertex;
+  const auto end_index = [&](const std::array<std::uint32_t, 3>& id, Vec2 p) {
+    const auto [it, inserted] =
+        end_vertex.try_emplace(id, static_cast<std::uint32_t>(out.vertices.size()));
+    if (inserted) {
+      SliceVertex v;
+      v.p = p;
+      v.err = E;
+      for (const Cand& c : cands) {
+        if (c.end0 == id || c.end1 == id) v.contacts.push_back(c.seg.contact);
+      }
+      std::sort(v.contacts.begin(), v.contacts.end(), contact_less);
+      out.vertices.push_back(std::move(v));
+    }
+    return it->second;
+  };
+  const auto cross_index = [&](std::uint32_t i, std::uint32_t j, Vec2 p, double err) {
+    const auto key = std::minmax(i, j);
+    const auto [it, inserted] =
+        cross_vertex.try_emplace(key, static_cast<std::uint32_t>(out.vertices.size()));
+    if (inserted) {
+      SliceVertex v;
+      v.p = p;
+      v.err = err;
+      v.contacts = {cands[i].seg.contact, cands[j].seg.contact};
+      std::sort(v.contacts.begin(), v.contacts.end(), contact_less);
+      out.vertices.push_back(std::move(v));
+    }
+    return it->second;
+  };
+
+  double scale = la + lb;
+  if (!(scale > 0)) scale = 1;
+  std::vector<std::vector<Vec2>> statics;
+  for (const Polygon& b : task.statics) statics.push_back(b.vertices);
+  std::vector<Vec2> placed(na);
+
+  for (std::uint32_t ci = 0; ci < nc; ++ci) {
+    Cand& c = cands[ci];
+    auto& xs = c.crossings;
+    std::sort(xs.begin(), xs.end(),
+              [](const auto& x, const auto& y) { return x.first.s < y.first.s; });
+    // Order along the face, and distinct from the ends, must be certain.
+    for (std::size_t k = 0; k < xs.size(); ++k) {
+      const Crossing& x = xs[k].first;
+      if (x.s - x.s_err <= 0 || x.s + x.s_err >= 1) c.uncertain = true;
+      if (k + 1 < xs.size() && xs[k + 1].first.s - x.s <= x.s_err + xs[k + 1].first.s_err) {
+        c.uncertain = true;
+      }
+    }
+    const Vec2 p0 = c.seg.source, p1 = c.seg.target, d = p1 - p0;
+    const double len = norm(d);
+    const Vec2 nr = (1.0 / len) * perp_cw(d);  // unit normal towards the free side
+    // Breakpoints along the face: (parameter, vertex).
+    std::vector<std::pair<double, std::uint32_t>> bps;
+    bps.push_back({0.0, end_index(c.end0, p0)});
+    for (const auto& [x, other] : xs) {
+      const Vec2 at = p0 + x.s * d;
+      const double err = kSafety * (E + x.s_err * (std::fabs(d.x) + std::fabs(d.y)) + 2 * E +
+                                    2 * u * (std::fabs(at.x) + std::fabs(at.y)));
+      bps.push_back({x.s, cross_index(ci, other, at, err)});
+    }
+    bps.push_back({1.0, end_index(c.end1, p1)});
+
+    for (std::size_t k = 0; k + 1 < bps.size(); ++k) {
+      const double sm = 0.5 * (bps[k].first + bps[k + 1].first);
+      const Vec2 mid = p0 + sm * d;
+      // How far the free side of this piece reaches along the normal: the
+      // nearest other candidate hit by the ray mid + h·nr.
+      double hmin = std::numeric_limits<double>::infinity();
+      for (std::uint32_t o = 0; o < nc; ++o) {
+        if (o == ci) continue;
+        const Vec2 q0 = cands[o].seg.source, qd = cands[o].seg.target - q0;
+        const double den = cross(nr, qd);
+        if (den == 0) continue;
+        const Vec2 w = q0 - mid;
+        const double h = cross(w, qd) / den;
+        const double along = cross(w, nr) / den;
+        if (h > 0 && along >= -0.01 && along <= 1.01) hmin = std::min(hmin, h);
+      }
+      double delta = std::isfinite(hmin) ? 0.5 * hmin : 0.5 * scale;
+      delta = std::min(delta, 0.5 * scale);
+      // The test point must be clearly off the face: far beyond the errors of
+      // the face's position and of the ray's hit.
+      const double margin =
+          kSafety * (4 * E + 8 * u * (std::fabs(mid.x) + std::fabs(mid.y) + scale));
+      Tri free_side = Tri::maybe;
+      if (delta > margin && (!std::isfinite(hmin) || hmin - delta > margin)) {
+        const Vec2 q = mid + delta * nr;
+        for (std::size_t i = 0; i < na; ++i) placed[i] = q + rot(a[i]);
+        // Placed vertices: the rotation's error and one rounding of the sum.
+        const double eq = kSafety * (u * (std::fabs(q.x) + std::fabs(q.y) + (1 + rho) * la) +
+                                     (1 + u) * rot_rel * la);
+        Tri any = Tri::no;
+        for (const auto& b : statics) any = tri_or(any, polygons_intersect(placed, b, eq));
+        free_side = any == Tri::no ? Tri::yes : (any == Tri::yes ? Tri::no : Tri::maybe);
+      }
+      if (free_side == Tri::no) continue;
+      ContactPiece piece;
+      piece.source = bps[k].second;
+      piece.target = bps[k + 1].second;
+      piece.contact = c.seg.contact;
+      piece.uncertain = c.uncertain || free_side == Tri::maybe;
+      if (free_side == Tri::maybe) ++out.uncertain_decisions;
+      out.pieces.push_back(piece);
+    }
+  }
+  for (const Cand& c : cands) {
+    out.candidates.push_back(c.seg);
+    if (c.uncertain) ++out.uncertain_decisions;
+  }
+  out.uncertain = out.uncertain_decisions > 0;
+  return out;
+}
+
+}  // namespace gur::fast
