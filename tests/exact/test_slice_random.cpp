@@ -111,6 +111,9 @@ void check_slice(const fast::Task& task, const HalfAngle& t) {
     RC_ASSERT(a.a < a.b);
     RC_ASSERT(s.cells[a.a].component == s.cells[a.b].component);
   }
+  // GUR_SLICE_TRACE=1 prints every case before CGAL runs on it: a case that
+  // crashes a process (as CGAL's full convolution can) leaves no RC_LOG, and
+  // this is how the corpus's crash case was found.
   if (std::getenv("GUR_SLICE_TRACE")) std::cerr << describe(task, t) << std::endl;
   const exact::MinkowskiCheck m = exact::check_minkowski(task, s);
   RC_LOG() << m.summary();
