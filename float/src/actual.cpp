@@ -374,8 +374,16 @@ double actual_beta(const Task& nominal, const Task& actual, const Contact& c) {
   return static_cast<double>(beta_of(parts(nominal, actual, c)));
 }
 
+// Whether c exists in both tasks, with the same polygon sizes.
+static bool usable(const Task& nominal, const Task& actual, const Contact& c) {
+  if (!in_range(nominal, c) || !in_range(actual, c)) return false;
+  if (actual.moving.size() != nominal.moving.size()) return false;
+  return actual.statics[c.object].size() == nominal.statics[c.object].size();
+}
+
 RealizedContact realize_contact(const Task& nominal, const Task& actual, const Contact& c,
                                 double phi, double t) {
+  if (!usable(nominal, actual, c) || !std::isfinite(t)) return {};
   const ContactParts p = parts(nominal, actual, c);
   const LD tl = t;
   LV pos;
@@ -393,6 +401,9 @@ RealizedContact realize_contact(const Task& nominal, const Task& actual, const C
 
 RealizedContact realize_contact_near(const Task& nominal, const Task& actual, const Contact& c,
                                      const Config& approx) {
+  if (!usable(nominal, actual, c) || !std::isfinite(approx.x) || !std::isfinite(approx.y)) {
+    return {};
+  }
   const ContactParts p = parts(nominal, actual, c);
   const LV e = p.b - p.a;
   const LD len = norml(e);

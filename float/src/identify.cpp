@@ -210,8 +210,9 @@ IdentifierCreated ContactIdentifier::create(const Task& task) {
 // θ_out = θ_out,T + φ and ν = ψ (B's edge); type-A θ_out is B's and
 // ν = ψ_T + φ: x = y + φ, resp. y − φ, with y precomputed.
 ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c) const noexcept {
-  const Entry& e = entries_[index];
   ContactVerdict v;
+  if (index >= entries_.size()) return v;
+  const Entry& e = entries_[index];
   v.contact = e.contact;
   v.beta_max = upper(e.beta_max);
   const ObservedContact o = observe_contact(e.prepared, c);

@@ -145,6 +145,18 @@ TEST_CASE("actual: realized contacts hold at the requested point", "[actual]") {
   }
 }
 
+TEST_CASE("actual: contacts that do not exist are not realized", "[actual]") {
+  const Task t = default_task();
+  CHECK_FALSE(realize_contact(t, t, Contact{ContactType::B, 9, 0, 0}, 0.0, 0.5).ok);
+  CHECK_FALSE(realize_contact(t, t, Contact{ContactType::A, 0, 0, 4}, 0.0, 0.5).ok);
+  CHECK_FALSE(realize_contact(t, t, kLeftWall, NAN, 0.5).ok);
+  CHECK_FALSE(realize_contact(t, t, kLeftWall, 0.0, INFINITY).ok);
+  CHECK_FALSE(realize_contact_near(t, t, kLeftWall, {NAN, 0.0, 0.0}).ok);
+  Task fewer = t;
+  fewer.statics[0].vertices.pop_back();
+  CHECK_FALSE(realize_contact(t, fewer, kLeftWall, 0.0, 0.5).ok);
+}
+
 TEST_CASE("actual: realize_contact_near moves along the C-face normal", "[actual]") {
   const Task t = default_task();
   // On the nominal task, A.v0 against the left wall x = −5.2 at φ = 0: from

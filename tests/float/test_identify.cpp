@@ -198,6 +198,8 @@ TEST_CASE("identify: invalid configurations and short buffers", "[identify]") {
   CHECK(s.compatible == 2);
   CHECK(s.excluded == 62);
   CHECK(s.uncertain == 0);
+  CHECK(id.classify(id.size(), {-0.2, -5.0, 0.0}).verdict == Compatibility::uncertain);
+  CHECK(id.classify(0, {NAN, -5.0, 0.0}).test == ContactTest::none);
   CHECK(std::string(to_string(IdentifyStatus::buffer_too_small)) == "buffer_too_small");
   CHECK(std::string(to_string(ContactTest::free_side)) == "free_side");
   CHECK(std::string(to_string(Compatibility::uncertain)) == "uncertain");

@@ -92,12 +92,14 @@ ToleranceCheck check_tolerances(const Task& nominal, const Task& actual);
 
 /// The actual deviation β of an edge's orientation: the angle from the
 /// nominal edge direction to the actual one, in (−π, π] (own frame).
+/// Precondition: c exists in both tasks.
 double actual_beta(const Task& nominal, const Task& actual, const Contact& c);
 
 /// A basic contact realized with an actual geometry.
 struct RealizedContact {
-  /// false when the actual edge is degenerate or an input is not finite
-  /// (then every other field is 0).
+  /// false when the contact does not exist in both tasks (or their polygons
+  /// differ in size), the actual edge is degenerate or an input is not
+  /// finite (then every other field is 0).
   bool ok = false;
   /// The configuration (doubles) at which the actual contact holds, up to
   /// `residual`.
@@ -126,8 +128,7 @@ struct RealizedContact {
 
 /// The configuration at orientation phi at which the actual contact vertex
 /// touches the actual edge at a + t(b − a) (t may be outside [0, 1]: then
-/// only the supporting line is touched). Precondition: in_range(nominal, c)
-/// and actual has the same structure as nominal.
+/// only the supporting line is touched).
 RealizedContact realize_contact(const Task& nominal, const Task& actual, const Contact& c,
                                 double phi, double t);
 

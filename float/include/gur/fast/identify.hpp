@@ -152,8 +152,8 @@ class ContactIdentifier {
   IdentifySummary identify(const Config& c_o, std::span<ContactVerdict> out) const noexcept;
   /// The same, allocating the result; empty when c_o is invalid.
   std::vector<ContactVerdict> identify(const Config& c_o) const;
-  /// One contact (index into contacts()). Precondition: index < size() and
-  /// c_o valid (an invalid c_o gives an uncertain verdict with test none).
+  /// One contact (index into contacts()). An index out of range or an
+  /// invalid c_o gives an uncertain verdict with test none.
   ContactVerdict classify(std::size_t index, const Config& c_o) const noexcept;
 
   /// The per-contact data (public for tests and tools; built by create()).
