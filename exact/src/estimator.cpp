@@ -1,9 +1,7 @@
 // The estimated edge (29)–(30) and the exact estimator (estimator.hpp), with
-// the exact check (CORE::Expr, at φ_t) that the modified C-face of an
-// observed contact passes through the observed position.
+// the exact check (at φ_t, in Q(√k)) that the modified C-face of an observed
+// contact passes through the observed position.
 #include "gur/exact/estimator.hpp"
-
-#include <CGAL/CORE_Expr.h>
 
 #include <stdexcept>
 
@@ -68,82 +66,33 @@ EdgeIv estimated_edge_iv(const Obs& o, const Ival& beta_e, const Ival& vx, const
 }
 
 // ---------------------------------------------------------------------------
-// The exact check, with CORE::Expr
+// The exact check
 // ---------------------------------------------------------------------------
 
-using CORE::Expr;
-
-Expr ex(const Q& q) { return Expr(CORE::BigRat(q.mpq())); }
-Expr ex(const QS& x) {
-  if (sign(x.b) == 0 || sign(x.k) == 0) return ex(x.a);
-  return ex(x.a) + ex(x.b) * CORE::sqrt(ex(x.k));
-}
-
-struct E2 {
-  Expr x, y;
-};
-E2 ex(const QS2& v) { return {ex(v.x), ex(v.y)}; }
-E2 operator+(const E2& a, const E2& b) { return {a.x + b.x, a.y + b.y}; }
-E2 operator-(const E2& a, const E2& b) { return {a.x - b.x, a.y - b.y}; }
-E2 operator-(const E2& a) { return {-a.x, -a.y}; }
-Expr dot(const E2& a, const E2& b) { return a.x * b.x + a.y * b.y; }
-Expr cross(const E2& a, const E2& b) { return a.x * b.y - a.y * b.x; }
-E2 rot(const Rot& r, const E2& v) {
-  return {ex(r.c) * v.x - ex(r.s) * v.y, ex(r.s) * v.x + ex(r.c) * v.y};
-}
-E2 rot_inv(const Rot& r, const E2& v) {
-  return {ex(r.c) * v.x + ex(r.s) * v.y, -ex(r.s) * v.x + ex(r.c) * v.y};
-}
-
-// The exact unit direction of an end of R_β.
-E2 end_direction(const RangeState& range, const Breakpoint& x) {
-  if (x.kind == Breakpoint::dir) return ex(x.d.v);
-  const BetaMaxData& bm = range.beta_max();
-  const Q2& e = range.edge();
-  const Q2 ep = perp_ccw(e);
-  const Expr side = x.kind == Breakpoint::window_hi ? Expr(1) : Expr(-1);
-  const Expr C = ex(bm.C);
-  const Expr S = CORE::sqrt(ex(bm.S2));
-  const Expr m = ex(bm.m);
-  return {(C * ex(e.x) + side * S * ex(ep.x)) / m, (C * ex(e.y) + side * S * ex(ep.y)) / m};
-}
-
-// The modified C-face at φ_t through the estimates, evaluated at (x_o, y_o):
-// exactly zero by the definition of the estimates.
-bool passes_through(const Obs& o, const QS2& centre_own, const RangeState& range) {
-  const std::vector<Breakpoint>& ends = range.ends();
-  const E2 um = end_direction(range, ends.front());
-  const E2 uM = end_direction(range, ends.back());
-  // The direction at the midpoint angle of [β_m, β_M] (the width is < 2π).
-  E2 ue;
-  const int turn = cross(um, uM).sign();
-  if (turn > 0) {
-    ue = um + uM;
-  } else if (turn < 0) {
-    ue = -(um + uM);
-  } else if (dot(um, uM).sign() > 0) {
-    ue = um;
-  } else {
-    ue = {-um.y, um.x};
-  }
-  const E2 ne{ue.y, -ue.x};  // the estimated edge's outward normal, own frame
-  const E2 c{ex(o.c.x), ex(o.c.y)};
-  const E2 ve = ex(centre_own);
+// The modified C-face at φ_t through the estimates, evaluated at (x_o, y_o).
+// Its residual is linear in the estimated edge normal n_e:
+//   type-B: n_e·c − (n_e·V_e − n_e·R(φ_t)p_T),  p_T = R(φ_t)ᵀ(V_e − c)
+//           = n_e·W,  W = c − V_e + R(φ_t)p_T;
+//   type-A: n_W·c − (n_W·V_W + d_T),  n_W = −R(φ_t)n_e, d_T = n_e·V_T,
+//           V_W = c + R(φ_t)V_T
+//           = n_e·W,  W = R(φ_t)ᵀ(V_W − c) − V_T,
+// where p_T (resp. V_W) is the estimate expressed in the other frame by the
+// same code that produces the step's enclosures. W = 0 exactly (in Q(√k)²)
+// proves the residual zero for every normal, the estimated one included.
+bool passes_through(const Obs& o, const QS2& centre_own) {
+  const QS cx = qs(o.c.x), cy = qs(o.c.y);
+  const Rot& r = o.rot;
   if (o.type == fast::ContactType::B) {
-    // Edge line in {W}: n_e·p = n_e·V_e. Vertex in {T}: p_T = R(φ_t)ᵀ(V_e − c).
-    // C-face: n_e·(x, y) = n_e·V_e − n_e·R(φ_t)p_T.
-    const E2 pt = rot_inv(o.rot, ve - c);
-    const Expr residual = dot(ne, c) - (dot(ne, ve) - dot(ne, rot(o.rot, pt)));
-    return residual.sign() == 0;
+    const QS2 pt = own_to_T(o, centre_own);
+    const QS wx = cx - centre_own.x + (r.c * pt.x - r.s * pt.y);
+    const QS wy = cy - centre_own.y + (r.s * pt.x + r.c * pt.y);
+    return sign(wx) == 0 && sign(wy) == 0;
   }
-  // Type-A: edge line in {T}: n_e·p = d_T with the vertex in {T}; the vertex
-  // in {W}: V_W = c + R(φ_t)V_T; C-face normal n_W = −R(φ_t)n_e,
-  // d_f = n_W·V_W + d_T (32).
-  const Expr dT = dot(ne, ve);
-  const E2 vw = c + rot(o.rot, ve);
-  const E2 nw = -rot(o.rot, ne);
-  const Expr residual = dot(nw, c) - (dot(nw, vw) + dT);
-  return residual.sign() == 0;
+  const QS2 vw = own_to_W(o, centre_own);
+  const QS dx = vw.x - cx, dy = vw.y - cy;
+  const QS wx = (r.c * dx + r.s * dy) - centre_own.x;
+  const QS wy = (-(r.s * dx) + r.c * dy) - centre_own.y;
+  return sign(wx) == 0 && sign(wy) == 0;
 }
 
 }  // namespace
@@ -285,7 +234,7 @@ Step Estimator::observe(const fast::Config& c_o) {
   step.estimated = g;
   step.modified_cface = cface(g, c_o.phi, s.bits);
   step.modified_residual = cface_residual(g, c_o, s.bits);
-  step.passes_through_observed = passes_through(o, ve.centre_own, s.range);
+  step.passes_through_observed = passes_through(o, ve.centre_own);
   return step;
 }
 

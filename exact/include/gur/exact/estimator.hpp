@@ -8,10 +8,12 @@
 //
 // Exactness. Everything is decided exactly at the rational φ_t of each φ_o
 // (numbers.hpp). Besides the enclosures, each accepted step checks exactly,
-// at φ_t and with CORE::Expr, that the modified C-face built from the
-// estimates passes through the observed position (SPEC §4): the estimated
-// vertex expressed in its own frame and placed back by c_o lies on the
-// estimated edge line, whose direction is the exact bisector of R_β's hull.
+// at φ_t, that the modified C-face built from the estimates passes through
+// the observed position (SPEC §4): the estimated vertex, expressed in the
+// other frame and placed back by c_o, lies on the estimated edge line. The
+// residual is linear in the estimated edge normal, n_e·W, with W a vector
+// of Q(√k)² computed from the exact estimate; W = 0 exactly proves it zero
+// for every normal, the estimate's (the midpoint direction of R_β) included.
 #pragma once
 
 #include <cstdint>
