@@ -1,7 +1,8 @@
 # Tests of the gur program: exit codes, messages and output contracts.
 # gur_cli_test(<name> EXIT <n> [STDOUT re] [STDERR re] [STDOUT_NOT re] [STDIN file] ARGS ...)
-# (Regexes avoid double quotes, which do not survive CTest's quoting: match
-# them with '.'.)
+# (Regexes avoid double quotes, which do not survive CTest's quoting, and
+# unbalanced square brackets, which stop CMake from splitting the argument
+# list: match such characters with '.'.)
 function(gur_cli_test name)
   cmake_parse_arguments(T "" "EXIT;STDOUT;STDERR;STDOUT_NOT;STDIN" "ARGS" ${ARGN})
   string(REPLACE ";" "|" cmd "$<TARGET_FILE:gur>;${T_ARGS}")
@@ -103,3 +104,21 @@ endforeach()
 gur_cli_test("demo --json" EXIT 0 STDOUT ".seed.: 4.*.tracks.*.beta_width.*.cface_error_modified.*.sound.: true"
   ARGS demo --json --seed 4)
 gur_cli_test("demo refuses a bad --steps" EXIT 2 STDERR "--steps" ARGS demo --steps 0)
+
+# eval: the exact queries
+if(TARGET gur_exact)
+  gur_cli_test("eval answers a slice query at a rational t near phi" EXIT 0
+    STDOUT ".slice.:[{].phi.:0\\.05,.t.:.23999/959760.*.candidates.*.vertices.*.pieces.*.free_cells."
+    STDIN ${data}/slice-query.json ARGS eval --indent -1)
+  gur_cli_test("eval slice at t = 0 finds the peg bottom lying on the hole floor (two contacts)" EXIT 0
+    STDOUT ".contacts.:[[].B:A\\.v0-B0\\.e4.,.B:A\\.v1-B0\\.e4.[]]"
+    STDIN ${data}/slice-query-t0.json ARGS eval --indent -1)
+  gur_cli_test("eval answers a partition query" EXIT 0
+    STDOUT ".partition.:[{].critical.:...t.:null,.phi.:3\\.14159.*.events.:..half_turn.*.items.*.face."
+    STDIN ${data}/partition-query.json ARGS eval --indent -1)
+  gur_cli_test("eval refuses a slice with both phi and t" EXIT 2 STDOUT ".code.:.conflicting_keys."
+    STDIN ${data}/slice-query-bad.json ARGS eval --indent -1)
+else()
+  gur_cli_test("eval refuses exact queries in a float-only build" EXIT 2 STDOUT ".code.:.exact_unavailable."
+    STDIN ${data}/slice-query.json ARGS eval --indent -1)
+endif()
