@@ -1,16 +1,17 @@
 # gur::compare — cross-checks gur::fast against gur::exact: generators of
-# random, near-degenerate and physical cases, and the certification of each
-# float result.
+# random, near-degenerate and physical cases, the certification of each
+# float result, and the campaign behind `gur certify` (docs/certification.md).
+find_library(GUR_GMP_LIBRARY gmp REQUIRED)
+find_path(GUR_GMP_INCLUDE_DIR gmp.h REQUIRED)
+
 file(GLOB GUR_COMPARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(NOT GUR_COMPARE_SOURCES)
-  message(STATUS "gur: compare/src has no sources yet; gur::compare skipped")
-  return()
-endif()
 add_library(gur_compare ${GUR_COMPARE_SOURCES})
 add_library(gur::compare ALIAS gur_compare)
 set_target_properties(gur_compare PROPERTIES EXPORT_NAME compare OUTPUT_NAME gur_compare)
 target_include_directories(gur_compare PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(gur_compare PUBLIC gur::fast gur::exact)
+# GMP: exact rational comparisons where floating point cannot decide (check.cpp).
+target_include_directories(gur_compare SYSTEM PRIVATE ${GUR_GMP_INCLUDE_DIR})
+target_link_libraries(gur_compare PUBLIC gur::fast gur::exact PRIVATE ${GUR_GMP_LIBRARY})
 gur_target_defaults(gur_compare)

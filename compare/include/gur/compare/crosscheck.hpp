@@ -1,0 +1,208 @@
+// The cross-check of one case: every float result of the on-line path
+// (gur::fast) against the exact reference (gur::exact), quantity by
+// quantity, each giving certified / uncertain / violation (check.hpp), and,
+// for physical cases, the soundness of the float and the exact results
+// against the actual geometry. docs/certification.md defines every rule.
+//
+// A case is a `gur eval` estimate query — a task, a basic contact and a
+// sequence of observed configurations — optionally with C-space extras (a
+// second and a third contact for C-edges, a C-item and a C-arc) and, for
+// physical cases, the actual geometry and the realized contacts. The
+// observations are fed to a gur::fast::ContactEstimator and, in step, to the
+// exact reference; while both accept or both reject they stay in the same
+// state and every quantity is compared. When the float estimator says
+// `uncertain` (or the two disagree, a violation) the states part and the
+// rest of the sequence is not compared (counted in `steps_skipped`).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gur/compare/check.hpp"
+#include "gur/exact/numbers.hpp"
+#include "gur/fast/actual.hpp"
+#include "gur/fast/geometry.hpp"
+#include "gur/fast/task.hpp"
+
+namespace gur::compare {
+
+/// Every quantity the cross-check compares. The names (quantity_name) are
+/// the rows of the `gur certify` report.
+enum class Quantity : std::uint8_t {
+  // β_max (10)–(11), per case.
+  beta_max_case,
+  beta_max_value,
+  // The estimator's decision per observation.
+  status,
+  // The contact vertex (12)–(16), per observation.
+  region_kind,
+  estimate_case,
+  vertex_distance,
+  vertex_offset,
+  vertex_estimate,
+  vertex_radius,
+  vertex_normal_width,
+  vertex_estimate_T,
+  vertex_h,
+  vertex_gamma,
+  // The pair bounds (24)–(27), per observation, both pairs.
+  pair_kind,
+  pair_r_norm,
+  pair_delta,
+  pair_xi,
+  pair_beta_min,
+  pair_beta_max,
+  // The accumulated R_β (20)–(23), β_e (28), per accepted observation.
+  range_kind,
+  range_outer,
+  range_inner,
+  beta_m,
+  beta_M,
+  beta_e,
+  range_width,
+  // The estimated edge (29)–(30).
+  edge_psi_W,
+  edge_d_W,
+  edge_psi_T,
+  edge_d_T,
+  // The nominal C-face (1)–(6) at φ_o, and the residual of c_o.
+  cface_normal,
+  cface_psi,
+  cface_d,
+  cface_dpsi,
+  cface_dd,
+  cface_residual,
+  // The modified C-face (31)–(33) at φ_o, and the residual of c_o (≈ 0).
+  mcface_normal,
+  mcface_psi,
+  mcface_d,
+  mcface_dd,
+  mcface_residual,
+  // The nominal C-edge (7) with the second contact at φ_o.
+  cedge_kind,
+  cedge_point,
+  cedge_dpoint,
+  cedge_det,
+  // The modified C-edge (34): the estimated contact with the second one.
+  mcedge_kind,
+  mcedge_point,
+  mcedge_dpoint,
+  mcedge_det,
+  // The nominal C-item of (contact, second, third): α, C-arc points, v_t.
+  citem_kind,
+  citem_alpha,
+  carc_point,
+  carc_tangent,
+  // Soundness against the actual geometry (physical cases).
+  sound_status,
+  sound_vertex,
+  sound_beta,
+  // The reference threw, or failed its own certificate.
+  reference,
+  count_
+};
+
+inline constexpr std::size_t kQuantityCount = static_cast<std::size_t>(Quantity::count_);
+
+/// "beta_max.case", "vertex.estimate", "sound.beta", …
+std::string_view quantity_name(Quantity q) noexcept;
+/// The quantity of a name (nullopt for an unknown one).
+std::optional<Quantity> quantity_from_name(std::string_view name) noexcept;
+/// Whether the row counts soundness checks (sound.*): their failures are
+/// soundness failures, not violations.
+bool is_soundness(Quantity q) noexcept;
+
+/// The C-space part of a case.
+struct CSpaceExtras {
+  /// The C-edge (contact, second) is compared at every φ_o, nominal and
+  /// modified (the case's contact estimated, `second` nominal).
+  fast::Contact second;
+  /// The C-item: the C-face of the case's contact between its C-edges with
+  /// `second` (e₁) and `third` (e₂); α at n_i and n_g, the C-arc from n_i to
+  /// n_g at each of `arc_phis`, and v_t at (arc point, arc_phis[k]).
+  fast::Contact third;
+  fast::Config n_i;
+  fast::Config n_g;
+  std::vector<double> arc_phis;
+};
+
+/// The physical part of a case: the actual geometry and, per observation,
+/// the contact realized with it (observations[k] == realized[k].c).
+struct Physical {
+  fast::Task actual;
+  std::vector<fast::RealizedContact> realized;
+};
+
+/// One case of a campaign.
+struct Case {
+  std::string generator;    ///< which generator made it (empty: a replayed query)
+  std::uint64_t seed = 0;   ///< the campaign seed
+  std::uint64_t index = 0;  ///< the case index
+  fast::Task task;
+  fast::Contact contact;
+  std::vector<fast::Config> observations;
+  std::optional<CSpaceExtras> cspace;
+  std::optional<Physical> physical;
+};
+
+/// Counts of one quantity.
+struct Tally {
+  std::uint64_t checks = 0;
+  std::uint64_t certified = 0;
+  std::uint64_t uncertain = 0;
+  std::uint64_t violations = 0;
+  /// Still undecided at the highest precision (see check.hpp).
+  std::uint64_t unresolved = 0;
+  /// Soundness rows: checks that failed.
+  std::uint64_t soundness_failures = 0;
+  /// The largest error/bound ratio among the certified and violating checks
+  /// (0 when none).
+  double worst_ratio = 0.0;
+
+  void add(const Check& c);
+  void merge(const Tally& o);
+};
+
+/// One failed check, with what it compared.
+struct Failure {
+  Quantity quantity = Quantity::reference;
+  int step = -1;  ///< the observation index (−1: per case)
+  std::string detail;
+};
+
+/// Options of the cross-check.
+struct CrossCheckOptions {
+  /// The precision of the first attempt, and the highest one: a case with an
+  /// undecided comparison is run again with twice the bits, up to max_bits.
+  unsigned bits = exact::kDefaultBits;
+  unsigned max_bits = 1024;
+};
+
+/// The cross-check of one case.
+struct CaseResult {
+  std::array<Tally, kQuantityCount> tally{};
+  std::vector<Failure> failures;
+  /// The precision the final attempt used.
+  unsigned bits = 0;
+  /// Observations compared, and those skipped after the states parted.
+  std::uint32_t steps_compared = 0;
+  std::uint32_t steps_skipped = 0;
+
+  bool failed() const noexcept;     ///< any violation, unresolved or soundness failure
+  bool uncertain() const noexcept;  ///< any uncertain check
+};
+
+/// Runs the cross-check of `c` (retrying undecided comparisons with more
+/// bits). Never throws: a reference exception is a `reference` failure.
+/// Precondition: c.contact is in range of c.task (a task the estimator
+/// refuses is a `reference` failure with its message).
+CaseResult cross_check(const Case& c, const CrossCheckOptions& opt = {});
+
+/// One attempt at a fixed precision (undecided comparisons are left so).
+CaseResult cross_check_at(const Case& c, unsigned bits);
+
+}  // namespace gur::compare

@@ -1,0 +1,222 @@
+// The comparisons of check.hpp: exact, with a rational fallback for the
+// Euclidean distances that floating point cannot decide.
+#include "gur/compare/check.hpp"
+
+#include <gmp.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace gur::compare {
+
+const char* to_string(Outcome o) noexcept {
+  switch (o) {
+    case Outcome::certified:
+      return "certified";
+    case Outcome::uncertain:
+      return "uncertain";
+    case Outcome::violation:
+      return "violation";
+    case Outcome::undecided:
+      return "undecided";
+  }
+  return "undecided";
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double up(double x) noexcept { return std::nextafter(x, kInf); }
+double down(double x) noexcept { return std::nextafter(x, -kInf); }
+
+int rank(Outcome o) noexcept {
+  switch (o) {
+    case Outcome::certified:
+      return 0;
+    case Outcome::uncertain:
+      return 1;
+    case Outcome::undecided:
+      return 2;
+    case Outcome::violation:
+      return 3;
+  }
+  return 3;
+}
+
+// a − b = s + t exactly (Knuth's two-sum of a and −b; no overflow for the
+// magnitudes compared here, which are checked finite by the callers).
+void two_diff(double a, double b, double& s, double& t) noexcept {
+  s = a - b;
+  const double bb = s - a;
+  t = (a - (s - bb)) + (-b - bb);
+}
+
+// An upper bound on |v − y| over y ∈ [lo, hi]: max(hi − v, v − lo), rounded up.
+double farthest(double v, const exact::Enclosure& x) noexcept {
+  return std::max(up(x.hi - v), up(v - x.lo));
+}
+
+// Rational arithmetic for the undecidable corner of check_point: exact
+// squared distances of doubles.
+class Rational {
+ public:
+  Rational() { mpq_init(q_); }
+  explicit Rational(double d) {
+    mpq_init(q_);
+    mpq_set_d(q_, d);  // exact for a finite double
+  }
+  ~Rational() { mpq_clear(q_); }
+  Rational(const Rational&) = delete;
+  Rational& operator=(const Rational&) = delete;
+  mpq_ptr get() { return q_; }
+  mpq_srcptr get() const { return q_; }
+
+ private:
+  mpq_t q_;
+};
+
+// (a − b)², exactly, into out.
+void square_of_difference(double a, double b, Rational& out) {
+  Rational qa(a), qb(b);
+  mpq_sub(out.get(), qa.get(), qb.get());
+  mpq_mul(out.get(), out.get(), out.get());
+}
+
+// The larger of (hi − p)², (p − lo)², exactly: the farthest point of [lo, hi].
+void farthest_square(double p, const exact::Enclosure& x, Rational& out) {
+  Rational s1, s2;
+  square_of_difference(x.hi, p, s1);
+  square_of_difference(x.lo, p, s2);
+  mpq_set(out.get(), mpq_cmp(s1.get(), s2.get()) >= 0 ? s1.get() : s2.get());
+}
+
+// The square of the distance from p to [lo, hi], exactly.
+void nearest_square(double p, const exact::Enclosure& x, Rational& out) {
+  if (p < x.lo) {
+    square_of_difference(x.lo, p, out);
+  } else if (p > x.hi) {
+    square_of_difference(p, x.hi, out);
+  } else {
+    mpq_set_ui(out.get(), 0, 1);
+  }
+}
+
+bool finite_enclosure(const exact::Enclosure& x) noexcept {
+  return std::isfinite(x.lo) && std::isfinite(x.hi) && x.lo <= x.hi;
+}
+
+}  // namespace
+
+bool difference_at_most(double a, double b, double c) noexcept {
+  double s = 0.0, t = 0.0;
+  two_diff(a, b, s, t);
+  // s is a − b rounded to nearest: if s < c then a − b < c, since a − b is
+  // nearer s than the next double above s, which is ≤ c.
+  return s < c || (s == c && t <= 0.0);
+}
+
+bool difference_below(double a, double b, double c) noexcept {
+  double s = 0.0, t = 0.0;
+  two_diff(a, b, s, t);
+  return s < c || (s == c && t < 0.0);
+}
+
+exact::Enclosure shift(const exact::Enclosure& x, int k, Period period) noexcept {
+  if (k == 0 || period == Period::none) return x;
+  const exact::Enclosure p = period == Period::pi ? kPi : kTwoPi;
+  // k·p.lo and k·p.hi are exact for |k| ≤ 2 (a power of two times a double)
+  // and rounded outward by one step for larger |k|.
+  const double klo = k > 0 ? k * p.lo : k * p.hi;
+  const double khi = k > 0 ? k * p.hi : k * p.lo;
+  const bool exact_multiple = k == 1 || k == -1 || k == 2 || k == -2;
+  const double mlo = exact_multiple ? klo : down(klo);
+  const double mhi = exact_multiple ? khi : up(khi);
+  return {down(x.lo + mlo), up(x.hi + mhi)};
+}
+
+Check check_value(double v, double err, const exact::Enclosure& x0, Period period) {
+  if (!(err < kInf) || std::isnan(err)) return {Outcome::uncertain, kNaN};
+  if (!std::isfinite(v) || err < 0.0) return {Outcome::violation, kInf};
+  if (!finite_enclosure(x0)) return {Outcome::undecided, kNaN};
+  exact::Enclosure x = x0;
+  if (period != Period::none) {
+    const double p = period == Period::pi ? kPi.lo : kTwoPi.lo;
+    // An enclosure as wide as the period says nothing modulo the period.
+    if (x.hi - x.lo >= p) return {Outcome::undecided, kNaN};
+    const double mid = 0.5 * x.lo + 0.5 * x.hi;
+    const double kd = std::nearbyint((v - mid) / p);
+    if (std::fabs(kd) > 64.0) return {Outcome::undecided, kNaN};
+    x = shift(x, static_cast<int>(kd), period);
+  }
+  const double dmax = farthest(v, x);
+  const double ratio = err > 0.0 ? dmax / err : (x.lo == v && x.hi == v ? 0.0 : kInf);
+  // certified: hi − v ≤ err and v − lo ≤ err, exactly.
+  if (difference_at_most(x.hi, v, err) && difference_at_most(v, x.lo, err)) {
+    return {Outcome::certified, std::min(ratio, 1.0)};
+  }
+  // violation: lo − v > err or v − hi > err, exactly.
+  if (!difference_at_most(x.lo, v, err) || !difference_at_most(v, x.hi, err)) {
+    return {Outcome::violation, std::max(ratio, up(1.0))};
+  }
+  return {Outcome::undecided, ratio};
+}
+
+Check check_point(fast::Vec2 p, double err, const exact::EnclosedPoint& x) {
+  if (!(err < kInf) || std::isnan(err)) return {Outcome::uncertain, kNaN};
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || err < 0.0) return {Outcome::violation, kInf};
+  if (!finite_enclosure(x.x) || !finite_enclosure(x.y)) return {Outcome::undecided, kNaN};
+  // Upper bound of the farthest distance, lower bound of the nearest one.
+  const double fx = farthest(p.x, x.x), fy = farthest(p.y, x.y);
+  const double dmax = up(std::sqrt(up(up(fx * fx) + up(fy * fy))));
+  auto gap = [](double v, const exact::Enclosure& e) {
+    if (v < e.lo) return std::max(0.0, down(e.lo - v));
+    if (v > e.hi) return std::max(0.0, down(v - e.hi));
+    return 0.0;
+  };
+  const double nx = gap(p.x, x.x), ny = gap(p.y, x.y);
+  const double dmin =
+      std::max(0.0, down(std::sqrt(std::max(0.0, down(down(nx * nx) + down(ny * ny))))));
+  const bool point = x.x.lo == p.x && x.x.hi == p.x && x.y.lo == p.y && x.y.hi == p.y;
+  const double ratio = err > 0.0 ? dmax / err : (point ? 0.0 : kInf);
+  if (dmax <= err) return {Outcome::certified, std::min(ratio, 1.0)};
+  if (dmin > err) return {Outcome::violation, std::max(ratio, up(1.0))};
+  // Floating point cannot tell: decide with rationals.
+  Rational e2(err);
+  mpq_mul(e2.get(), e2.get(), e2.get());
+  Rational a, b, sum;
+  farthest_square(p.x, x.x, a);
+  farthest_square(p.y, x.y, b);
+  mpq_add(sum.get(), a.get(), b.get());
+  if (mpq_cmp(sum.get(), e2.get()) <= 0) return {Outcome::certified, std::min(ratio, 1.0)};
+  nearest_square(p.x, x.x, a);
+  nearest_square(p.y, x.y, b);
+  mpq_add(sum.get(), a.get(), b.get());
+  if (mpq_cmp(sum.get(), e2.get()) > 0) return {Outcome::violation, std::max(ratio, up(1.0))};
+  return {Outcome::undecided, ratio};
+}
+
+Check check_components(fast::Vec2 p, double err, const exact::EnclosedPoint& x) {
+  return worse(check_value(p.x, err, x.x), check_value(p.y, err, x.y));
+}
+
+Check check_decision(bool float_uncertain, bool exact_decided, bool equal) {
+  if (float_uncertain) return {Outcome::uncertain, kNaN};
+  if (!exact_decided) return {Outcome::undecided, kNaN};
+  return {equal ? Outcome::certified : Outcome::violation, kNaN};
+}
+
+Check worse(const Check& a, const Check& b) {
+  Check out = rank(a.outcome) >= rank(b.outcome) ? a : b;
+  if (std::isnan(a.ratio)) {
+    out.ratio = b.ratio;
+  } else if (std::isnan(b.ratio)) {
+    out.ratio = a.ratio;
+  } else {
+    out.ratio = std::max(a.ratio, b.ratio);
+  }
+  return out;
+}
+
+}  // namespace gur::compare

@@ -1,0 +1,761 @@
+// The cross-check of one case (crosscheck.hpp): the float estimator and the
+// float C-space functions against the exact reference, step by step.
+#include "gur/compare/crosscheck.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <optional>
+#include <string>
+
+#include "format.hpp"
+#include "gur/exact/beta_max.hpp"
+#include "gur/exact/contact_edge.hpp"
+#include "gur/exact/contact_vertex.hpp"
+#include "gur/exact/cspace.hpp"
+#include "gur/exact/estimator.hpp"
+#include "gur/exact/uncertainty.hpp"
+#include "gur/fast/beta_max.hpp"
+#include "gur/fast/contact_edge.hpp"
+#include "gur/fast/contact_vertex.hpp"
+#include "gur/fast/cspace.hpp"
+#include "gur/fast/estimator.hpp"
+#include "gur/fast/uncertainty.hpp"
+#include "interval.hpp"
+
+namespace gur::compare {
+
+namespace ex = gur::exact;
+namespace fa = gur::fast;
+using detail::Iv;
+using detail::strf;
+
+namespace {
+
+struct NameOf {
+  Quantity q;
+  const char* name;
+};
+
+constexpr NameOf kNames[] = {
+    {Quantity::beta_max_case, "beta_max.case"},
+    {Quantity::beta_max_value, "beta_max.value"},
+    {Quantity::status, "estimator.status"},
+    {Quantity::region_kind, "vertex.region"},
+    {Quantity::estimate_case, "vertex.case"},
+    {Quantity::vertex_distance, "vertex.distance"},
+    {Quantity::vertex_offset, "vertex.offset"},
+    {Quantity::vertex_estimate, "vertex.estimate"},
+    {Quantity::vertex_radius, "vertex.radius"},
+    {Quantity::vertex_normal_width, "vertex.normal_width"},
+    {Quantity::vertex_estimate_T, "vertex.estimate_T"},
+    {Quantity::vertex_h, "vertex.h"},
+    {Quantity::vertex_gamma, "vertex.gamma"},
+    {Quantity::pair_kind, "pair.kind"},
+    {Quantity::pair_r_norm, "pair.r_norm"},
+    {Quantity::pair_delta, "pair.delta"},
+    {Quantity::pair_xi, "pair.xi"},
+    {Quantity::pair_beta_min, "pair.beta_min"},
+    {Quantity::pair_beta_max, "pair.beta_max"},
+    {Quantity::range_kind, "range.kind"},
+    {Quantity::range_outer, "range.outer"},
+    {Quantity::range_inner, "range.inner"},
+    {Quantity::beta_m, "range.beta_m"},
+    {Quantity::beta_M, "range.beta_M"},
+    {Quantity::beta_e, "range.beta_e"},
+    {Quantity::range_width, "range.width"},
+    {Quantity::edge_psi_W, "edge.psi_W"},
+    {Quantity::edge_d_W, "edge.d_W"},
+    {Quantity::edge_psi_T, "edge.psi_T"},
+    {Quantity::edge_d_T, "edge.d_T"},
+    {Quantity::cface_normal, "cface.normal"},
+    {Quantity::cface_psi, "cface.psi"},
+    {Quantity::cface_d, "cface.d"},
+    {Quantity::cface_dpsi, "cface.dpsi_dphi"},
+    {Quantity::cface_dd, "cface.dd_dphi"},
+    {Quantity::cface_residual, "cface.residual"},
+    {Quantity::mcface_normal, "mcface.normal"},
+    {Quantity::mcface_psi, "mcface.psi"},
+    {Quantity::mcface_d, "mcface.d"},
+    {Quantity::mcface_dd, "mcface.dd_dphi"},
+    {Quantity::mcface_residual, "mcface.residual"},
+    {Quantity::cedge_kind, "cedge.kind"},
+    {Quantity::cedge_point, "cedge.point"},
+    {Quantity::cedge_dpoint, "cedge.dpoint_dphi"},
+    {Quantity::cedge_det, "cedge.det"},
+    {Quantity::mcedge_kind, "mcedge.kind"},
+    {Quantity::mcedge_point, "mcedge.point"},
+    {Quantity::mcedge_dpoint, "mcedge.dpoint_dphi"},
+    {Quantity::mcedge_det, "mcedge.det"},
+    {Quantity::citem_kind, "citem.kind"},
+    {Quantity::citem_alpha, "citem.alpha"},
+    {Quantity::carc_point, "carc.point"},
+    {Quantity::carc_tangent, "carc.tangent"},
+    {Quantity::sound_status, "sound.status"},
+    {Quantity::sound_vertex, "sound.vertex"},
+    {Quantity::sound_beta, "sound.beta"},
+    {Quantity::reference, "reference"},
+};
+static_assert(std::size(kNames) == kQuantityCount, "every quantity has a name");
+
+constexpr std::size_t kMaxFailures = 16;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string enc(const ex::Enclosure& x) { return strf("[%.17g, %.17g]", x.lo, x.hi); }
+std::string enc(const ex::EnclosedPoint& x) {
+  std::string s = "(";
+  s.append(enc(x.x));
+  s.append(", ");
+  s.append(enc(x.y));
+  s.append(")");
+  return s;
+}
+
+const char* cedge_name(fa::CStatus s) {
+  return s == fa::CStatus::ok ? "point" : (s == fa::CStatus::parallel ? "parallel" : "other");
+}
+
+const char* status_name(ex::Status s) { return ex::to_string(s); }
+
+// One attempt of the cross-check at a fixed precision.
+class Run {
+ public:
+  Run(const Case& c, unsigned bits) : c_(c), bits_(bits) { out.bits = bits; }
+
+  CaseResult out;
+
+  void go() {
+    try {
+      body();
+    } catch (const std::exception& e) {
+      fail(Quantity::reference, std::string("the reference threw: ") + e.what());
+    }
+  }
+
+ private:
+  const Case& c_;
+  unsigned bits_;
+  int step_ = -1;
+
+  // --- Recording -----------------------------------------------------------
+
+  template <class F>
+  void rec(Quantity q, const Check& ch, F&& detail) {
+    out.tally[static_cast<std::size_t>(q)].add(ch);
+    if ((ch.outcome == Outcome::violation || ch.outcome == Outcome::undecided) &&
+        out.failures.size() < kMaxFailures) {
+      out.failures.push_back({q, step_, std::string(to_string(ch.outcome)) + ": " + detail()});
+    }
+  }
+
+  void fail(Quantity q, const std::string& what) {
+    rec(q, Check{Outcome::violation, kInf}, [&] { return what; });
+  }
+
+  void value(Quantity q, double v, double err, const ex::Enclosure& x, Period p = Period::none) {
+    const Check ch = check_value(v, err, x, p);
+    rec(q, ch, [&] { return strf("float %.17g ± %.17g, exact ", v, err) + enc(x); });
+  }
+  void value(Quantity q, const fa::Bounded& b, const ex::Enclosure& x, Period p = Period::none) {
+    value(q, b.value, b.err, x, p);
+  }
+  void point(Quantity q, const fa::BoundedPoint& b, const ex::EnclosedPoint& x) {
+    const Check ch = check_point(b, x);
+    rec(q, ch,
+        [&] { return strf("float (%.17g, %.17g) ± %.17g, exact ", b.p.x, b.p.y, b.err) + enc(x); });
+  }
+  void components(Quantity q, fa::Vec2 v, double err, const ex::EnclosedPoint& x) {
+    const Check ch = check_components(v, err, x);
+    rec(q, ch, [&] {
+      return strf("float (%.17g, %.17g) ± %.17g per component, exact ", v.x, v.y, err) + enc(x);
+    });
+  }
+  void decision(Quantity q, bool f_uncertain, bool x_decided, std::string_view f,
+                std::string_view x) {
+    const Check ch = check_decision(f_uncertain, x_decided, f == x);
+    rec(q, ch, [&] {
+      return "float " + std::string(f) + ", exact " + std::string(x) +
+             (x_decided ? "" : " (not decided at phi)");
+    });
+  }
+  void uncertain(Quantity q) { out.tally[static_cast<std::size_t>(q)].add({Outcome::uncertain}); }
+  void reference(bool ok, const char* what) {
+    if (ok) {
+      out.tally[static_cast<std::size_t>(Quantity::reference)].add({Outcome::certified});
+    } else {
+      fail(Quantity::reference, std::string("the reference's own check failed: ") + what);
+    }
+  }
+  template <class F>
+  void soundness(Quantity q, bool ok, F&& detail) {
+    Tally& t = out.tally[static_cast<std::size_t>(q)];
+    ++t.checks;
+    if (ok) {
+      ++t.certified;
+    } else {
+      ++t.soundness_failures;
+      if (out.failures.size() < kMaxFailures) {
+        out.failures.push_back({q, step_, "soundness failure: " + detail()});
+      }
+    }
+  }
+
+  // --- The quantities ------------------------------------------------------
+
+  void beta_max(const fa::BetaMax& fb, const ex::BetaMax& xb) {
+    if (fb.input != fa::InputStatus::ok || xb.input != ex::InputStatus::ok) {
+      if (fb.input == fa::InputStatus::out_of_range && xb.input == ex::InputStatus::ok) {
+        uncertain(Quantity::beta_max_case);
+        uncertain(Quantity::beta_max_value);
+      } else {
+        decision(Quantity::beta_max_case, false, true, fa::to_string(fb.input),
+                 ex::to_string(xb.input));
+      }
+      return;
+    }
+    decision(Quantity::beta_max_case, fb.kind == fa::BetaMaxCase::uncertain, true,
+             fa::to_string(fb.kind), ex::to_string(xb.kind));
+    value(Quantity::beta_max_value, fb.value, xb.value);
+    reference(xb.certified, "beta_max certificate");
+  }
+
+  void vertex(const fa::ContactVertex& fv, const ex::ContactVertex& xv, const fa::Config& co) {
+    decision(Quantity::region_kind, fv.kind == fa::RegionKind::uncertain, xv.decided_at_phi,
+             fa::to_string(fv.kind), ex::to_string(xv.kind));
+    decision(Quantity::estimate_case, fv.estimate_case == fa::EstimateCase::uncertain,
+             xv.decided_at_phi, fa::to_string(fv.estimate_case), ex::to_string(xv.estimate_case));
+    value(Quantity::vertex_distance, fv.distance, xv.distance);
+    value(Quantity::vertex_offset, fv.offset, xv.offset);
+    point(Quantity::vertex_estimate, fv.estimate, xv.estimate);
+    value(Quantity::vertex_radius, fv.radius, xv.radius);
+    value(Quantity::vertex_normal_width, fv.normal_width, xv.normal_width);
+    if (c_.contact.type == fa::ContactType::B) {
+      const fa::PointInT t = fa::vertex_estimate_in_T(fv, co);
+      point(Quantity::vertex_estimate_T, t.p, xv.estimate_T);
+      value(Quantity::vertex_h, t.h, xv.h);
+      value(Quantity::vertex_gamma, t.gamma, xv.gamma, Period::two_pi);
+    }
+    if (xv.kind != ex::RegionKind::empty) reference(xv.certified, "contact_vertex certificate");
+  }
+
+  void pair(const fa::PairBound& fp, const ex::PairBound& xp, bool decided) {
+    decision(Quantity::pair_kind, fp.kind == fa::PairKind::uncertain, decided,
+             fa::to_string(fp.kind), ex::to_string(xp.kind));
+    value(Quantity::pair_r_norm, fp.r_norm, xp.r_norm);
+    if (fp.kind == fa::PairKind::bounds && xp.kind == ex::PairKind::bounds) {
+      value(Quantity::pair_delta, fp.delta, xp.delta, Period::pi);
+      value(Quantity::pair_xi, fp.xi, xp.xi);
+      value(Quantity::pair_beta_min, fp.beta_min, xp.beta_min, Period::pi);
+      value(Quantity::pair_beta_max, fp.beta_max, xp.beta_max, Period::pi);
+    }
+  }
+
+  // outer ⊇ the real R_β: every exact interval inside one outer interval.
+  void range_outer(const fa::BetaSet& outer, const ex::BetaRange& xr) {
+    Check ch{Outcome::certified};
+    for (const ex::BetaInterval& x : xr.intervals) {
+      bool full = false, sure = false;
+      const bool has_sure = x.lo.hi <= x.hi.lo;
+      for (std::uint8_t i = 0; i < outer.n; ++i) {
+        const fa::BetaInterval& o = outer.iv[i];
+        full = full || (o.lo <= x.lo.lo && x.hi.hi <= o.hi);
+        sure = sure || (o.lo <= x.lo.hi && x.hi.lo <= o.hi);
+      }
+      if (full) continue;
+      // Outer intervals are disjoint and closed: a real interval not inside
+      // one of them has a point outside them all. The sure part
+      // [lo.hi, hi.lo] is certainly in R_β.
+      ch = worse(ch, Check{has_sure && !sure ? Outcome::violation : Outcome::undecided});
+    }
+    rec(Quantity::range_outer, ch, [&] { return "outer " + set(outer) + ", exact " + set(xr); });
+  }
+
+  // inner ⊆ the real R_β: every inner interval inside one exact interval.
+  void range_inner(const fa::BetaSet& inner, const ex::BetaRange& xr) {
+    Check ch{Outcome::certified};
+    for (std::uint8_t i = 0; i < inner.n; ++i) {
+      const fa::BetaInterval& in = inner.iv[i];
+      bool sure = false;
+      for (const ex::BetaInterval& x : xr.intervals) {
+        sure = sure || (x.lo.hi <= in.lo && in.hi <= x.hi.lo);
+      }
+      if (sure) continue;
+      // Covered by the union of the possible extents [lo.lo, hi.hi]? If not,
+      // a point of the inner interval is certainly outside R_β.
+      double reach = in.lo;
+      bool covered = false;
+      for (const ex::BetaInterval& x : xr.intervals) {
+        if (x.lo.lo <= reach && reach <= x.hi.hi) reach = x.hi.hi;
+        if (reach >= in.hi) {
+          covered = true;
+          break;
+        }
+      }
+      ch = worse(ch, Check{covered ? Outcome::undecided : Outcome::violation});
+    }
+    rec(Quantity::range_inner, ch, [&] { return "inner " + set(inner) + ", exact " + set(xr); });
+  }
+
+  static std::string set(const fa::BetaSet& s) {
+    std::string t = "{";
+    for (std::uint8_t i = 0; i < s.n; ++i) {
+      t += strf("%s[%.17g, %.17g]", i ? ", " : "", s.iv[i].lo, s.iv[i].hi);
+    }
+    return t + "}";
+  }
+  static std::string set(const ex::BetaRange& r) {
+    std::string t = "{";
+    for (std::size_t i = 0; i < r.intervals.size(); ++i) {
+      if (i > 0) t.append(", ");
+      t.append("[");
+      t.append(enc(r.intervals[i].lo));
+      t.append(", ");
+      t.append(enc(r.intervals[i].hi));
+      t.append("]");
+    }
+    return t + "}";
+  }
+
+  void range(const fa::BetaRange& fr, const ex::BetaRange& xr) {
+    decision(Quantity::range_kind, fr.kind() == fa::RangeKind::uncertain, xr.decided_at_phi,
+             fa::to_string(fr.kind()), ex::to_string(xr.kind));
+    if (xr.kind == ex::RangeKind::empty || fr.kind() == fa::RangeKind::empty) return;
+    range_outer(fr.outer, xr);
+    range_inner(fr.inner, xr);
+    value(Quantity::beta_m, fr.beta_m(), xr.beta_m);
+    value(Quantity::beta_M, fr.beta_M(), xr.beta_M);
+    value(Quantity::beta_e, fr.beta_e(), xr.beta_e);
+    value(Quantity::range_width, fr.width(), xr.width);
+    reference(xr.verified, "R_beta ends against the definition");
+  }
+
+  void edge(const fa::EstimatedEdge& fe, const ex::EstimatedEdge& xe) {
+    if (fe.input != fa::InputStatus::ok) {
+      for (Quantity q :
+           {Quantity::edge_psi_W, Quantity::edge_d_W, Quantity::edge_psi_T, Quantity::edge_d_T}) {
+        uncertain(q);
+      }
+      return;
+    }
+    value(Quantity::edge_psi_W, fe.psi_W, xe.psi_W, Period::two_pi);
+    value(Quantity::edge_d_W, fe.d_W, xe.d_W);
+    value(Quantity::edge_psi_T, fe.psi_T, xe.psi_T, Period::two_pi);
+    value(Quantity::edge_d_T, fe.d_T, xe.d_T);
+  }
+
+  struct FaceRows {
+    Quantity normal, psi, d, dpsi, dd;
+  };
+
+  void face(const fa::CFace& ff, const ex::CFace& xf, const FaceRows& rows) {
+    if (ff.status != fa::CStatus::ok || xf.input != ex::InputStatus::ok) {
+      if (xf.input == ex::InputStatus::ok) {
+        // The float path refused (a magnitude beyond its range, or a bound
+        // that is not finite): it said it does not know.
+        for (Quantity q : {rows.normal, rows.psi, rows.d, rows.dd}) uncertain(q);
+      } else {
+        fail(rows.d, std::string("the reference refused the C-face: ") + ex::to_string(xf.input));
+      }
+      return;
+    }
+    components(rows.normal, ff.normal, ff.normal_err, xf.normal);
+    value(rows.psi, ff.psi, xf.psi, Period::two_pi);
+    value(rows.d, ff.d, xf.d);
+    if (rows.dpsi != Quantity::count_) value(rows.dpsi, ff.dpsi_dphi, xf.dpsi_dphi);
+    value(rows.dd, ff.dd_dphi, xf.dd_dphi);
+  }
+
+  struct EdgeRows {
+    Quantity kind, point, dpoint, det;
+  };
+
+  void cedge(const fa::CEdge& fc, const ex::CEdge& xc, const EdgeRows& rows) {
+    const bool f_unc = fc.status == fa::CStatus::uncertain ||
+                       (fc.status == fa::CStatus::invalid_input && xc.input == ex::InputStatus::ok);
+    const bool decided = xc.decided_at_phi && xc.kind != ex::CEdgeKind::undetermined;
+    decision(rows.kind, f_unc, decided, cedge_name(fc.status), ex::to_string(xc.kind));
+    if (fc.status == fa::CStatus::ok && xc.kind == ex::CEdgeKind::point) {
+      components(rows.point, fc.point, fc.point_err, xc.point);
+      components(rows.dpoint, fc.dpoint_dphi, fc.dpoint_err, xc.dpoint_dphi);
+    }
+    if (fc.status != fa::CStatus::invalid_input && xc.input == ex::InputStatus::ok) {
+      value(rows.det, fc.det, xc.det);
+    }
+  }
+
+  // --- The case ------------------------------------------------------------
+
+  void body() {
+    const fa::Task& task = c_.task;
+    if (!fa::in_range(task, c_.contact)) {
+      fail(Quantity::reference, "the contact is out of range of the task");
+      return;
+    }
+    const fa::ContactFeatures f = fa::contact_features(task, c_.contact);
+    fa::EstimatorCreated created = fa::ContactEstimator::create(task, c_.contact);
+    if (!created) {
+      fail(Quantity::reference, "the float estimator refused the task: " + created.message);
+      return;
+    }
+    fa::ContactEstimator& est = *created.estimator;
+    beta_max(est.beta_max(), ex::beta_max(f.edge, bits_));
+
+    // The C-space partners.
+    std::optional<fa::ContactEstimator> est2, est3;
+    fa::ContactFeatures f2, f3;
+    ex::EnclosedGeometry xg2;
+    if (c_.cspace) {
+      const CSpaceExtras& cs = *c_.cspace;
+      if (!fa::in_range(task, cs.second) || !fa::in_range(task, cs.third)) {
+        fail(Quantity::reference, "a C-space contact is out of range of the task");
+        return;
+      }
+      f2 = fa::contact_features(task, cs.second);
+      f3 = fa::contact_features(task, cs.third);
+      est2 = fa::ContactEstimator::create(task, cs.second).estimator;
+      est3 = fa::ContactEstimator::create(task, cs.third).estimator;
+      xg2 = ex::enclosed_geometry(f2, bits_);
+    }
+
+    ex::EnclosedGeometry xg = ex::enclosed_geometry(f, bits_);
+    std::vector<fa::Config> accepted;
+    const std::size_t n = c_.observations.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      step_ = static_cast<int>(k);
+      const fa::Config& co = c_.observations[k];
+      ++out.steps_compared;
+      fa::EstimatorStep fs;
+      est.observe(co, fs);
+      const ex::ContactVertex xv = ex::contact_vertex(f, co, bits_);
+
+      if (fs.input != fa::InputStatus::ok || xv.input != ex::InputStatus::ok) {
+        // A refused configuration. The float path's magnitude limits are its
+        // own (the reference has none): then it said it does not know.
+        const bool f_limit =
+            fs.input == fa::InputStatus::out_of_range && xv.input == ex::InputStatus::ok;
+        if (f_limit) {
+          uncertain(Quantity::status);
+        } else {
+          decision(Quantity::status, false, true, fa::to_string(fs.input), ex::to_string(xv.input));
+        }
+        if ((fs.input != fa::InputStatus::ok) != (xv.input != ex::InputStatus::ok)) {
+          out.steps_skipped += static_cast<std::uint32_t>(n - k - 1);
+          break;
+        }
+        continue;
+      }
+
+      // This observation's contact vertex and pair bounds.
+      vertex(fs.state.vertex, xv, co);
+      const fa::EdgeObservation fe = fa::edge_observation(fa::observe_contact(est.prepared(), co));
+      const ex::EdgeObservation xe = ex::edge_observation(f, co, bits_);
+      pair(fe.a, xe.a, xe.decided_at_phi);
+      pair(fe.b, xe.b, xe.decided_at_phi);
+
+      // The exact decision of the step.
+      ex::Status xs = ex::Status::ok;
+      bool decided = xv.decided_at_phi;
+      std::optional<ex::BetaRange> xr;
+      std::vector<fa::Config> trial = accepted;
+      trial.push_back(co);
+      if (xv.kind == ex::RegionKind::empty) {
+        xs = ex::Status::inconsistent_vertex;
+      } else {
+        xr = ex::beta_range(f, trial, bits_);
+        decided = decided && xr->decided_at_phi;
+        if (xr->kind == ex::RangeKind::empty) xs = ex::Status::inconsistent_beta;
+      }
+      // A float "inconsistent_beta" after an undecided region is right when
+      // R_β with this observation is empty, whatever the region is.
+      bool equal = std::string_view(fa::to_string(fs.status)) == status_name(xs);
+      if (!equal && fs.status == fa::EstimatorStatus::inconsistent_beta &&
+          xs == ex::Status::inconsistent_vertex) {
+        const ex::BetaRange r = ex::beta_range(f, trial, bits_);
+        equal = r.kind == ex::RangeKind::empty;
+        decided = decided && r.decided_at_phi;
+      }
+      const Check sc = check_decision(fs.status == fa::EstimatorStatus::uncertain, decided, equal);
+      rec(Quantity::status, sc, [&] {
+        return std::string("float ") + fa::to_string(fs.status) + ", exact " + status_name(xs) +
+               (decided ? "" : " (not decided at phi)");
+      });
+
+      // The nominal C-face at φ_o and the residual of c_o.
+      const fa::CFace ff = fa::cface(est.nominal_geometry(), co.phi, est.nominal_geometry_error());
+      const ex::CFace xf = ex::cface(f, co.phi, bits_);
+      face(ff, xf,
+           {Quantity::cface_normal, Quantity::cface_psi, Quantity::cface_d, Quantity::cface_dpsi,
+            Quantity::cface_dd});
+      if (ff.status == fa::CStatus::ok) {
+        value(Quantity::cface_residual, fa::cface_residual(ff, co),
+              ex::cface_residual(f, co, bits_).value);
+      }
+
+      const bool f_ok = fs.status == fa::EstimatorStatus::ok;
+      const bool x_ok = xs == ex::Status::ok;
+      if (f_ok && x_ok) {
+        accepted.push_back(co);
+        range(est.beta_range(), *xr);
+        const ex::EstimatedEdge xee = ex::estimated_edge(f, co, xr->beta_e, xv.estimate, bits_);
+        edge(est.edge(), xee);
+        // The exact estimated geometry, as gur::exact::Estimator builds it.
+        xg.type = f.type;
+        if (f.type == fa::ContactType::B) {
+          xg.vertex = xv.estimate_T;
+          xg.edge_psi = xee.psi_W;
+          xg.edge_d = xee.d_W;
+        } else {
+          xg.vertex = xv.estimate;
+          xg.edge_psi = xee.psi_T;
+          xg.edge_d = xee.d_T;
+        }
+        const ex::CFace xmf = ex::cface(xg, co.phi, bits_);
+        face(est.modified_cface(), xmf,
+             {Quantity::mcface_normal, Quantity::mcface_psi, Quantity::mcface_d, Quantity::count_,
+              Quantity::mcface_dd});
+        if (est.modified_cface().status == fa::CStatus::ok) {
+          value(Quantity::mcface_residual, est.state().face_residual,
+                ex::cface_residual(xg, co, bits_));
+        } else {
+          uncertain(Quantity::mcface_residual);
+        }
+      }
+
+      if (c_.cspace) {
+        cedge(fa::cedge(est.nominal_geometry(), est2->nominal_geometry(), co.phi,
+                        est.nominal_geometry_error(), est2->nominal_geometry_error()),
+              ex::cedge(f, f2, co.phi, bits_),
+              {Quantity::cedge_kind, Quantity::cedge_point, Quantity::cedge_dpoint,
+               Quantity::cedge_det});
+        cedge(fa::CEdgeEstimator(est, *est2).at(co.phi), ex::cedge(xg, xg2, co.phi, bits_),
+              {Quantity::mcedge_kind, Quantity::mcedge_point, Quantity::mcedge_dpoint,
+               Quantity::mcedge_det});
+      }
+
+      if (c_.physical && k < c_.physical->realized.size() && c_.physical->realized[k].ok) {
+        physical(c_.physical->realized[k], fs, xs, f, co, f_ok && x_ok ? &*xr : nullptr, est);
+      }
+
+      if (f_ok != x_ok) {
+        // The two estimators now hold different states.
+        out.steps_skipped += static_cast<std::uint32_t>(n - k - 1);
+        break;
+      }
+    }
+    step_ = -1;
+    if (c_.cspace) citem(task, f, f2, f3, est, *est2, *est3);
+  }
+
+  // Soundness of one realized observation: it is not rejected, the actual
+  // vertex is in the region, the actual β in R_β (float and exact).
+  void physical(const fa::RealizedContact& rc, const fa::EstimatorStep& fs, ex::Status xs,
+                const fa::ContactFeatures& f, const fa::Config& co, const ex::BetaRange* xr,
+                const fa::ContactEstimator& est) {
+    const bool f_rejects = fs.status == fa::EstimatorStatus::inconsistent_vertex ||
+                           fs.status == fa::EstimatorStatus::inconsistent_beta;
+    const bool x_rejects =
+        xs == ex::Status::inconsistent_vertex || xs == ex::Status::inconsistent_beta;
+    soundness(Quantity::sound_status, !f_rejects && !x_rejects, [&] {
+      return std::string("a realized contact was rejected: float ") + fa::to_string(fs.status) +
+             ", exact " + status_name(xs);
+    });
+    // The actual vertex in {W} is the rounding of the real one (type-B: the
+    // placement in long double, then to double) and the realized contact
+    // holds up to the residual: both are allowed for.
+    const fa::Vec2 vw = rc.vertex_W;
+    const double place_err =
+        c_.contact.type == fa::ContactType::B
+            ? 0x1p-50 * (std::fabs(co.x) + std::fabs(co.y) + std::fabs(rc.vertex_own.x) +
+                         std::fabs(rc.vertex_own.y))
+            : 0.0;
+    const double allow_v = place_err + std::fabs(rc.residual);
+    const fa::Membership fm = fa::contains(fs.state.vertex.region, vw);
+    const ex::RegionMembership xm = ex::region_contains(f, co, vw, bits_);
+    soundness(Quantity::sound_vertex, fm != fa::Membership::outside && !(xm.margin.hi < -allow_v),
+              [&] {
+                return strf(
+                           "the actual vertex (%.17g, %.17g) is outside the region: float %s, "
+                           "exact margin ",
+                           vw.x, vw.y, fa::to_string(fm)) +
+                       enc(xm.margin) + strf(" (allowance %.3g)", allow_v);
+              });
+    if (xr == nullptr) return;
+    const double beta = rc.beta;
+    const double allow_b = 0x1p-50 * std::fabs(beta) + 0x1p-1000;
+    bool f_in = false, x_in = false;
+    const fa::BetaSet& outer = est.beta_range().outer;
+    for (std::uint8_t i = 0; i < outer.n; ++i) {
+      f_in = f_in || (outer.iv[i].lo - allow_b <= beta && beta <= outer.iv[i].hi + allow_b);
+    }
+    for (const ex::BetaInterval& iv : xr->intervals) {
+      x_in = x_in || (iv.lo.lo - allow_b <= beta && beta <= iv.hi.hi + allow_b);
+    }
+    soundness(Quantity::sound_beta, f_in && x_in, [&] {
+      return strf("the actual beta %.17g is outside R_beta: float %s ", beta, f_in ? "in" : "out") +
+             set(outer) + strf(", exact %s ", x_in ? "in" : "out") + set(*xr);
+    });
+  }
+
+  // The nominal C-item (contact, second, third): α at n_i and n_g, the
+  // C-arc's points and its tangent v_t.
+  void citem(const fa::Task& task, const fa::ContactFeatures& f, const fa::ContactFeatures& f2,
+             const fa::ContactFeatures& f3, const fa::ContactEstimator& e1,
+             const fa::ContactEstimator& e2, const fa::ContactEstimator& e3) {
+    const CSpaceExtras& cs = *c_.cspace;
+    const fa::CItem item{e1.nominal_geometry(),       e2.nominal_geometry(),
+                         e3.nominal_geometry(),       e1.nominal_geometry_error(),
+                         e2.nominal_geometry_error(), e3.nominal_geometry_error()};
+    const ex::CItem xitem{f, f2, f3};
+    std::optional<ex::Enclosure> alpha_x[2];
+    const fa::Config ends[2] = {cs.n_i, cs.n_g};
+    for (int e = 0; e < 2; ++e) {
+      const fa::CAlpha fa_ = fa::citem_alpha(item, ends[e], fa::kInfinity);
+      const ex::CAlpha xa = ex::citem_alpha(xitem, ends[e], bits_);
+      const bool f_unc =
+          fa_.status == fa::CStatus::uncertain || fa_.status == fa::CStatus::invalid_input;
+      const char* fname = fa_.status == fa::CStatus::ok ? "ok" : "degenerate";
+      decision(Quantity::citem_kind, f_unc, true, fname, xa.degenerate ? "degenerate" : "ok");
+      if (fa_.status == fa::CStatus::ok && !xa.degenerate) {
+        value(Quantity::citem_alpha, fa_.alpha, xa.alpha);
+        alpha_x[e] = xa.alpha;
+      }
+    }
+    const fa::CArcResult arc = fa::carc(item, cs.n_i, cs.n_g, fa::kInfinity);
+    if (arc.status != fa::CStatus::ok || arc.arc.translation || !alpha_x[0] || !alpha_x[1]) return;
+    const double length = std::max(fa::characteristic_length(task.moving), 1e-300);
+    for (const double phi : cs.arc_phis) {
+      const fa::CArcPoint fp = fa::carc_point_at_phi(arc.arc, phi);
+      const ex::CArcPoint xp = ex::carc_point_at_phi(xitem, cs.n_i, cs.n_g, phi, bits_);
+      if (fp.status != fa::CStatus::ok) {
+        uncertain(Quantity::carc_point);
+        continue;
+      }
+      if (xp.degenerate || xp.input != ex::InputStatus::ok) continue;
+      components(Quantity::carc_point, {fp.c.x, fp.c.y}, fp.err_xy, xp.position);
+      tangent(arc.arc, fp.c, length, f, f2, f3, *alpha_x[0], *alpha_x[1], phi);
+    }
+  }
+
+  // v_t at orientation φ against an enclosure carried from the reference's
+  // C-edges (points and derivatives) and α's by interval arithmetic:
+  //   α' = (α_g − α_i)/(φ_g − φ_i), α = α_i + α'(φ − φ_i),
+  //   dc = e₁' + α'(e₂ − e₁) + α(e₂' − e₁'),
+  //   v_t = sign(φ_g − φ_i)·(dc_x, dc_y, 1)/√(dc_x² + dc_y² + L²).
+  void tangent(const fa::CArc& arc, const fa::Config& at, double length,
+               const fa::ContactFeatures& f, const fa::ContactFeatures& f2,
+               const fa::ContactFeatures& f3, const ex::Enclosure& ai, const ex::Enclosure& ag,
+               double phi) {
+    const fa::Tangent ft = fa::carc_tangent(arc, at, length);
+    if (ft.status != fa::CStatus::ok) {
+      uncertain(Quantity::carc_tangent);
+      return;
+    }
+    const ex::CEdge x1 = ex::cedge(f, f2, phi, bits_);
+    const ex::CEdge x2 = ex::cedge(f, f3, phi, bits_);
+    if (x1.kind != ex::CEdgeKind::point || x2.kind != ex::CEdgeKind::point) return;
+    const Iv dphi = Iv::point(arc.goal.phi) - Iv::point(arc.start.phi);
+    if (dphi.contains_zero()) return;
+    const Iv a_d = (Iv::of(ag) - Iv::of(ai)) / dphi;
+    const Iv a = Iv::of(ai) + a_d * (Iv::point(phi) - Iv::point(arc.start.phi));
+    const Iv dx = Iv::of(x1.dpoint_dphi.x) + a_d * (Iv::of(x2.point.x) - Iv::of(x1.point.x)) +
+                  a * (Iv::of(x2.dpoint_dphi.x) - Iv::of(x1.dpoint_dphi.x));
+    const Iv dy = Iv::of(x1.dpoint_dphi.y) + a_d * (Iv::of(x2.point.y) - Iv::of(x1.point.y)) +
+                  a * (Iv::of(x2.dpoint_dphi.y) - Iv::of(x1.dpoint_dphi.y));
+    const Iv norm =
+        detail::sqrt(detail::sqr(dx) + detail::sqr(dy) + detail::sqr(Iv::point(length)));
+    const Iv s = Iv::point(arc.goal.phi > arc.start.phi ? 1.0 : -1.0);
+    const Iv tx = s * dx / norm, ty = s * dy / norm, tp = s / norm;
+    if (!tx.finite() || !ty.finite() || !tp.finite()) return;
+    const Check ch = worse(worse(check_value(ft.x, ft.err_xy, tx.enclosure()),
+                                 check_value(ft.y, ft.err_xy, ty.enclosure())),
+                           check_value(ft.phi, ft.err_phi, tp.enclosure()));
+    rec(Quantity::carc_tangent, ch, [&] {
+      return strf("float (%.17g, %.17g, %.17g) ± (%.3g, %.3g), reference ", ft.x, ft.y, ft.phi,
+                  ft.err_xy, ft.err_phi) +
+             enc(tx.enclosure()) + " " + enc(ty.enclosure()) + " " + enc(tp.enclosure());
+    });
+  }
+};
+
+}  // namespace
+
+std::string_view quantity_name(Quantity q) noexcept {
+  const auto i = static_cast<std::size_t>(q);
+  return i < kQuantityCount ? kNames[i].name : "unknown";
+}
+
+std::optional<Quantity> quantity_from_name(std::string_view name) noexcept {
+  for (const NameOf& n : kNames) {
+    if (name == n.name) return n.q;
+  }
+  return std::nullopt;
+}
+
+bool is_soundness(Quantity q) noexcept {
+  return q == Quantity::sound_status || q == Quantity::sound_vertex || q == Quantity::sound_beta;
+}
+
+void Tally::add(const Check& c) {
+  ++checks;
+  switch (c.outcome) {
+    case Outcome::certified:
+      ++certified;
+      break;
+    case Outcome::uncertain:
+      ++uncertain;
+      break;
+    case Outcome::violation:
+      ++violations;
+      break;
+    case Outcome::undecided:
+      ++unresolved;
+      break;
+  }
+  if ((c.outcome == Outcome::certified || c.outcome == Outcome::violation) &&
+      !std::isnan(c.ratio)) {
+    worst_ratio = std::max(worst_ratio, c.ratio);
+  }
+}
+
+void Tally::merge(const Tally& o) {
+  checks += o.checks;
+  certified += o.certified;
+  uncertain += o.uncertain;
+  violations += o.violations;
+  unresolved += o.unresolved;
+  soundness_failures += o.soundness_failures;
+  worst_ratio = std::max(worst_ratio, o.worst_ratio);
+}
+
+bool CaseResult::failed() const noexcept {
+  for (const Tally& t : tally) {
+    if (t.violations > 0 || t.unresolved > 0 || t.soundness_failures > 0) return true;
+  }
+  return false;
+}
+
+bool CaseResult::uncertain() const noexcept {
+  for (const Tally& t : tally) {
+    if (t.uncertain > 0) return true;
+  }
+  return false;
+}
+
+CaseResult cross_check_at(const Case& c, unsigned bits) {
+  Run run(c, bits);
+  run.go();
+  return std::move(run.out);
+}
+
+CaseResult cross_check(const Case& c, const CrossCheckOptions& opt) {
+  unsigned bits = std::max(opt.bits, ex::kMinBits);
+  for (;;) {
+    CaseResult r = cross_check_at(c, bits);
+    bool undecided = false;
+    for (const Tally& t : r.tally) undecided = undecided || t.unresolved > 0;
+    if (!undecided || bits >= opt.max_bits) return r;
+    bits = std::min(opt.max_bits, 2 * bits);
+  }
+}
+
+}  // namespace gur::compare
