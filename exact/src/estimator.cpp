@@ -3,7 +3,9 @@
 // contact passes through the observed position.
 #include "gur/exact/estimator.hpp"
 
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "beta_range.hpp"
 #include "numeric.hpp"
@@ -11,15 +13,15 @@
 
 namespace gur::exact::inline online {
 
-const char* to_string(Status s) noexcept {
+const char* to_string(EstimatorStatus s) noexcept {
   switch (s) {
-    case Status::ok:
+    case EstimatorStatus::ok:
       return "ok";
-    case Status::inconsistent_vertex:
+    case EstimatorStatus::inconsistent_vertex:
       return "inconsistent_vertex";
-    case Status::inconsistent_beta:
+    case EstimatorStatus::inconsistent_beta:
       return "inconsistent_beta";
-    case Status::invalid_input:
+    case EstimatorStatus::invalid_input:
       return "invalid_input";
   }
   return "invalid_input";
@@ -119,25 +121,35 @@ EstimatedEdge estimated_edge(const fast::ContactFeatures& f, const fast::Config&
 }
 
 // ---------------------------------------------------------------------------
-// Estimator
+// ContactEstimator
 // ---------------------------------------------------------------------------
 
-struct Estimator::Impl {
+struct ContactEstimator::Impl {
   fast::ContactFeatures f;
   unsigned bits;
   mpfr_prec_t prec;
   BetaMax bm;
+  EnclosedGeometry nominal;
+  RangeState initial_range;
   RangeState range;
-  EnclosedGeometry estimated;
-  std::uint32_t accepted = 0;
+  EstimatorState initial;
+  EstimatorState state;
 
   Impl(const fast::ContactFeatures& features, unsigned b, const Obs& first)
       : f(features),
         bits(b),
         prec(working_prec(b)),
         bm(exact::beta_max(features.edge, b)),
-        range(first.a, first.b, first.eps_e, first.eps_te, working_prec(b)),
-        estimated(enclosed_geometry(features, b)) {}
+        nominal(enclosed_geometry(features, b)),
+        initial_range(first.a, first.b, first.eps_e, first.eps_te, working_prec(b)),
+        range(initial_range) {
+    initial.beta_range = initial_range.result(true);
+    initial.beta_e = {0.0, 0.0};
+    initial.geometry = nominal;
+    initial.face.input = InputStatus::not_finite;  // no modified C-face before an observation
+    initial.face_residual = {0.0, 0.0};
+    state = initial;
+  }
 };
 
 namespace {
@@ -145,97 +157,142 @@ namespace {
 Obs checked(const fast::ContactFeatures& f, unsigned bits) {
   Obs o = place(f, fast::Config{}, bits);
   if (o.input != InputStatus::ok) {
-    throw std::invalid_argument(std::string("gur::exact::Estimator: the contact's features are "
-                                            "refused: ") +
-                                to_string(o.input));
+    throw std::invalid_argument(
+        std::string("gur::exact::ContactEstimator: the contact's features are refused: ") +
+        to_string(o.input));
   }
   return o;
 }
 
 fast::ContactFeatures features_of(const fast::Task& task, const fast::Contact& c) {
   if (!fast::in_range(task, c)) {
-    throw std::invalid_argument("gur::exact::Estimator: contact " + fast::label(c) +
-                                " is out of range for the task");
+    throw std::invalid_argument("gur::exact::ContactEstimator: contact " + fast::label(c) +
+                                " does not exist in the task");
   }
   return fast::contact_features(task, c);
 }
 
+// One observation evaluated against the current state, and the R_β to
+// commit when it is accepted.
+struct Evaluation {
+  EstimatorStep step;
+  std::optional<RangeState> next;
+};
+
+Evaluation evaluate_with(const fast::ContactFeatures& f, unsigned bits, mpfr_prec_t p,
+                         const RangeState& range, const EstimatorState& current,
+                         const fast::Config& c_o) {
+  Evaluation ev;
+  EstimatorStep& step = ev.step;
+  step.state = current;
+  step.range = current.beta_range.kind;
+  const Obs o = place(f, c_o, bits);
+  step.input = o.input;
+  if (o.input != InputStatus::ok) {
+    step.status = EstimatorStatus::invalid_input;
+    return ev;
+  }
+  const VertexExact ve = vertex_exact(o, bits);
+  step.region = ve.out.kind;
+  step.state.c_o = c_o;
+  step.state.vertex = ve.out;
+  if (ve.out.kind == RegionKind::empty) {
+    step.status = EstimatorStatus::inconsistent_vertex;
+    return ev;
+  }
+  RangeState next = range.with(o);
+  step.state.beta_range = next.result(true);
+  step.range = step.state.beta_range.kind;
+  if (next.empty()) {
+    step.status = EstimatorStatus::inconsistent_beta;
+    return ev;
+  }
+  EstimatorState& st = step.state;
+  st.observations = current.observations + 1;
+  st.beta_e = st.beta_range.beta_e;
+  const EdgeIv e =
+      estimated_edge_iv(o, of_enclosure(st.beta_e, p), of_enclosure(ve.out.estimate.x, p),
+                        of_enclosure(ve.out.estimate.y, p));
+  st.edge.input = InputStatus::ok;
+  st.edge.psi_W = to_enclosure(e.psi_W);
+  st.edge.d_W = to_enclosure(e.d_W);
+  st.edge.psi_T = to_enclosure(e.psi_T);
+  st.edge.d_T = to_enclosure(e.d_T);
+  EnclosedGeometry g;
+  g.type = f.type;
+  if (f.type == fast::ContactType::B) {
+    g.vertex = ve.out.estimate_T;  // A's vertex, in {T}
+    g.edge_psi = st.edge.psi_W;    // B's edge, in {W}
+    g.edge_d = st.edge.d_W;
+  } else {
+    g.vertex = ve.out.estimate;  // B's vertex, in {W}
+    g.edge_psi = st.edge.psi_T;  // A's edge, in {T}
+    g.edge_d = st.edge.d_T;
+  }
+  st.geometry = g;
+  st.face = cface(g, c_o.phi, bits);
+  st.face_residual = cface_residual(g, c_o, bits);
+  st.face_through_c_o = passes_through(o, ve.centre_own);
+  step.status = EstimatorStatus::ok;
+  ev.next.emplace(std::move(next));
+  return ev;
+}
+
 }  // namespace
 
-Estimator::Estimator(const fast::ContactFeatures& f, unsigned bits)
+ContactEstimator::ContactEstimator(const fast::ContactFeatures& f, unsigned bits)
     : impl_(std::make_unique<Impl>(f, bits, checked(f, bits))) {}
 
-Estimator::Estimator(const fast::Task& task, const fast::Contact& c, unsigned bits)
-    : Estimator(features_of(task, c), bits) {}
+ContactEstimator::ContactEstimator(const fast::Task& task, const fast::Contact& c, unsigned bits)
+    : ContactEstimator(features_of(task, c), bits) {}
 
-Estimator::~Estimator() = default;
-Estimator::Estimator(Estimator&&) noexcept = default;
-Estimator& Estimator::operator=(Estimator&&) noexcept = default;
-Estimator::Estimator(const Estimator& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
-Estimator& Estimator::operator=(const Estimator& o) {
+ContactEstimator::~ContactEstimator() = default;
+ContactEstimator::ContactEstimator(ContactEstimator&&) noexcept = default;
+ContactEstimator& ContactEstimator::operator=(ContactEstimator&&) noexcept = default;
+ContactEstimator::ContactEstimator(const ContactEstimator& o)
+    : impl_(std::make_unique<Impl>(*o.impl_)) {}
+ContactEstimator& ContactEstimator::operator=(const ContactEstimator& o) {
   if (this != &o) impl_ = std::make_unique<Impl>(*o.impl_);
   return *this;
 }
 
-const BetaMax& Estimator::beta_max() const { return impl_->bm; }
-BetaRange Estimator::beta_range() const { return impl_->range.result(true); }
-std::uint32_t Estimator::observations() const { return impl_->accepted; }
-EnclosedGeometry Estimator::estimated() const { return impl_->estimated; }
-
-Step Estimator::observe(const fast::Config& c_o) {
-  Impl& s = *impl_;
-  Step step;
-  const Obs o = place(s.f, c_o, s.bits);
-  step.input = o.input;
-  if (o.input != InputStatus::ok) {
-    step.status = Status::invalid_input;
-    step.beta_range = s.range.result(false);
-    return step;
-  }
-  const VertexExact ve = vertex_exact(o, s.bits);
-  step.vertex = ve.out;
-  if (ve.out.kind == RegionKind::empty) {
-    step.status = Status::inconsistent_vertex;
-    step.beta_range = s.range.result(false);
-    return step;
-  }
-  RangeState next = s.range.with(o);
-  if (next.empty()) {
-    step.status = Status::inconsistent_beta;
-    step.beta_range = next.result(true);
-    return step;
-  }
-  // Commit.
-  s.range = std::move(next);
-  ++s.accepted;
-  step.status = Status::ok;
-  step.beta_range = s.range.result(true);
-  const mpfr_prec_t p = s.prec;
-  const Ival beta_e = of_enclosure(step.beta_range.beta_e, p);
-  const Ival vx = of_enclosure(ve.out.estimate.x, p);
-  const Ival vy = of_enclosure(ve.out.estimate.y, p);
-  const EdgeIv e = estimated_edge_iv(o, beta_e, vx, vy);
-  step.edge.psi_W = to_enclosure(e.psi_W);
-  step.edge.d_W = to_enclosure(e.d_W);
-  step.edge.psi_T = to_enclosure(e.psi_T);
-  step.edge.d_T = to_enclosure(e.d_T);
-  EnclosedGeometry g;
-  g.type = s.f.type;
-  if (s.f.type == fast::ContactType::B) {
-    g.vertex = ve.out.estimate_T;  // A's vertex, in {T}
-    g.edge_psi = step.edge.psi_W;  // B's edge, in {W}
-    g.edge_d = step.edge.d_W;
-  } else {
-    g.vertex = ve.out.estimate;    // B's vertex, in {W}
-    g.edge_psi = step.edge.psi_T;  // A's edge, in {T}
-    g.edge_d = step.edge.d_T;
-  }
-  s.estimated = g;
-  step.estimated = g;
-  step.modified_cface = cface(g, c_o.phi, s.bits);
-  step.modified_residual = cface_residual(g, c_o, s.bits);
-  step.passes_through_observed = passes_through(o, ve.centre_own);
-  return step;
+EstimatorStep ContactEstimator::evaluate(const fast::Config& c_o) const {
+  const Impl& s = *impl_;
+  return evaluate_with(s.f, s.bits, s.prec, s.range, s.state, c_o).step;
 }
+
+EstimatorStatus ContactEstimator::observe(const fast::Config& c_o, EstimatorStep& step) {
+  Impl& s = *impl_;
+  Evaluation ev = evaluate_with(s.f, s.bits, s.prec, s.range, s.state, c_o);
+  if (ev.step.status == EstimatorStatus::ok) {
+    s.range = std::move(*ev.next);
+    s.state = ev.step.state;
+  }
+  step = std::move(ev.step);
+  return step.status;
+}
+
+EstimatorStatus ContactEstimator::observe(const fast::Config& c_o) {
+  EstimatorStep step;
+  return observe(c_o, step);
+}
+
+void ContactEstimator::reset() {
+  impl_->range = impl_->initial_range;
+  impl_->state = impl_->initial;
+}
+
+fast::ContactType ContactEstimator::type() const { return impl_->f.type; }
+const fast::ContactFeatures& ContactEstimator::features() const { return impl_->f; }
+const BetaMax& ContactEstimator::beta_max() const { return impl_->bm; }
+const EnclosedGeometry& ContactEstimator::nominal_geometry() const { return impl_->nominal; }
+const EstimatorState& ContactEstimator::state() const { return impl_->state; }
+std::uint32_t ContactEstimator::observations() const { return impl_->state.observations; }
+bool ContactEstimator::has_estimate() const { return impl_->state.observations > 0; }
+const BetaRange& ContactEstimator::beta_range() const { return impl_->state.beta_range; }
+const Enclosure& ContactEstimator::beta_m() const { return impl_->state.beta_range.beta_m; }
+const Enclosure& ContactEstimator::beta_M() const { return impl_->state.beta_range.beta_M; }
+const Enclosure& ContactEstimator::beta_e() const { return impl_->state.beta_e; }
+const EnclosedGeometry& ContactEstimator::geometry() const { return impl_->state.geometry; }
 
 }  // namespace gur::exact::inline online

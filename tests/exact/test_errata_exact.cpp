@@ -241,12 +241,11 @@ TEST_CASE("erratum (32): with the printed (30) the modified C-face misses c_o") 
   // printed d_Te = 5.2 the C-face is −x = 0, at distance |x_o| = 5.2 − 5 ≠ 0
   // from c_o; with the reference's d_T = 5 it is −x = −(5.2 − 5), through c_o.
   const fast::Contact contact{fast::ContactType::A, 3, 1, 0};
-  ex::Estimator est(fast::default_task(), contact);
+  ex::ContactEstimator est(fast::default_task(), contact);
   const fast::Config c{5.2 - 5.0, -10, 0};
-  const ex::Step s = est.observe(c);
-  REQUIRE(s.status == ex::Status::ok);
-  CHECK(s.passes_through_observed);
-  CHECK(s.modified_residual.contains(0.0));
+  REQUIRE(est.observe(c) == ex::EstimatorStatus::ok);
+  CHECK(est.state().face_through_c_o);
+  CHECK(est.state().face_residual.contains(0.0));
   const double d_fe_printed = -5.2 + 5.2;  // exact: 0
   const double residual_printed = -1.0 * c.x + 0.0 * c.y - d_fe_printed;
   CHECK(residual_printed == -(5.2 - 5.0));

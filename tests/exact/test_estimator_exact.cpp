@@ -24,53 +24,67 @@ const fast::Contact kSide{fast::ContactType::A, 3, 1, 0};    // A:A.e1-B0.v3
 }  // namespace
 
 TEST_CASE("exact estimator: a first observation on the peg's bottom at phi = 0") {
-  ex::Estimator est(fast::default_task(), kBottom);
+  ex::ContactEstimator est(fast::default_task(), kBottom);
   CHECK(est.observations() == 0);
-  CHECK(est.beta_range().beta_e == ex::Enclosure{0.0, 0.0});
-  const ex::Step s = est.observe({0, -15, 0});
-  REQUIRE(s.status == ex::Status::ok);
+  CHECK_FALSE(est.has_estimate());
+  CHECK(est.beta_e() == ex::Enclosure{0.0, 0.0});
+  CHECK(est.geometry().vertex == est.nominal_geometry().vertex);
+  ex::EstimatorStep s;
+  REQUIRE(est.observe({0, -15, 0}, s) == ex::EstimatorStatus::ok);
   CHECK(est.observations() == 1);
-  CHECK(s.vertex.estimate_case == ex::EstimateCase::at_vertex);
-  CHECK(s.beta_range.beta_e.contains(0.0));
-  CHECK(s.passes_through_observed);
-  CHECK(s.modified_residual.contains(0.0));
+  const ex::EstimatorState& st = est.state();
+  CHECK(st.vertex.estimate_case == ex::EstimateCase::at_vertex);
+  CHECK(st.beta_e.contains(0.0));
+  CHECK(st.face_through_c_o);
+  CHECK(st.face_residual.contains(0.0));
   // The estimated edge: normal (0, 1) (ψ_W = π/2 + β_e), through (5, −15):
-  // d_W = −15.
-  CHECK(s.edge.d_W.contains(-15.0));
-  CHECK(s.edge.d_W.width() < 1e-14);  // rounded outward to doubles
+  // d_W = −15 (within the outward rounding to doubles).
+  CHECK(st.edge.d_W.contains(-15.0));
+  CHECK(st.edge.d_W.width() < 1e-14);
   // The estimated vertex in {T} is (5, 0).
-  CHECK(s.estimated.vertex.x.contains(5.0));
-  CHECK(s.estimated.vertex.y.contains(0.0));
+  CHECK(st.geometry.vertex.x.contains(5.0));
+  CHECK(st.geometry.vertex.y.contains(0.0));
+  CHECK(s.region == ex::RegionKind::nonempty);
+  CHECK(s.range == ex::RangeKind::nonempty);
 }
 
 TEST_CASE("exact estimator: a rejected observation leaves the state unchanged") {
-  ex::Estimator est(fast::default_task(), kBottom);
-  REQUIRE(est.observe({0, -15.02, 0.001}).status == ex::Status::ok);
-  const ex::BetaRange before = est.beta_range();
-  const ex::EnclosedGeometry g = est.estimated();
+  ex::ContactEstimator est(fast::default_task(), kBottom);
+  REQUIRE(est.observe({0, -15.02, 0.001}) == ex::EstimatorStatus::ok);
+  const ex::EstimatorState before = est.state();
   // 0.2 below the bottom: the vertex region is empty.
-  const ex::Step bad = est.observe({0, -15.2, 0});
-  CHECK(bad.status == ex::Status::inconsistent_vertex);
+  ex::EstimatorStep bad;
+  CHECK(est.observe({0, -15.2, 0}, bad) == ex::EstimatorStatus::inconsistent_vertex);
+  CHECK(bad.region == ex::RegionKind::empty);
+  CHECK(bad.state.vertex.kind == ex::RegionKind::empty);  // this observation's stage
   CHECK(est.observations() == 1);
-  const ex::BetaRange after = est.beta_range();
-  CHECK(after.beta_m == before.beta_m);
-  CHECK(after.beta_M == before.beta_M);
-  CHECK(est.estimated().vertex.x == g.vertex.x);
-  CHECK(est.estimated().edge_psi == g.edge_psi);
+  CHECK(est.beta_m() == before.beta_range.beta_m);
+  CHECK(est.beta_M() == before.beta_range.beta_M);
+  CHECK(est.geometry().vertex.x == before.geometry.vertex.x);
+  CHECK(est.geometry().edge_psi == before.geometry.edge_psi);
+  CHECK(est.state().c_o == before.c_o);
   // A non-finite configuration.
-  const ex::Step nan = est.observe({NAN, 0, 0});
-  CHECK(nan.status == ex::Status::invalid_input);
+  ex::EstimatorStep nan;
+  CHECK(est.observe({NAN, 0, 0}, nan) == ex::EstimatorStatus::invalid_input);
   CHECK(nan.input == ex::InputStatus::not_finite);
   CHECK(est.observations() == 1);
+  // evaluate() commits nothing; reset() returns to the start.
+  const ex::EstimatorStep e = est.evaluate({-3, -15.01, 0});
+  CHECK(e.status == ex::EstimatorStatus::ok);
+  CHECK(e.state.observations == 2);
+  CHECK(est.observations() == 1);
+  est.reset();
+  CHECK(est.observations() == 0);
+  CHECK(est.beta_e() == ex::Enclosure{0.0, 0.0});
 }
 
 TEST_CASE("exact estimator: bad contacts are refused at construction") {
-  CHECK_THROWS_AS(ex::Estimator(fast::default_task(), {fast::ContactType::B, 9, 0, 0}),
+  CHECK_THROWS_AS(ex::ContactEstimator(fast::default_task(), {fast::ContactType::B, 9, 0, 0}),
                   std::invalid_argument);
   fast::ContactFeatures f;
   f.edge.a = {0, 0};
   f.edge.b = {0, 0};
-  CHECK_THROWS_AS(ex::Estimator(f), std::invalid_argument);
+  CHECK_THROWS_AS(ex::ContactEstimator(f), std::invalid_argument);
 }
 
 TEST_CASE("exact estimator: the modified C-face passes through the observed configuration") {
@@ -80,7 +94,7 @@ TEST_CASE("exact estimator: the modified C-face passes through the observed conf
       [] {
         const int which = uniform(0, 3);
         const fast::Contact c = which == 0 ? kBottom : (which == 1 ? kCorner : kSide);
-        ex::Estimator est(fast::default_task(), c);
+        ex::ContactEstimator est(fast::default_task(), c);
         const int n = uniform(1, 5);
         for (int i = 0; i < n; ++i) {
           const double phi = uniform(-30, 31) / 10000.0;
@@ -94,20 +108,20 @@ TEST_CASE("exact estimator: the modified C-face passes through the observed conf
           } else {
             cfg = {0.2 + off, -along * 1.5, phi};  // the side sliding on the corner
           }
-          const ex::Step s = est.observe(cfg);
-          if (s.status != ex::Status::ok) continue;
-          RC_ASSERT(s.passes_through_observed);
-          RC_ASSERT(s.modified_residual.contains(0.0));
-          RC_ASSERT(s.beta_range.verified);
+          if (est.observe(cfg) != ex::EstimatorStatus::ok) continue;
+          const ex::EstimatorState& st = est.state();
+          RC_ASSERT(st.face_through_c_o);
+          RC_ASSERT(st.face_residual.contains(0.0));
+          RC_ASSERT(st.beta_range.verified);
         }
       });
 }
 
 TEST_CASE("exact estimator: copies are independent") {
-  ex::Estimator a(fast::default_task(), kBottom);
-  REQUIRE(a.observe({0, -15.03, 0}).status == ex::Status::ok);
-  ex::Estimator b = a;
-  REQUIRE(b.observe({-5, -14.97, 0}).status == ex::Status::ok);
+  ex::ContactEstimator a(fast::default_task(), kBottom);
+  REQUIRE(a.observe({0, -15.03, 0}) == ex::EstimatorStatus::ok);
+  ex::ContactEstimator b = a;
+  REQUIRE(b.observe({-5, -14.97, 0}) == ex::EstimatorStatus::ok);
   CHECK(a.observations() == 1);
   CHECK(b.observations() == 2);
 }
