@@ -173,13 +173,21 @@ GeometryError estimated_geometry_error(double beta_e) noexcept {
 // (rotations keep lengths; |p| ≤ P), and kPropagate = 1.42 ≥ √2·μ. The
 // normal moves by Δm (type-B: e_n per component) or R(φ)Δm (type-A: at most
 // |Δm| ≤ √2 e_n ≤ kPropagateNormalA·e_n per component).
-CFace cface(const ContactGeometry& g, double phi, const GeometryError& input) noexcept {
+namespace detail {
+
+Rotation face_rotation(const Rotation& libm_rotation, double phi) noexcept {
+  if (phi == 0.0) return {1.0, 0.0};
+  if (std::fabs(phi) < kTinyAngle) return {1.0, phi};
+  return libm_rotation;
+}
+
+CFace cface(const ContactGeometry& g, double phi, const Rotation& r,
+            const GeometryError& input) noexcept {
   CFace f;
   f.type = g.type;
   f.phi = phi;
   if (!is_valid(g) || !is_valid(input) || !std::isfinite(phi)) return f;
 
-  const Rotation r = detail::rotation_of(phi);
   const Vec2 m = g.edge_normal;
   const Vec2 p = g.vertex;
   const double big_p = std::fabs(p.x) + std::fabs(p.y);
@@ -229,6 +237,13 @@ CFace cface(const ContactGeometry& g, double phi, const GeometryError& input) no
   }
   f.status = CStatus::ok;
   return f;
+}
+
+}  // namespace detail
+
+CFace cface(const ContactGeometry& g, double phi, const GeometryError& input) noexcept {
+  // (A non-finite φ is refused before the rotation is used.)
+  return detail::cface(g, phi, std::isfinite(phi) ? detail::rotation_of(phi) : Rotation{}, input);
 }
 
 // n·(x, y) − d_f with n, d_f the Bounded values of the face (the mid-rad

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contact_edge_internal.hpp"
 #include "uncertainty_internal.hpp"
 
 namespace gur::fast {
@@ -68,13 +69,36 @@ bool finite_all(std::initializer_list<double> xs) noexcept {
 //         (monotone; honest near 1).
 //   The principal copy [δ − ξ, δ + ξ] is then rounded outward for `outer`
 //   and inward for `inner` with next_down/next_up after each operation.
-PairBound pair_bound(Vec2 edge_a, Vec2 edge_b, Vec2 end, double edge_err, Vec2 v, double vertex_err,
-                     double eps_e, double eps_v) noexcept {
+namespace {
+
+// What both pairs of one observation share: the checked inputs, the edge
+// vector, its norm, S = ε_e + ε_v and the turn of ẽ against e.
+struct PairShared {
+  bool ok = false;
+  Vec2 e;
+  double ne = 0.0;
+  Bounded S;
+  double e_turn = 0.0;
+};
+
+PairShared pair_shared(Vec2 edge_a, Vec2 edge_b, double edge_err, Vec2 v, double vertex_err,
+                       double eps_e, double eps_v) noexcept {
+  PairShared sh;
+  sh.ok = finite_all({edge_a.x, edge_a.y, edge_b.x, edge_b.y, v.x, v.y, edge_err, vertex_err, eps_e,
+                      eps_v}) &&
+          eps_e >= 0.0 && eps_v >= 0.0 && edge_err >= 0.0 && vertex_err >= 0.0;
+  if (!sh.ok) return sh;
+  sh.e = edge_b - edge_a;
+  sh.ne = unc::hyp(sh.e.x, sh.e.y) * (1.0 + kLam);
+  sh.S = unc::add(unc::exact(eps_e), unc::exact(eps_v));
+  sh.e_turn = unc::angle_perturbation(2.0 * edge_err + u * sh.ne, sh.ne * (1.0 - 2.0 * kLam));
+  return sh;
+}
+
+PairBound pair_bound_of(const PairShared& sh, Vec2 end, double edge_err, Vec2 v,
+                        double vertex_err) noexcept {
   PairBound p;
-  const bool ok = finite_all({edge_a.x, edge_a.y, edge_b.x, edge_b.y, end.x, end.y, v.x, v.y,
-                              edge_err, vertex_err, eps_e, eps_v}) &&
-                  eps_e >= 0.0 && eps_v >= 0.0 && edge_err >= 0.0 && vertex_err >= 0.0;
-  if (!ok) {
+  if (!sh.ok) {
     p.kind = PairKind::uncertain;
     p.r_norm.err = p.delta.err = p.xi.err = p.beta_min.err = p.beta_max.err = kInfinity;
     p.outer_all = true;
@@ -84,13 +108,13 @@ PairBound pair_bound(Vec2 edge_a, Vec2 edge_b, Vec2 end, double edge_err, Vec2 v
     return p;
   }
   using namespace unc;
-  const Vec2 e = edge_b - edge_a;
+  const Vec2 e = sh.e;
   const Vec2 r = v - end;
-  const double ne = unc::hyp(e.x, e.y) * (1.0 + kLam);
+  const double ne = sh.ne;
   const double nr_raw = unc::hyp(r.x, r.y);
   const double rho = vertex_err + edge_err + u * nr_raw * (1.0 + kLam);
   p.r_norm = norm_of(r, rho);
-  const Bounded S = add(exact(eps_e), exact(eps_v));
+  const Bounded S = sh.S;
   const Bounded m = sub(p.r_norm, S);
   if (m.value > m.err) {
     p.kind = PairKind::bounds;
@@ -107,11 +131,9 @@ PairBound pair_bound(Vec2 edge_a, Vec2 edge_b, Vec2 end, double edge_err, Vec2 v
   const double delta = std::atan2(sg * cr, sg * dt);
   const double prod = ne * nr_raw * (1.0 - kLam);  // ≤ |ẽ||r̃|
   const double e_delta =
-      eup(angle_perturbation(1.4142135624 * kG2 * ne * nr_raw * (1.0 + kLam), prod) +
-          angle_perturbation(2.0 * edge_err + u * ne, ne * (1.0 - 2.0 * kLam)) +
+      eup(angle_perturbation(1.4142135624 * kG2 * ne * nr_raw * (1.0 + kLam), prod) + sh.e_turn +
           angle_perturbation(rho, nr_raw * (1.0 - kLam)) + kLam * std::fabs(delta));
   p.delta = {delta, e_delta};
-
   if (p.kind == PairKind::no_bound) {
     p.xi = {0.0, 0.0};
     p.beta_min = p.beta_max = {delta, e_delta};
@@ -152,12 +174,24 @@ PairBound pair_bound(Vec2 edge_a, Vec2 edge_b, Vec2 end, double edge_err, Vec2 v
   return p;
 }
 
+}  // namespace
+
+PairBound pair_bound(Vec2 edge_a, Vec2 edge_b, Vec2 end, double edge_err, Vec2 v, double vertex_err,
+                     double eps_e, double eps_v) noexcept {
+  PairShared sh = pair_shared(edge_a, edge_b, edge_err, v, vertex_err, eps_e, eps_v);
+  sh.ok = sh.ok && std::isfinite(end.x) && std::isfinite(end.y);
+  return pair_bound_of(sh, end, edge_err, v, vertex_err);
+}
+
+// Both pairs share the edge vector and its bounds: computed once, with the
+// same operations as pair_bound() (identical results).
 EdgeObservation edge_observation(const ObservedContact& o) noexcept {
   EdgeObservation obs;
   obs.input = o.input;
   if (o.input != InputStatus::ok) return obs;
-  obs.a = pair_bound(o.a, o.b, o.a, o.edge_err, o.v, o.vertex_err, o.eps_e, o.eps_v);
-  obs.b = pair_bound(o.a, o.b, o.b, o.edge_err, o.v, o.vertex_err, o.eps_e, o.eps_v);
+  const PairShared sh = pair_shared(o.a, o.b, o.edge_err, o.v, o.vertex_err, o.eps_e, o.eps_v);
+  obs.a = pair_bound_of(sh, o.a, o.edge_err, o.v, o.vertex_err);
+  obs.b = pair_bound_of(sh, o.b, o.edge_err, o.v, o.vertex_err);
   return obs;
 }
 
@@ -171,15 +205,16 @@ bool BetaSet::contains(double beta) const noexcept {
 namespace {
 
 // A scratch list of intervals, larger than a BetaSet (left uninitialized:
-// only the first n entries are ever read).
+// only the first n entries are ever read). Passed by reference: it is never
+// copied on the hot path.
 struct RawInterval {
   double lo;
   double hi;
 };
 struct Scratch {
-  RawInterval iv[2 * kBetaCapacity + 8];
-  std::size_t n = 0;
   static constexpr std::size_t capacity = 2 * kBetaCapacity + 8;
+  RawInterval iv[capacity];
+  std::size_t n = 0;
   void push(RawInterval b) noexcept {
     if (n < capacity) iv[n++] = b;
   }
@@ -190,22 +225,27 @@ struct Scratch {
 // [kπ_up, kπ_d] for k < 0 (k·π_d and k·π_up are exact for |k| ≤ 2).
 // Only the copies that can meet [lo_set, hi_set] are generated: the k with
 // hi + kπ ≥ lo_set and lo + kπ ≤ hi_set, i.e. k from ⌈(lo_set − hi)/π⌉ to
-// ⌊(hi_set − lo)/π⌋, within −2…2. The quotients are computed within far
-// less than 2⁻³⁰ of the real ones (|quotient| ≤ 4), so widening them by
-// 2⁻³⁰ before rounding can only add a copy, never drop one that meets the
-// set (intersect() discards the extra).
+// ⌊(hi_set − lo)/π⌋, within −2…2. The quotients are computed as products
+// with fl(1/π_d): two roundings and the relative error of fl(1/π_d) against
+// 1/π (< 2u) keep them within 4u·8 < 2⁻⁴⁸ of the real ones (|quotient| ≤ 8
+// after clamping; beyond, the clamp only widens), far less than 2⁻³⁰, so
+// widening them by 2⁻³⁰ before rounding can only add a copy, never drop one
+// that meets the set (the intersection discards the extra).
+// At most five copies: `copies` has room for them.
+constexpr double kInvPi = 1.0 / unc::kPi;
 int ceil_small(double x) noexcept {
-  const int t = static_cast<int>(x);  // toward zero; |x| ≤ 8 here
+  const int t = static_cast<int>(x);  // toward zero; |x| ≤ 9 here
   return t < x ? t + 1 : t;
 }
 int floor_small(double x) noexcept {
   const int t = static_cast<int>(x);
   return t > x ? t - 1 : t;
 }
-Scratch periodic(double lo, double hi, bool outer, double lo_set, double hi_set) noexcept {
-  Scratch s;
-  const double q_lo = std::clamp((lo_set - hi) / unc::kPi, -8.0, 8.0) - 0x1p-30;
-  const double q_hi = std::clamp((hi_set - lo) / unc::kPi, -8.0, 8.0) + 0x1p-30;
+std::size_t periodic(double lo, double hi, bool outer, double lo_set, double hi_set,
+                     RawInterval (&copies)[5]) noexcept {
+  std::size_t n = 0;
+  const double q_lo = std::clamp((lo_set - hi) * kInvPi, -8.0, 8.0) - 0x1p-30;
+  const double q_hi = std::clamp((hi_set - lo) * kInvPi, -8.0, 8.0) + 0x1p-30;
   // (A NaN quotient, impossible for finite sets and copies, takes every copy.)
   const bool finite_q = std::isfinite(q_lo) && std::isfinite(q_hi);
   const int k_lo = finite_q ? std::max(-2, ceil_small(q_lo)) : -2;
@@ -222,36 +262,36 @@ Scratch periodic(double lo, double hi, bool outer, double lo_set, double hi_set)
       b = {next_up(lo + shift_high), next_down(hi + shift_low)};
     }
     if (b.lo <= b.hi && b.hi >= -4.0 && b.lo <= 4.0) {
-      if (s.n > 0 && s.iv[s.n - 1].hi >= b.lo) {
-        s.iv[s.n - 1].hi = std::max(s.iv[s.n - 1].hi, b.hi);  // overlapping copies
+      if (n > 0 && copies[n - 1].hi >= b.lo) {
+        copies[n - 1].hi = std::max(copies[n - 1].hi, b.hi);  // overlapping copies
       } else {
-        s.push(b);
+        copies[n++] = b;
       }
     }
   }
-  return s;
+  return n;
 }
 
-// Intersection of a set with a sorted disjoint list.
-Scratch intersect(const BetaSet& a, const Scratch& b) noexcept {
-  Scratch out;
+// Intersection of a set with a sorted disjoint list of m intervals.
+void intersect(const BetaSet& a, const RawInterval* b, std::size_t m, Scratch& out) noexcept {
+  out.n = 0;
   std::size_t i = 0, j = 0;
-  while (i < a.n && j < b.n) {
-    const double lo = std::max(a.iv[i].lo, b.iv[j].lo);
-    const double hi = std::min(a.iv[i].hi, b.iv[j].hi);
+  while (i < a.n && j < m) {
+    const double lo = std::max(a.iv[i].lo, b[j].lo);
+    const double hi = std::min(a.iv[i].hi, b[j].hi);
     if (lo <= hi) out.push({lo, hi});
-    if (a.iv[i].hi < b.iv[j].hi) {
+    if (a.iv[i].hi < b[j].hi) {
       ++i;
     } else {
       ++j;
     }
   }
-  return out;
 }
 
-// Back to at most kBetaCapacity intervals: outer merges the closest
-// neighbours (a superset), inner drops the shortest (a subset).
-BetaSet reduce(Scratch s, bool outer) noexcept {
+// Back to at most kBetaCapacity intervals, written to `out` (its entries
+// past n are zero): outer merges the closest neighbours (a superset), inner
+// drops the shortest (a subset).
+void reduce(Scratch& s, bool outer, BetaSet& out) noexcept {
   while (s.n > kBetaCapacity) {
     if (outer) {
       std::size_t best = 0;
@@ -269,19 +309,30 @@ BetaSet reduce(Scratch s, bool outer) noexcept {
     }
     --s.n;
   }
-  BetaSet out;
   for (std::size_t k = 0; k < s.n; ++k) out.iv[k] = {s.iv[k].lo, s.iv[k].hi};
+  for (std::size_t k = s.n; k < kBetaCapacity; ++k) out.iv[k] = {0.0, 0.0};
   out.n = static_cast<std::uint8_t>(s.n);
-  return out;
 }
 
-BetaSet constrain(const BetaSet& set, const PairBound& p, bool outer) noexcept {
+// out = set ∩ (the copies of the pair's principal interval). `out` may not
+// alias `set`.
+void constrain(const BetaSet& set, const PairBound& p, bool outer, BetaSet& out) noexcept {
   const bool all = outer ? p.outer_all : p.inner_all;
-  if (all) return set;
+  if (all) {
+    out = set;
+    return;
+  }
   const double lo = outer ? p.outer_lo : p.inner_lo;
   const double hi = outer ? p.outer_hi : p.inner_hi;
-  if (!(lo <= hi) || set.empty()) return BetaSet{};  // an empty inner copy, or nothing left
-  return reduce(intersect(set, periodic(lo, hi, outer, set.lo(), set.hi())), outer);
+  if (!(lo <= hi) || set.empty()) {  // an empty inner copy, or nothing left
+    out = BetaSet{};
+    return;
+  }
+  RawInterval copies[5];
+  const std::size_t m = periodic(lo, hi, outer, set.lo(), set.hi(), copies);
+  Scratch s;
+  intersect(set, copies, m, s);
+  reduce(s, outer, out);
 }
 
 }  // namespace
@@ -341,20 +392,28 @@ Bounded BetaRange::width() const noexcept {
   return {w, eup(w - w_in + u * w)};
 }
 
+namespace detail {
+
+RangeKind update_into(const BetaRange& old, const EdgeObservation& obs, BetaRange& out) noexcept {
+  if (obs.input != InputStatus::ok) {
+    out = old;
+    return old.kind();
+  }
+  BetaSet tmp;
+  constrain(old.outer, obs.a, true, tmp);
+  constrain(tmp, obs.b, true, out.outer);
+  constrain(old.inner, obs.a, false, tmp);
+  constrain(tmp, obs.b, false, out.inner);
+  out.observations = old.observations + 1;
+  return out.kind();
+}
+
+}  // namespace detail
+
 RangeUpdate update(const BetaRange& old, const EdgeObservation& obs) noexcept {
   RangeUpdate out;
-  out.range = old;
   out.input = obs.input;
-  if (obs.input != InputStatus::ok) {
-    out.kind = old.kind();
-    return out;
-  }
-  BetaRange r;
-  r.outer = constrain(constrain(old.outer, obs.a, true), obs.b, true);
-  r.inner = constrain(constrain(old.inner, obs.a, false), obs.b, false);
-  r.observations = old.observations + 1;
-  out.range = r;
-  out.kind = r.kind();
+  out.kind = detail::update_into(old, obs, out.range);
   return out;
 }
 
@@ -373,8 +432,11 @@ Bounded line_distance(const Bounded& psi, const BoundedPoint& v) noexcept {
 }
 }  // namespace
 
+namespace detail {
+
 EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
-                             const BoundedPoint& vertex_estimate_W) noexcept {
+                             const BoundedPoint& vertex_estimate_W,
+                             const BoundedPoint& vertex_estimate_T) noexcept {
   EstimatedEdge out;
   auto refuse = [&out](InputStatus s) noexcept {
     out = EstimatedEdge{};
@@ -390,9 +452,17 @@ EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
   out.psi_W = unc::reduce_angle(unc::add(o.psi_W, beta_e));
   out.psi_T = unc::reduce_angle(unc::add(o.psi_T, beta_e));
   out.d_W = line_distance(out.psi_W, vertex_estimate_W);
-  const PointInT vt = to_frame_T(o.c_o, vertex_estimate_W);
-  out.d_T = line_distance(out.psi_T, vt.p);
+  out.d_T = line_distance(out.psi_T, vertex_estimate_T);
   return out;
+}
+
+}  // namespace detail
+
+EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
+                             const BoundedPoint& vertex_estimate_W) noexcept {
+  // V_e in {T} at c_o (only read when o and the estimate are accepted).
+  const PointInT vt = to_frame_T(o.c_o, vertex_estimate_W);
+  return detail::estimated_edge(o, beta_e, vertex_estimate_W, vt.p);
 }
 
 }  // namespace gur::fast

@@ -16,6 +16,13 @@ bool finite_in_range(Vec2 p) noexcept;
 /// kLibmRelative of the real value (see cface.cpp).
 Rotation rotation_of(double phi) noexcept;
 
+/// rotation_of(φ) from Rotation::of(φ) (the libm values), without libm.
+Rotation face_rotation(const Rotation& libm_rotation, double phi) noexcept;
+
+/// cface(g, φ, input) with r = rotation_of(φ) given (identical results).
+CFace cface(const ContactGeometry& g, double phi, const Rotation& r,
+            const GeometryError& input) noexcept;
+
 /// cedge(gi, gj, φ, ei, ej) from already computed faces fi = cface(gi, φ, ei)
 /// and fj = cface(gj, φ, ej), so a C-item computes its own face once.
 CEdge cedge_of(const ContactGeometry& gi, const CFace& fi, const GeometryError& ei,

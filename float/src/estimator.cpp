@@ -13,8 +13,11 @@
 #include <type_traits>
 #include <vector>
 
+#include "contact_edge_internal.hpp"
+#include "cspace_internal.hpp"
 #include "gur/fast/midrad.hpp"
 #include "gur/fast/validate.hpp"
+#include "uncertainty_detail.hpp"
 
 namespace gur::fast {
 
@@ -241,16 +244,21 @@ ContactEstimator::ContactEstimator(Key, const Contact& c, const ContactFeatures&
 //     summed and rounded up with mr::up (three additions, covered);
 //   d: the bound of d_e from estimated_edge() (it already carries β_e's and
 //     the vertex estimate's errors).
-EstimatorStep ContactEstimator::evaluate(const Config& c) const noexcept {
-  EstimatorStep s;
-  s.state = state_;
-  EstimatorState& n = s.state;
-
-  const ObservedContact o = observe_contact(prepared_, c);
+// One observation, stage by stage, into n: every stage reached overwrites
+// its fields of n, the others are left as they are (evaluate() passes the
+// current state, so that they hold it; observe() passes a fresh state,
+// which it commits only on ok, when every field has been written). The
+// rotation of φ_o is computed once and shared by the placement, V_e in {T}
+// and the modified C-face, and V_e in {T} once for (16) and (30): each
+// building block gives bit for bit what its public function gives.
+void ContactEstimator::run(const Config& c, EstimatorState& n, StepDecisions& s) const noexcept {
+  s = StepDecisions{};
+  const Rotation rot = std::isfinite(c.phi) ? Rotation::of(c.phi) : Rotation{};
+  const ObservedContact o = detail::observe_contact(prepared_, c, rot);
   s.input = o.input;
   if (o.input != InputStatus::ok) {
     s.status = EstimatorStatus::invalid_input;
-    return s;
+    return;
   }
 
   // The contact vertex (12)–(16).
@@ -259,24 +267,31 @@ EstimatorStep ContactEstimator::evaluate(const Config& c) const noexcept {
   s.region = n.vertex.kind;
   if (s.region == RegionKind::empty) {
     s.status = EstimatorStatus::inconsistent_vertex;
-    return s;
+    return;
   }
 
   // The contact edge (17)–(28).
-  const RangeUpdate ru = update(state_.beta_range, edge_observation(o));
-  s.range = ru.kind;
-  n.beta_range = ru.range;
-  if (ru.kind == RangeKind::empty) {
+  s.range = detail::update_into(state_.beta_range, edge_observation(o), n.beta_range);
+  if (s.range == RangeKind::empty) {
     s.status = EstimatorStatus::inconsistent_beta;
-    return s;
+    return;
   }
   n.observations = state_.observations + 1;
   n.beta_e = n.beta_range.beta_e();
 
-  // (16) for type-B, and the estimated edge (29)–(30).
+  // (16) for type-B, and the estimated edge (29)–(30). V_e in {T} is
+  // vertex_estimate_in_T(n.vertex, c): to_frame_T(c, V_e) when the vertex
+  // stage accepted its input, else refused (zero, +∞ bounds).
   const bool type_b = prepared_.type == ContactType::B;
-  n.vertex_T = type_b ? vertex_estimate_in_T(n.vertex, c) : unobserved_point_in_T();
-  n.edge = estimated_edge(o, n.beta_e, n.vertex.estimate);
+  BoundedPoint vt;
+  if (type_b && n.vertex.input == InputStatus::ok) {
+    n.vertex_T = detail::to_frame_T(c, rot, n.vertex.estimate);
+    vt = n.vertex_T.p;
+  } else {
+    n.vertex_T = unobserved_point_in_T();
+    vt = detail::to_frame_T_point(c, rot, n.vertex.estimate);
+  }
+  n.edge = detail::estimated_edge(o, n.beta_e, n.vertex.estimate, vt);
 
   // The estimated geometry and the modified C-face (31)–(33).
   const Vec2 gv = type_b ? n.vertex_T.p.p : n.vertex.estimate.p;
@@ -298,18 +313,34 @@ EstimatorStep ContactEstimator::evaluate(const Config& c) const noexcept {
     n.face_residual = {0.0, kInfinity};
     s.input = InputStatus::out_of_range;
   } else {
-    n.face = cface(n.geometry, c.phi, n.geometry_err);
+    n.face = detail::cface(n.geometry, c.phi, detail::face_rotation(rot, c.phi), n.geometry_err);
     n.face_residual = cface_residual(n.face, c);
   }
   s.face = n.face.status;
   s.status = observation_status(s.input, s.region, s.range, s.face);
+}
+
+EstimatorStep ContactEstimator::evaluate(const Config& c) const noexcept {
+  EstimatorStep s;
+  s.state = state_;
+  StepDecisions d;
+  run(c, s.state, d);
+  s.status = d.status;
+  s.input = d.input;
+  s.region = d.region;
+  s.range = d.range;
+  s.face = d.face;
   return s;
 }
 
 ContactEstimator::Status ContactEstimator::observe(const Config& c_o) noexcept {
-  const EstimatorStep s = evaluate(c_o);
-  if (s.status == EstimatorStatus::ok) state_ = s.state;
-  return s.status;
+  // The candidate state lives on the stack: a rejected observation must
+  // leave every byte of the estimator unchanged.
+  EstimatorState n;
+  StepDecisions d;
+  run(c_o, n, d);
+  if (d.status == EstimatorStatus::ok) state_ = n;
+  return d.status;
 }
 
 ContactEstimator::Status ContactEstimator::observe(const Config& c_o,

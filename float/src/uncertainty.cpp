@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "uncertainty_detail.hpp"
 #include "uncertainty_internal.hpp"
 
 namespace gur::fast {
@@ -37,11 +38,19 @@ const char* to_string(InputStatus s) noexcept {
 // (γ₆ + u(1 + γ₆) ≤ γ₇). The Euclidean norm of the two coordinate errors
 // (u|x| + g, u|y| + g) is at most u|(x, y)| + √2·g: hence
 //   |p̃ − p| ≤ u·|(x, y)| + √2·γ₇·|p_T|  (kPlaceTranslation, kPlaceRotation).
-BoundedPoint placed_point(const Config& c, Vec2 p_T) noexcept {
-  const Vec2 p = place(c, p_T);
+namespace detail {
+
+BoundedPoint placed_point(const Config& c, const Rotation& rot, Vec2 p_T) noexcept {
+  const Vec2 p = c.position() + rot.apply(p_T);
   const double err =
       kPlaceTranslation * unc::hyp(c.x, c.y) + kPlaceRotation * unc::hyp(p_T.x, p_T.y);
   return {p, eup(err)};
+}
+
+}  // namespace detail
+
+BoundedPoint placed_point(const Config& c, Vec2 p_T) noexcept {
+  return detail::placed_point(c, Rotation::of(c.phi), p_T);
 }
 
 // Inverse placement: d̃ = fl(p_W − (x, y)) has |d̃ − (p̃_W − (x, y))| ≤ u|d̃|
@@ -50,17 +59,29 @@ BoundedPoint placed_point(const Config& c, Vec2 p_T) noexcept {
 // ≤ γ₆(|c d.x| + |s d.y|) ≤ γ₆|d̃|, i.e. √2·γ₆·|d̃| in norm (kRotateInverse).
 // The rotation preserves the error of p_W and of d̃, so
 //   |p̃_T − p_T| ≤ err(p_W) + u|d̃| + √2·γ₆·|d̃|.
-PointInT to_frame_T(const Config& c, const BoundedPoint& p_W) noexcept {
+namespace detail {
+
+BoundedPoint to_frame_T_point(const Config& c, const Rotation& rot,
+                              const BoundedPoint& p_W) noexcept {
+  if (!unc::finite(p_W.p) || !std::isfinite(p_W.err) || !std::isfinite(c.x) ||
+      !std::isfinite(c.y) || !std::isfinite(c.phi)) {
+    return {Vec2{}, kInfinity};
+  }
+  const Vec2 d = p_W.p - c.position();
+  const double nd = unc::hyp(d.x, d.y);
+  const Vec2 pt = rot.apply_inverse(d);
+  return {pt, eup(p_W.err + u * nd + kRotateInverse * nd)};
+}
+
+PointInT to_frame_T(const Config& c, const Rotation& rot, const BoundedPoint& p_W) noexcept {
   PointInT out;
   if (!unc::finite(p_W.p) || !std::isfinite(p_W.err) || !std::isfinite(c.x) ||
       !std::isfinite(c.y) || !std::isfinite(c.phi)) {
     out.p.err = out.h.err = out.gamma.err = kInfinity;
     return out;
   }
-  const Vec2 d = p_W.p - c.position();
-  const double nd = unc::hyp(d.x, d.y);
-  const Vec2 pt = Rotation::of(c.phi).apply_inverse(d);
-  out.p = {pt, eup(p_W.err + u * nd + kRotateInverse * nd)};
+  out.p = to_frame_T_point(c, rot, p_W);
+  const Vec2 pt = out.p.p;
   out.h = unc::norm_of(pt, out.p.err);
   const double g = unc::angle_of(pt.y, pt.x);
   const double pert = unc::angle_perturbation(out.p.err, out.h.value);
@@ -68,6 +89,13 @@ PointInT to_frame_T(const Config& c, const BoundedPoint& p_W) noexcept {
                       ? eup(pert + kLibmRelative * std::fabs(g) / (1.0 - kLibmRelative))
                       : kInfinity};
   return out;
+}
+
+}  // namespace detail
+
+PointInT to_frame_T(const Config& c, const BoundedPoint& p_W) noexcept {
+  if (!std::isfinite(c.phi)) return detail::to_frame_T(c, Rotation{}, p_W);  // refused
+  return detail::to_frame_T(c, Rotation::of(c.phi), p_W);
 }
 
 Bounded edge_length(Vec2 a, Vec2 b) noexcept {
@@ -145,7 +173,10 @@ PreparedContact prepare_contact(const ContactFeatures& f) noexcept {
   return p;
 }
 
-ObservedContact observe_contact(const PreparedContact& p, const Config& c_o) noexcept {
+namespace detail {
+
+ObservedContact observe_contact(const PreparedContact& p, const Config& c_o,
+                                const Rotation& rot) noexcept {
   ObservedContact o;
   o.type = p.type;
   o.c_o = c_o;
@@ -177,7 +208,7 @@ ObservedContact observe_contact(const PreparedContact& p, const Config& c_o) noe
   const double shift = c_o.phi + unc::kPi;
   const double shift_err = u * std::fabs(shift) + 1.23e-16;
   if (p.type == ContactType::B) {
-    const BoundedPoint v = placed_point(c_o, p.vertex);
+    const BoundedPoint v = detail::placed_point(c_o, rot, p.vertex);
     o.v = v.p;
     o.vertex_err = v.err;
     o.a = p.a_own;
@@ -187,8 +218,8 @@ ObservedContact observe_contact(const PreparedContact& p, const Config& c_o) noe
     const double t = psi_own.value - shift;
     o.psi_T = unc::reduce_angle({t, eup(psi_own.err + shift_err + u * std::fabs(t))});
   } else {
-    const BoundedPoint a = placed_point(c_o, p.a_own);
-    const BoundedPoint b = placed_point(c_o, p.b_own);
+    const BoundedPoint a = detail::placed_point(c_o, rot, p.a_own);
+    const BoundedPoint b = detail::placed_point(c_o, rot, p.b_own);
     o.a = a.p;
     o.b = b.p;
     o.edge_err = std::max(a.err, b.err);
@@ -199,6 +230,14 @@ ObservedContact observe_contact(const PreparedContact& p, const Config& c_o) noe
     o.psi_W = unc::reduce_angle({t, eup(psi_own.err + shift_err + u * std::fabs(t))});
   }
   return o;
+}
+
+}  // namespace detail
+
+ObservedContact observe_contact(const PreparedContact& p, const Config& c_o) noexcept {
+  // (A non-finite φ_o is refused before the rotation is used.)
+  return detail::observe_contact(p, c_o,
+                                 std::isfinite(c_o.phi) ? Rotation::of(c_o.phi) : Rotation{});
 }
 
 ObservedContact observe_contact(const ContactFeatures& f, const Config& c_o) noexcept {

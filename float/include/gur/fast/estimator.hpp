@@ -245,6 +245,17 @@ class ContactEstimator {
   CFace cface_at(double phi) const noexcept;
 
  private:
+  /// The decisions of one observation (EstimatorStep without its state).
+  struct StepDecisions {
+    EstimatorStatus status = EstimatorStatus::invalid_input;
+    InputStatus input = InputStatus::ok;
+    RegionKind region = RegionKind::uncertain;
+    RangeKind range = RangeKind::uncertain;
+    CStatus face = CStatus::invalid_input;
+  };
+  /// The stages of one observation, into n (see estimator.cpp).
+  void run(const Config& c, EstimatorState& n, StepDecisions& s) const noexcept;
+
   Contact contact_;
   ContactFeatures features_;
   PreparedContact prepared_;

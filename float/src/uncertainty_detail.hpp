@@ -1,0 +1,29 @@
+// Private entry points of uncertainty.cpp for the estimator's hot path: the
+// same functions with the rotation of φ_o computed once by the caller.
+// Not installed, not part of the API.
+//
+// Each takes rot = Rotation::of(c.phi) (the libm cos and sin of the double
+// φ_o) and gives bit for bit the result of its public twin.
+#pragma once
+
+#include "gur/fast/geometry.hpp"
+#include "gur/fast/uncertainty.hpp"
+
+namespace gur::fast::detail {
+
+/// placed_point(c, p_T).
+BoundedPoint placed_point(const Config& c, const Rotation& rot, Vec2 p_T) noexcept;
+
+/// observe_contact(p, c_o) (rot is not read when c_o is refused).
+ObservedContact observe_contact(const PreparedContact& p, const Config& c_o,
+                                const Rotation& rot) noexcept;
+
+/// to_frame_T(c, p_W).
+PointInT to_frame_T(const Config& c, const Rotation& rot, const BoundedPoint& p_W) noexcept;
+
+/// to_frame_T(c, p_W).p alone: the point and its bound, without the polar
+/// form (no hypot, no atan2).
+BoundedPoint to_frame_T_point(const Config& c, const Rotation& rot,
+                              const BoundedPoint& p_W) noexcept;
+
+}  // namespace gur::fast::detail
