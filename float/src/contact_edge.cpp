@@ -186,13 +186,14 @@ PairBound pair_bound(Vec2 edge_a, Vec2 edge_b, Vec2 end, double edge_err, Vec2 v
 // Both pairs share the edge vector and its bounds: computed once, with the
 // same operations as pair_bound() (identical results).
 EdgeObservation edge_observation(const ObservedContact& o) noexcept {
-  EdgeObservation obs;
-  obs.input = o.input;
-  if (o.input != InputStatus::ok) return obs;
+  if (o.input != InputStatus::ok) {
+    EdgeObservation obs;
+    obs.input = o.input;
+    return obs;
+  }
   const PairShared sh = pair_shared(o.a, o.b, o.edge_err, o.v, o.vertex_err, o.eps_e, o.eps_v);
-  obs.a = pair_bound_of(sh, o.a, o.edge_err, o.v, o.vertex_err);
-  obs.b = pair_bound_of(sh, o.b, o.edge_err, o.v, o.vertex_err);
-  return obs;
+  return {o.input, pair_bound_of(sh, o.a, o.edge_err, o.v, o.vertex_err),
+          pair_bound_of(sh, o.b, o.edge_err, o.v, o.vertex_err)};
 }
 
 bool BetaSet::contains(double beta) const noexcept {
@@ -309,8 +310,8 @@ void reduce(Scratch& s, bool outer, BetaSet& out) noexcept {
     }
     --s.n;
   }
+  out.iv = {};
   for (std::size_t k = 0; k < s.n; ++k) out.iv[k] = {s.iv[k].lo, s.iv[k].hi};
-  for (std::size_t k = s.n; k < kBetaCapacity; ++k) out.iv[k] = {0.0, 0.0};
   out.n = static_cast<std::uint8_t>(s.n);
 }
 
@@ -326,6 +327,15 @@ void constrain(const BetaSet& set, const PairBound& p, bool outer, BetaSet& out)
   const double hi = outer ? p.outer_hi : p.inner_hi;
   if (!(lo <= hi) || set.empty()) {  // an empty inner copy, or nothing left
     out = BetaSet{};
+    return;
+  }
+  // The principal copy (k = 0) rounded as periodic() rounds it: when it
+  // holds the whole set, so does the union of the copies, and the
+  // intersection is the set itself (what the general path computes too).
+  const double lo0 = outer ? next_down(lo + 0.0) : next_up(lo + 0.0);
+  const double hi0 = outer ? next_up(hi + 0.0) : next_down(hi + 0.0);
+  if (lo0 <= set.lo() && set.hi() <= hi0) {
+    out = set;
     return;
   }
   RawInterval copies[5];
