@@ -18,6 +18,7 @@
 //   |computed − exact| ≤ ((1 + λ)(1 + u)^r − 1)·Σ_k |monomial_k|.
 // The sums of |monomials| are bounded by Cauchy–Schwarz with |(c, s)| = 1
 // exactly (c, s are the real cosine and sine) and |m| ≤ μ.
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -181,8 +182,8 @@ Rotation face_rotation(const Rotation& libm_rotation, double phi) noexcept {
   return libm_rotation;
 }
 
-CFace cface(const ContactGeometry& g, double phi, const Rotation& r,
-            const GeometryError& input) noexcept {
+CFace cface(const ContactGeometry& g, double phi, const Rotation& r, const GeometryError& input,
+            NormalAngle& memo) noexcept {
   CFace f;
   f.type = g.type;
   f.phi = phi;
@@ -224,7 +225,12 @@ CFace cface(const ContactGeometry& g, double phi, const Rotation& r,
                    input.d);
   f.dd_dphi.err = mr::up(kSlopeP * big_p + underflow + propagated);
 
-  f.psi.value = std::atan2(f.normal.y, f.normal.x);
+  if (!memo.valid ||
+      std::bit_cast<std::uint64_t>(memo.normal.x) != std::bit_cast<std::uint64_t>(f.normal.x) ||
+      std::bit_cast<std::uint64_t>(memo.normal.y) != std::bit_cast<std::uint64_t>(f.normal.y)) {
+    memo = {true, f.normal, std::atan2(f.normal.y, f.normal.x)};
+  }
+  f.psi.value = memo.psi;
   f.psi.err = f.normal_err <= kPsiNormalMax ? mr::up(kPsiNormal * f.normal_err + kPsiLibm)
                                             : 3.1415926535897936;  // π rounded up
 
@@ -243,7 +249,9 @@ CFace cface(const ContactGeometry& g, double phi, const Rotation& r,
 
 CFace cface(const ContactGeometry& g, double phi, const GeometryError& input) noexcept {
   // (A non-finite φ is refused before the rotation is used.)
-  return detail::cface(g, phi, std::isfinite(phi) ? detail::rotation_of(phi) : Rotation{}, input);
+  detail::NormalAngle memo;
+  return detail::cface(g, phi, std::isfinite(phi) ? detail::rotation_of(phi) : Rotation{}, input,
+                       memo);
 }
 
 // n·(x, y) − d_f with n, d_f the Bounded values of the face (the mid-rad

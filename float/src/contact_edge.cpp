@@ -1,7 +1,9 @@
 #include "gur/fast/contact_edge.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "contact_edge_internal.hpp"
 #include "uncertainty_internal.hpp"
@@ -432,9 +434,12 @@ RangeUpdate update(const BetaRange& old, const EdgeObservation& obs) noexcept {
 // on each product (libm 4u and the product u) and u on the sum:
 //   |d̃ − d| ≤ err_ψ(|Ṽ| + err_V) + err_V + γ₅|Ṽ| + u|d̃|.
 namespace {
-Bounded line_distance(const Bounded& psi, const BoundedPoint& v) noexcept {
-  const double c = std::cos(psi.value);
-  const double s = std::sin(psi.value);
+Bounded line_distance(const Bounded& psi, const BoundedPoint& v, detail::AngleTrig& t) noexcept {
+  if (!t.valid || std::bit_cast<std::uint64_t>(t.psi) != std::bit_cast<std::uint64_t>(psi.value)) {
+    t = {true, psi.value, std::cos(psi.value), std::sin(psi.value)};
+  }
+  const double c = t.c;
+  const double s = t.s;
   const double d = c * v.p.x + s * v.p.y;
   const double nv = unc::hyp(v.p.x, v.p.y) * (1.0 + kLam);
   const double g5 = 5.0 * u / (1.0 - 5.0 * u);
@@ -446,7 +451,8 @@ namespace detail {
 
 EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
                              const BoundedPoint& vertex_estimate_W,
-                             const BoundedPoint& vertex_estimate_T) noexcept {
+                             const BoundedPoint& vertex_estimate_T, AngleTrig& trig_W,
+                             AngleTrig& trig_T) noexcept {
   EstimatedEdge out;
   auto refuse = [&out](InputStatus s) noexcept {
     out = EstimatedEdge{};
@@ -461,8 +467,8 @@ EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
   }
   out.psi_W = unc::reduce_angle(unc::add(o.psi_W, beta_e));
   out.psi_T = unc::reduce_angle(unc::add(o.psi_T, beta_e));
-  out.d_W = line_distance(out.psi_W, vertex_estimate_W);
-  out.d_T = line_distance(out.psi_T, vertex_estimate_T);
+  out.d_W = line_distance(out.psi_W, vertex_estimate_W, trig_W);
+  out.d_T = line_distance(out.psi_T, vertex_estimate_T, trig_T);
   return out;
 }
 
@@ -472,7 +478,8 @@ EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
                              const BoundedPoint& vertex_estimate_W) noexcept {
   // V_e in {T} at c_o (only read when o and the estimate are accepted).
   const PointInT vt = to_frame_T(o.c_o, vertex_estimate_W);
-  return detail::estimated_edge(o, beta_e, vertex_estimate_W, vt.p);
+  detail::AngleTrig tw, tt;
+  return detail::estimated_edge(o, beta_e, vertex_estimate_W, vt.p, tw, tt);
 }
 
 }  // namespace gur::fast

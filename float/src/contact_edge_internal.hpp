@@ -15,10 +15,24 @@ RangeKind update_into(const BetaRange& old, const EdgeObservation& obs, BetaRang
 
 namespace gur::fast::detail {
 
+/// cos ψ and sin ψ of one double ψ, remembered (valid) so that a caller
+/// that meets the same ψ again (bit for bit) need not call libm: the values
+/// are those libm gave for that ψ, so the results are identical.
+struct AngleTrig {
+  bool valid = false;
+  double psi = 0.0;
+  double c = 1.0;
+  double s = 0.0;
+};
+
 /// estimated_edge(o, beta_e, V_e) with V_e already expressed in {T} at c_o:
-/// vertex_estimate_T = to_frame_T(o.c_o, V_e).p (identical results).
+/// vertex_estimate_T = to_frame_T(o.c_o, V_e).p (identical results). trig_W
+/// and trig_T: on entry the cos/sin remembered from an earlier call (used
+/// when ψ_W + β_e, resp. ψ_T + β_e, is bit for bit the same), on return the
+/// cos/sin of this call's angles (when they were computed).
 EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
                              const BoundedPoint& vertex_estimate_W,
-                             const BoundedPoint& vertex_estimate_T) noexcept;
+                             const BoundedPoint& vertex_estimate_T, AngleTrig& trig_W,
+                             AngleTrig& trig_T) noexcept;
 
 }  // namespace gur::fast::detail

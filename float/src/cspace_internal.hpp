@@ -19,9 +19,19 @@ Rotation rotation_of(double phi) noexcept;
 /// rotation_of(φ) from Rotation::of(φ) (the libm values), without libm.
 Rotation face_rotation(const Rotation& libm_rotation, double phi) noexcept;
 
+/// atan2(n.y, n.x) of one normal n, remembered (valid) so that a caller
+/// that meets the same normal again (bit for bit) need not call libm.
+struct NormalAngle {
+  bool valid = false;
+  Vec2 normal;
+  double psi = 0.0;
+};
+
 /// cface(g, φ, input) with r = rotation_of(φ) given (identical results).
-CFace cface(const ContactGeometry& g, double phi, const Rotation& r,
-            const GeometryError& input) noexcept;
+/// memo: on entry an earlier face normal and its ψ (used when this face's
+/// normal is bit for bit the same), on return this face's (when computed).
+CFace cface(const ContactGeometry& g, double phi, const Rotation& r, const GeometryError& input,
+            NormalAngle& memo) noexcept;
 
 /// cedge(gi, gj, φ, ei, ej) from already computed faces fi = cface(gi, φ, ei)
 /// and fj = cface(gj, φ, ej), so a C-item computes its own face once.

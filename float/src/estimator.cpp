@@ -251,7 +251,8 @@ ContactEstimator::ContactEstimator(Key, const Contact& c, const ContactFeatures&
 // rotation of φ_o is computed once and shared by the placement, V_e in {T}
 // and the modified C-face, and V_e in {T} once for (16) and (30): each
 // building block gives bit for bit what its public function gives.
-void ContactEstimator::run(const Config& c, EstimatorState& n, StepDecisions& s) const noexcept {
+void ContactEstimator::run(const Config& c, EstimatorState& n, StepDecisions& s,
+                           Memo& memo) const noexcept {
   s = StepDecisions{};
   const Rotation rot = std::isfinite(c.phi) ? Rotation::of(c.phi) : Rotation{};
   const ObservedContact o = detail::observe_contact(prepared_, c, rot);
@@ -291,13 +292,33 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, StepDecisions& s)
     n.vertex_T = unobserved_point_in_T();
     vt = detail::to_frame_T_point(c, rot, n.vertex.estimate);
   }
-  n.edge = detail::estimated_edge(o, n.beta_e, n.vertex.estimate, vt);
+  detail::AngleTrig trig_W{memo.w_valid, memo.w_psi, memo.w_c, memo.w_s};
+  detail::AngleTrig trig_T{memo.t_valid, memo.t_psi, memo.t_c, memo.t_s};
+  n.edge = detail::estimated_edge(o, n.beta_e, n.vertex.estimate, vt, trig_W, trig_T);
+  memo.w_valid = trig_W.valid;
+  memo.w_psi = trig_W.psi;
+  memo.w_c = trig_W.c;
+  memo.w_s = trig_W.s;
+  memo.t_valid = trig_T.valid;
+  memo.t_psi = trig_T.psi;
+  memo.t_c = trig_T.c;
+  memo.t_s = trig_T.s;
 
   // The estimated geometry and the modified C-face (31)–(33).
   const Vec2 gv = type_b ? n.vertex_T.p.p : n.vertex.estimate.p;
   const double gv_err = type_b ? n.vertex_T.p.err : n.vertex.estimate.err;
   const Bounded gd = type_b ? n.edge.d_W : n.edge.d_T;
-  n.geometry = estimated_geometry(initial_.geometry, gv, n.beta_e.value, gd.value);
+  // estimated_geometry(initial_.geometry, gv, β_e, d): its normal depends on
+  // β_e alone, so the committed one is reused when β_e is unchanged.
+  if (memo.geometry_valid && std::bit_cast<std::uint64_t>(memo.geometry_beta_e) ==
+                                 std::bit_cast<std::uint64_t>(n.beta_e.value)) {
+    n.geometry = {initial_.geometry.type, gv, memo.geometry_normal, gd.value};
+  } else {
+    n.geometry = estimated_geometry(initial_.geometry, gv, n.beta_e.value, gd.value);
+    memo.geometry_valid = true;
+    memo.geometry_beta_e = n.beta_e.value;
+    memo.geometry_normal = n.geometry.edge_normal;
+  }
   n.geometry_err = {gv_err,
                     mr::up(kSqrt2Up * initial_.geometry_err.normal +
                            estimated_geometry_error(n.beta_e.value).normal + n.beta_e.err),
@@ -313,7 +334,12 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, StepDecisions& s)
     n.face_residual = {0.0, kInfinity};
     s.input = InputStatus::out_of_range;
   } else {
-    n.face = detail::cface(n.geometry, c.phi, detail::face_rotation(rot, c.phi), n.geometry_err);
+    detail::NormalAngle face{memo.face_valid, memo.face_normal, memo.face_psi};
+    n.face =
+        detail::cface(n.geometry, c.phi, detail::face_rotation(rot, c.phi), n.geometry_err, face);
+    memo.face_valid = face.valid;
+    memo.face_normal = face.normal;
+    memo.face_psi = face.psi;
     n.face_residual = cface_residual(n.face, c);
   }
   s.face = n.face.status;
@@ -324,7 +350,8 @@ EstimatorStep ContactEstimator::evaluate(const Config& c) const noexcept {
   EstimatorStep s;
   s.state = state_;
   StepDecisions d;
-  run(c, s.state, d);
+  Memo memo = memo_;
+  run(c, s.state, d, memo);
   s.status = d.status;
   s.input = d.input;
   s.region = d.region;
@@ -338,19 +365,37 @@ ContactEstimator::Status ContactEstimator::observe(const Config& c_o) noexcept {
   // leave every byte of the estimator unchanged.
   EstimatorState n;
   StepDecisions d;
-  run(c_o, n, d);
-  if (d.status == EstimatorStatus::ok) state_ = n;
+  Memo memo = memo_;
+  run(c_o, n, d, memo);
+  if (d.status == EstimatorStatus::ok) {
+    state_ = n;
+    memo_ = memo;
+  }
   return d.status;
 }
 
 ContactEstimator::Status ContactEstimator::observe(const Config& c_o,
                                                    EstimatorStep& step) noexcept {
-  step = evaluate(c_o);
-  if (step.status == EstimatorStatus::ok) state_ = step.state;
-  return step.status;
+  StepDecisions d;
+  Memo memo = memo_;
+  step.state = state_;
+  run(c_o, step.state, d, memo);
+  step.status = d.status;
+  step.input = d.input;
+  step.region = d.region;
+  step.range = d.range;
+  step.face = d.face;
+  if (d.status == EstimatorStatus::ok) {
+    state_ = step.state;
+    memo_ = memo;
+  }
+  return d.status;
 }
 
-void ContactEstimator::reset() noexcept { state_ = initial_; }
+void ContactEstimator::reset() noexcept {
+  state_ = initial_;
+  memo_ = Memo{};
+}
 
 Bounded ContactEstimator::edge_psi() const noexcept {
   return type() == ContactType::B ? state_.edge.psi_W : state_.edge.psi_T;

@@ -253,8 +253,26 @@ class ContactEstimator {
     RangeKind range = RangeKind::uncertain;
     CStatus face = CStatus::invalid_input;
   };
-  /// The stages of one observation, into n (see estimator.cpp).
-  void run(const Config& c, EstimatorState& n, StepDecisions& s) const noexcept;
+  /// libm results of the last committed observation that the next one can
+  /// reuse when its inputs are bit for bit the same (β_e unchanged): the
+  /// estimated normal R(β_e)·n₀, cos/sin of the estimated edge's normal
+  /// angles in {W} and {T}, and the modified C-face's ψ_W. Identical results
+  /// either way; updated only when an observation is committed.
+  struct Memo {
+    bool geometry_valid = false;
+    double geometry_beta_e = 0.0;
+    Vec2 geometry_normal;
+    bool w_valid = false;
+    double w_psi = 0.0, w_c = 1.0, w_s = 0.0;
+    bool t_valid = false;
+    double t_psi = 0.0, t_c = 1.0, t_s = 0.0;
+    bool face_valid = false;
+    Vec2 face_normal;
+    double face_psi = 0.0;
+  };
+  /// The stages of one observation, into n (see estimator.cpp); memo: on
+  /// entry the committed memo, on return the one this observation leaves.
+  void run(const Config& c, EstimatorState& n, StepDecisions& s, Memo& memo) const noexcept;
 
   Contact contact_;
   ContactFeatures features_;
@@ -262,6 +280,7 @@ class ContactEstimator {
   BetaMax beta_max_;
   EstimatorState initial_;
   EstimatorState state_;
+  Memo memo_;
 };
 
 /// The result of a factory: an estimator, or a typed error with a message
