@@ -8,7 +8,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace gur::exact::inline online {
+namespace gur::exact {
+inline namespace online {
 
 const char* to_string(PairKind k) noexcept { return k == PairKind::bounds ? "bounds" : "no_bound"; }
 
@@ -573,4 +574,5 @@ BetaRange beta_range(const fast::ContactFeatures& f, std::span<const fast::Confi
   return state.result(true);
 }
 
-}  // namespace gur::exact::inline online
+}  // namespace online
+}  // namespace gur::exact

@@ -9,7 +9,9 @@
 #include "numeric.hpp"
 #include "observation.hpp"
 
-namespace gur::exact::inline online::detail {
+namespace gur::exact {
+inline namespace online {
+namespace detail {
 
 /// A direction (never zero): a unit vector of Q(√k)², or a rational vector.
 struct Dir {
@@ -99,4 +101,6 @@ class RangeState {
   Q2 sample_at_angle(const Ival& lo_excl, const Ival& hi_excl, int toward) const;
 };
 
-}  // namespace gur::exact::inline online::detail
+}  // namespace detail
+}  // namespace online
+}  // namespace gur::exact

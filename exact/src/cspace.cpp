@@ -12,7 +12,8 @@
 #include "numeric.hpp"
 #include "observation.hpp"
 
-namespace gur::exact::inline online {
+namespace gur::exact {
+inline namespace online {
 
 const char* to_string(CEdgeKind k) noexcept {
   switch (k) {
@@ -441,4 +442,5 @@ CArcPoint carc_point_at_phi(const CItem& item, const fast::Config& n_i, const fa
   return out;
 }
 
-}  // namespace gur::exact::inline online
+}  // namespace online
+}  // namespace gur::exact

@@ -11,7 +11,8 @@
 #include "numeric.hpp"
 #include "observation.hpp"
 
-namespace gur::exact::inline online {
+namespace gur::exact {
+inline namespace online {
 
 const char* to_string(EstimatorStatus s) noexcept {
   switch (s) {
@@ -295,4 +296,5 @@ const Enclosure& ContactEstimator::beta_M() const { return impl_->state.beta_ran
 const Enclosure& ContactEstimator::beta_e() const { return impl_->state.beta_e; }
 const EnclosedGeometry& ContactEstimator::geometry() const { return impl_->state.geometry; }
 
-}  // namespace gur::exact::inline online
+}  // namespace online
+}  // namespace gur::exact

@@ -7,7 +7,8 @@
 
 #include "gur/exact/libm.hpp"
 
-namespace gur::exact::inline online {
+namespace gur::exact {
+inline namespace online {
 
 const char* to_string(LibmFunction f) noexcept {
   switch (f) {
@@ -118,4 +119,5 @@ double nearest_multiple_of_half_pi(std::uint64_t n, int scale_exponent) {
   return mpfr_get_d(x.v, MPFR_RNDN);
 }
 
-}  // namespace gur::exact::inline online
+}  // namespace online
+}  // namespace gur::exact

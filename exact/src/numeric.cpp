@@ -10,7 +10,8 @@
 #include <stdexcept>
 #include <utility>
 
-namespace gur::exact::inline online {
+namespace gur::exact {
+inline namespace online {
 
 const char* to_string(InputStatus s) noexcept {
   switch (s) {
@@ -686,4 +687,5 @@ int compare_exact(const std::string& x, const std::string& y) {
   return detail::compare(detail::parse_qs(x), detail::parse_qs(y));
 }
 
-}  // namespace gur::exact::inline online
+}  // namespace online
+}  // namespace gur::exact

@@ -22,7 +22,9 @@
 
 #include "gur/exact/numbers.hpp"
 
-namespace gur::exact::inline online::detail {
+namespace gur::exact {
+inline namespace online {
+namespace detail {
 
 using Q = CGAL::Gmpq;
 
@@ -194,4 +196,6 @@ mpfr_prec_t working_prec(unsigned bits);
 /// The rational direction R(θ)·v for the rational τ = tan(θ/2): exact.
 Q2 rotate_by_tan(const Q& tau, const Q2& v);
 
-}  // namespace gur::exact::inline online::detail
+}  // namespace detail
+}  // namespace online
+}  // namespace gur::exact

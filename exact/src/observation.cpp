@@ -10,7 +10,8 @@
 #include "gur/exact/uncertainty.hpp"
 #include "observation.hpp"
 
-namespace gur::exact::inline online {
+namespace gur::exact {
+inline namespace online {
 
 const char* to_string(BetaMaxCase c) noexcept {
   switch (c) {
@@ -537,4 +538,5 @@ RegionMembership region_contains(const fast::ContactFeatures& f, const fast::Con
   return out;
 }
 
-}  // namespace gur::exact::inline online
+}  // namespace online
+}  // namespace gur::exact

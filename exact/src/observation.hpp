@@ -8,7 +8,9 @@
 #include "gur/fast/task.hpp"
 #include "numeric.hpp"
 
-namespace gur::exact::inline online::detail {
+namespace gur::exact {
+inline namespace online {
+namespace detail {
 
 /// The features of a basic contact placed at c_o, at φ_t, exactly. The edge
 /// is in its own frame ({W} for type-B, {T} for type-A) and does not move
@@ -84,4 +86,6 @@ struct VertexExact {
 };
 VertexExact vertex_exact(const Obs& o, unsigned bits);
 
-}  // namespace gur::exact::inline online::detail
+}  // namespace detail
+}  // namespace online
+}  // namespace gur::exact

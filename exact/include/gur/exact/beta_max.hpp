@@ -27,7 +27,8 @@
 #include "gur/exact/numbers.hpp"
 #include "gur/fast/task.hpp"
 
-namespace gur::exact::inline online {
+namespace gur::exact {
+inline namespace online {
 
 /// Which case of (11) holds, decided exactly. (No `uncertain`.)
 enum class BetaMaxCase : std::uint8_t { tangent, length, unbounded };
@@ -57,4 +58,5 @@ BetaMax beta_max(fast::Vec2 a, fast::Vec2 b, double eps_e, double eps_te,
 /// fields are ignored).
 BetaMax beta_max(const fast::EdgeFeature& e, unsigned bits = kDefaultBits);
 
-}  // namespace gur::exact::inline online
+}  // namespace online
+}  // namespace gur::exact

@@ -38,7 +38,8 @@
 #include "gur/exact/uncertainty.hpp"
 #include "gur/fast/task.hpp"
 
-namespace gur::exact::inline online {
+namespace gur::exact {
+inline namespace online {
 
 /// Whether a pair (V_a, V) or (V_b, V) bounds β: exactly |r| > ε_e + ε_v.
 enum class PairKind : std::uint8_t { bounds, no_bound };
@@ -126,4 +127,5 @@ EstimatedEdge estimated_edge(const fast::ContactFeatures& f, const fast::Config&
                              const Enclosure& beta_e, const EnclosedPoint& vertex_estimate_W,
                              unsigned bits = kDefaultBits);
 
-}  // namespace gur::exact::inline online
+}  // namespace online
+}  // namespace gur::exact

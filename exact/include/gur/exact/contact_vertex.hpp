@@ -32,7 +32,8 @@
 #include "gur/exact/uncertainty.hpp"
 #include "gur/fast/task.hpp"
 
-namespace gur::exact::inline online {
+namespace gur::exact {
+inline namespace online {
 
 /// Exact twins of gur::fast::RegionKind / EstimateCase (no `uncertain`).
 /// single_point: D = ε_v + ε_e exactly, or ε_v = 0 with V in E(0).
@@ -98,4 +99,5 @@ struct RegionMembership {
 RegionMembership region_contains(const fast::ContactFeatures& f, const fast::Config& c_o,
                                  fast::Vec2 p, unsigned bits = kDefaultBits);
 
-}  // namespace gur::exact::inline online
+}  // namespace online
+}  // namespace gur::exact

@@ -29,7 +29,8 @@
 #include "gur/fast/geometry.hpp"
 #include "gur/fast/task.hpp"
 
-namespace gur::exact::inline online {
+namespace gur::exact {
+inline namespace online {
 
 /// Estimated contact geometry as enclosures, in the frames of
 /// gur::fast::ContactGeometry: type-B: the vertex is A's in {T} and the edge
@@ -146,4 +147,5 @@ struct CArcPoint {
 CArcPoint carc_point_at_phi(const CItem& item, const fast::Config& n_i, const fast::Config& n_g,
                             double phi, unsigned bits = kDefaultBits);
 
-}  // namespace gur::exact::inline online
+}  // namespace online
+}  // namespace gur::exact

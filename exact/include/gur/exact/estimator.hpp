@@ -37,7 +37,8 @@
 #include "gur/exact/numbers.hpp"
 #include "gur/fast/task.hpp"
 
-namespace gur::exact::inline online {
+namespace gur::exact {
+inline namespace online {
 
 /// The outcome of one observation: gur::fast::EstimatorStatus without
 /// `uncertain`.
@@ -138,4 +139,5 @@ class ContactEstimator {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace gur::exact::inline online
+}  // namespace online
+}  // namespace gur::exact

@@ -33,7 +33,8 @@
 #include <cstdint>
 #include <string>
 
-namespace gur::exact::inline online {
+namespace gur::exact {
+inline namespace online {
 
 /// Default working precision, in bits: t = tan(φ/2) is rounded to this many
 /// significant bits (so |φ_t − φ| ≲ 2^−bits·|φ|) and the MPFI enclosures are
@@ -112,4 +113,5 @@ Enclosure enclose(const std::string& exact_value, unsigned bits = kDefaultBits);
 /// std::invalid_argument on other text.
 int compare_exact(const std::string& x, const std::string& y);
 
-}  // namespace gur::exact::inline online
+}  // namespace online
+}  // namespace gur::exact

@@ -19,7 +19,8 @@
 #include "gur/fast/geometry.hpp"
 #include "gur/fast/task.hpp"
 
-namespace gur::exact::inline online {
+namespace gur::exact {
+inline namespace online {
 
 /// One observation of a basic contact, placed at c_o (enclosures at the
 /// double φ_o). The exact twin of gur::fast::ObservedContact.
@@ -55,4 +56,5 @@ struct ObservedContact {
 ObservedContact observe_contact(const fast::ContactFeatures& f, const fast::Config& c_o,
                                 unsigned bits = kDefaultBits);
 
-}  // namespace gur::exact::inline online
+}  // namespace online
+}  // namespace gur::exact

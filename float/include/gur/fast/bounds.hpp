@@ -35,9 +35,7 @@ inline constexpr double kLibmRelative = kLibmUlps * 2.0 * kUnitRoundoff;
 
 /// γ_n = n·u / (1 − n·u) (Higham, Accuracy and Stability of Numerical
 /// Algorithms, §3.1): the relative error bound of n chained roundings.
-constexpr double gamma(int n) noexcept {
-  return n * kUnitRoundoff / (1.0 - n * kUnitRoundoff);
-}
+constexpr double gamma(int n) noexcept { return n * kUnitRoundoff / (1.0 - n * kUnitRoundoff); }
 
 /// A computed value together with an a priori bound on its absolute error:
 /// |value − exact| ≤ err, where exact is the value the same formula gives in
