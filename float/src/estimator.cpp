@@ -18,6 +18,7 @@
 #include "gur/fast/midrad.hpp"
 #include "gur/fast/validate.hpp"
 #include "uncertainty_detail.hpp"
+#include "uncertainty_internal.hpp"
 
 namespace gur::fast {
 
@@ -271,8 +272,15 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, StepDecisions& s,
     return;
   }
 
-  // The contact edge (17)–(28).
-  s.range = detail::update_into(state_.beta_range, edge_observation(o), n.beta_range);
+  // The contact edge (17)–(28): the full update, unless both pairs of this
+  // observation certainly leave the committed R_β as it is.
+  if (pairs_keep_range(o, rot, memo)) {
+    n.beta_range = state_.beta_range;
+    n.beta_range.observations = state_.beta_range.observations + 1;
+    s.range = n.beta_range.kind();
+  } else {
+    s.range = detail::update_into(state_.beta_range, edge_observation(o), n.beta_range);
+  }
   if (s.range == RangeKind::empty) {
     s.status = EstimatorStatus::inconsistent_beta;
     return;
@@ -308,17 +316,9 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, StepDecisions& s,
   const Vec2 gv = type_b ? n.vertex_T.p.p : n.vertex.estimate.p;
   const double gv_err = type_b ? n.vertex_T.p.err : n.vertex.estimate.err;
   const Bounded gd = type_b ? n.edge.d_W : n.edge.d_T;
-  // estimated_geometry(initial_.geometry, gv, β_e, d): its normal depends on
-  // β_e alone, so the committed one is reused when β_e is unchanged.
-  if (memo.geometry_valid && std::bit_cast<std::uint64_t>(memo.geometry_beta_e) ==
-                                 std::bit_cast<std::uint64_t>(n.beta_e.value)) {
-    n.geometry = {initial_.geometry.type, gv, memo.geometry_normal, gd.value};
-  } else {
-    n.geometry = estimated_geometry(initial_.geometry, gv, n.beta_e.value, gd.value);
-    memo.geometry_valid = true;
-    memo.geometry_beta_e = n.beta_e.value;
-    memo.geometry_normal = n.geometry.edge_normal;
-  }
+  // estimated_geometry(initial_.geometry, gv, β_e, d), whose normal
+  // depends on β_e alone (estimated_normal()).
+  n.geometry = {initial_.geometry.type, gv, estimated_normal(n.beta_e.value, memo), gd.value};
   n.geometry_err = {gv_err,
                     mr::up(kSqrt2Up * initial_.geometry_err.normal +
                            estimated_geometry_error(n.beta_e.value).normal + n.beta_e.err),
@@ -344,6 +344,80 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, StepDecisions& s,
   }
   s.face = n.face.status;
   s.status = observation_status(s.input, s.region, s.range, s.face);
+}
+
+// estimated_geometry(initial_.geometry, ·, β, ·).edge_normal = R(β)·n₀, the
+// committed one when β is bit for bit the committed β (identical values).
+Vec2 ContactEstimator::estimated_normal(double beta, Memo& memo) const noexcept {
+  if (!memo.geometry_valid ||
+      std::bit_cast<std::uint64_t>(memo.geometry_beta_e) != std::bit_cast<std::uint64_t>(beta)) {
+    memo.geometry_valid = true;
+    memo.geometry_beta_e = beta;
+    memo.geometry_normal = estimated_geometry(initial_.geometry, Vec2{}, beta, 0.0).edge_normal;
+  }
+  return memo.geometry_normal;
+}
+
+// Whether both pairs (V_a, V) and (V_b, V) of observation o certainly admit
+// every β of the committed outer hull [lo, hi] ⊇ R_β. Then intersecting
+// with them changes nothing: update() would return the outer set bit for
+// bit (its outer copies contain the real constraint, hence [lo, hi], and
+// the copies covering the connected [lo, hi] merge into one that holds every
+// interval of the set), and the inner set, a subset of [lo, hi], stays a
+// subset of the real R_β, so it is kept whole (update() would round it
+// inward: keeping it is the tighter, still sound, inner enclosure).
+//
+// The test (docs/estimator.md, "Skipping pairs that cannot cut R_β"). A line
+// of direction d(β) = R(β)·ê (ê the real unit edge direction in {W}) meets
+// D(end, ε_e) and D(V, ε_v) iff |g(β)| ≤ S, g(β) = d(β) × r, r = V − end,
+// S = ε_e + ε_v; g is |r|-Lipschitz in β (|g'(β)| = |R(β)Jê × r| ≤ |r|). With
+// β_m the midpoint of [lo, hi] and ρ_β ≥ max(hi − β_m, β_m − lo), every β
+// of [lo, hi] is admitted when |g(β_m)| + |r|·ρ_β ≤ S. Computed:
+//   d̃ = perp_ccw(ñ) (type-B) or fl(R(φ_o)·perp_ccw(ñ)) (type-A), ñ the
+//       estimated normal R(β_m)·n₀ in the edge's own frame, whose error
+//       against R(β_m)·n (n the exact unit normal) is at most E_n =
+//       √2·(e_rot + e₀) in norm (e_rot = estimated_geometry_error(β_m), e₀
+//       the nominal normal's per-component bound); the placement rotation
+//       adds √2·7u·(1 + 2⁻⁴⁰) (the type-A C-face normal's kNormalA
+//       derivation), so |d̃ − d(β_m)| ≤ E_d;
+//   r̃ = fl(V − end), |r̃ − r| ≤ ρ = vertex_err + edge_err + u·|r̃|;
+//   g̃ = fl(d̃ × r̃), |g̃ − d̃ × r̃| ≤ γ₂|d̃||r̃|, |d̃| ≤ 1 + E_d;
+//   |g̃ − g(β_m)| ≤ E_d·|r̃| + γ₂(1 + E_d)|r̃| + ρ    (|d(β_m)| = 1),
+//   |r| ≤ |r̃| + ρ, and S ≥ S̃(1 − u) for S̃ = fl(ε_e + ε_v).
+// The left side is at most nine roundings of non-negative terms, covered by
+// mr::up (kUpCoversRoundings), plus kEta for any underflow; |r̃| is taken as
+// the computed norm times (1 + 4u).
+// A NaN anywhere fails the comparison: no skip.
+bool ContactEstimator::pairs_keep_range(const ObservedContact& o, const Rotation& rot,
+                                        Memo& memo) const noexcept {
+  const BetaSet& outer = state_.beta_range.outer;
+  if (outer.empty()) return false;
+  const double lo = outer.lo();
+  const double hi = outer.hi();
+  const double beta_m = 0.5 * (lo + hi);
+  const double rad = unc::next_up(std::max(hi - beta_m, beta_m - lo));
+  const Vec2 nm = estimated_normal(beta_m, memo);
+  constexpr double u = kUnitRoundoff;
+  constexpr double kSqrt2 = 1.4142135623730952;
+  double e_d =
+      mr::up(kSqrt2 * (estimated_geometry_error(beta_m).normal + initial_.geometry_err.normal));
+  Vec2 d = perp_ccw(nm);
+  if (o.type == ContactType::A) {
+    d = rot.apply(d);
+    e_d = mr::up(e_d + kSqrt2 * cspace_bounds::kNormalA * cspace_bounds::kNormMax);
+  }
+  const double s_low = (o.eps_e + o.eps_v) * (1.0 - 2.0 * u);
+  constexpr double kG2 = 2.0 * u / (1.0 - 2.0 * u);
+  auto admits = [&](Vec2 end) noexcept {
+    const Vec2 r = o.v - end;
+    const double nr = unc::hyp(r.x, r.y) * (1.0 + kLibmRelative);
+    const double rho = o.vertex_err + o.edge_err + u * nr;
+    const double g = std::fabs(cross(d, r));
+    const double lhs =
+        mr::up(g + (e_d + kG2 * (1.0 + e_d)) * nr + rho + (nr + rho) * rad) + mr::kEta;
+    return lhs <= s_low;
+  };
+  return admits(o.a) && admits(o.b);
 }
 
 EstimatorStep ContactEstimator::evaluate(const Config& c) const noexcept {

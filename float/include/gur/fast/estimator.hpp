@@ -273,6 +273,10 @@ class ContactEstimator {
   /// The stages of one observation, into n (see estimator.cpp); memo: on
   /// entry the committed memo, on return the one this observation leaves.
   void run(const Config& c, EstimatorState& n, StepDecisions& s, Memo& memo) const noexcept;
+  /// R(β)·n₀ as estimated_geometry() computes it (memo: the committed one).
+  Vec2 estimated_normal(double beta, Memo& memo) const noexcept;
+  /// Whether both pairs of o certainly admit all of the committed R_β.
+  bool pairs_keep_range(const ObservedContact& o, const Rotation& rot, Memo& memo) const noexcept;
 
   Contact contact_;
   ContactFeatures features_;
