@@ -12,19 +12,13 @@
 
 #include "gur/fast/bounds.hpp"
 #include "gur/fast/predicates.hpp"
+#include "slice_internal.hpp"
 
 namespace gur::fast {
 
 namespace {
 
-constexpr double u = kUnitRoundoff;
-
-// Every bound below is computed in floating point itself; multiplying it by
-// kSafety (1 + 2⁻⁴⁰) absorbs the rounding of its own evaluation, which is a
-// few u relative.
-constexpr double kSafety = 1.0 + 0x1p-40;
-
-enum class Tri : unsigned char { no, yes, maybe };
+using namespace slice_detail;
 
 Tri positive(double value, double bound) {
   if (value > bound) return Tri::yes;
@@ -45,28 +39,6 @@ Tri tri_or(Tri a, Tri b) {
   if (a == Tri::yes || b == Tri::yes) return Tri::yes;
   if (a == Tri::no && b == Tri::no) return Tri::no;
   return Tri::maybe;
-}
-
-// The orientation det[b − a, c − a] of three computed points, each
-// coordinate within E of the exact point's.
-//   Rounding of the evaluation on the float inputs (Shewchuk 1997,
-//   ccwerrboundA): (3u + 16u²)(|dx1·dy2| + |dy1·dx2|).
-//   Perturbation of the inputs: every difference moves by at most 2E, so the
-//   determinant moves by at most 2E(|dx1| + |dy1| + |dx2| + |dy2|) + 8E².
-struct Orient {
-  double value = 0.0;
-  double bound = 0.0;
-  bool certain() const { return std::fabs(value) > bound; }
-  int sign() const { return value > 0 ? 1 : (value < 0 ? -1 : 0); }
-};
-
-Orient orient(Vec2 a, Vec2 b, Vec2 c, double E) {
-  const double dx1 = b.x - a.x, dy1 = b.y - a.y, dx2 = c.x - a.x, dy2 = c.y - a.y;
-  const double det = dx1 * dy2 - dy1 * dx2;
-  const double perm = std::fabs(dx1 * dy2) + std::fabs(dy1 * dx2);
-  const double sum = std::fabs(dx1) + std::fabs(dy1) + std::fabs(dx2) + std::fabs(dy2);
-  const double bound = kSafety * ((3 * u + 16 * u * u) * perm + 2 * E * sum + 8 * E * E);
-  return {det, bound};
 }
 
 // Relation of two segments, each end within E of the exact one.
@@ -304,6 +276,16 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
   // Vertices: structural ends and crossings.
   std::map<std::array<std::uint32_t, 3>, std::uint32_t> end_vertex;
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> cross_vertex;
+  // The abscissa keys of the vertices, for the vertical decomposition
+  // (slice_internal.hpp): an end (i, k, j) is b_j − R a_i; a type-B candidate
+  // of a vertical edge of B (b_j.x == b_{j+1}.x exactly) is exactly vertical,
+  // at x = b_j.x − (R a_i).x.
+  std::vector<XKey> keys;
+  const auto vertical_b = [&](const Cand& c) {
+    if (c.seg.contact.type != ContactType::B) return false;
+    const std::vector<Vec2>& b = task.statics[c.seg.contact.object].vertices;
+    return b[c.seg.contact.edge].x == b[(c.seg.contact.edge + 1) % b.size()].x;
+  };
   const auto end_index = [&](const std::array<std::uint32_t, 3>& id, Vec2 p) {
     const auto [it, inserted] =
         end_vertex.try_emplace(id, static_cast<std::uint32_t>(out.vertices.size()));
@@ -315,6 +297,7 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
         if (c.end0 == id || c.end1 == id) v.contacts.push_back(c.seg.contact);
       }
       std::sort(v.contacts.begin(), v.contacts.end(), contact_less);
+      keys.push_back({true, id[0], task.statics[id[1]].vertices[id[2]].x, it->second});
       out.vertices.push_back(std::move(v));
     }
     return it->second;
@@ -329,6 +312,19 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
       v.err = err;
       v.contacts = {cands[i].seg.contact, cands[j].seg.contact};
       std::sort(v.contacts.begin(), v.contacts.end(), contact_less);
+      XKey xk{false, 0, 0.0, it->second};
+      for (const std::uint32_t c : {i, j}) {
+        if (!vertical_b(cands[c])) continue;
+        // On an exactly vertical candidate the exact crossing has that
+        // candidate's exact abscissa; its ends' double x is within E of it.
+        v.p.x = cands[c].seg.source.x;
+        v.err = std::max(v.err, E);
+        xk = {true, cands[c].seg.contact.vertex,
+              task.statics[cands[c].seg.contact.object].vertices[cands[c].seg.contact.edge].x,
+              it->second};
+        break;
+      }
+      keys.push_back(xk);
       out.vertices.push_back(std::move(v));
     }
     return it->second;
@@ -414,6 +410,7 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
     out.candidates.push_back(c.seg);
     if (c.uncertain) ++out.uncertain_decisions;
   }
+  decompose_free(out, keys);
   out.uncertain = out.uncertain_decisions > 0;
   return out;
 }

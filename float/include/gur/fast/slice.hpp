@@ -53,9 +53,62 @@ struct ContactPiece {
   bool uncertain = false;
 };
 
+/// A trapezoid of the vertical decomposition of the interior of C_free (the
+/// float twin of gur::exact::FreeCell): the open region x_left < x < x_right
+/// between the pieces `bottom` and `top` (indices into Slice::pieces, −1 when
+/// unbounded). Walls are the vertical lines through the vertices of
+/// C_contact. `x_left`/`x_right` are within `x_err` of the exact walls;
+/// `left_wall`/`right_wall` index Slice::walls.
+struct FreeCell {
+  bool left_unbounded = false;
+  bool right_unbounded = false;
+  double x_left = 0.0;   ///< meaningful when !left_unbounded
+  double x_right = 0.0;  ///< meaningful when !right_unbounded
+  double x_err = 0.0;    ///< bound on the distance of x_left, x_right from the exact walls
+  std::int32_t left_wall = -1;
+  std::int32_t right_wall = -1;
+  std::int32_t bottom = -1;
+  std::int32_t top = -1;
+  Vec2 sample;  ///< a point inside the cell (float: not certified to be free)
+  /// y of the bottom/top piece at x_left and x_right (for drawing; NaN where unbounded).
+  double y_bottom_left = 0.0, y_bottom_right = 0.0, y_top_left = 0.0, y_top_right = 0.0;
+  std::uint32_t component = 0;  ///< connected component of G_free
+};
+
+/// A wall of the decomposition: the vertical line x through the listed
+/// vertices (indices into Slice::vertices), x within `err` of the exact
+/// abscissa. Vertices share a wall only when their abscissae are equal by
+/// construction (the same double computation of an exactly equal quantity,
+/// e.g. the two ends of a vertical edge of B translated by −R a_i); any other
+/// pair closer than their bounds is an uncertain decision.
+struct Wall {
+  double x = 0.0;
+  double err = 0.0;
+  std::vector<std::uint32_t> vertices;
+};
+
+/// Two free cells sharing a stretch of wall of positive length (an arc of
+/// G_free), at Slice::walls[wall].
+struct FreeAdjacency {
+  std::uint32_t a = 0;
+  std::uint32_t b = 0;
+  std::uint32_t wall = 0;
+};
+
+/// Two contact pieces meeting at a vertex (an arc of G_contact).
+struct ContactAdjacency {
+  std::uint32_t a = 0;
+  std::uint32_t b = 0;
+  std::uint32_t vertex = 0;
+};
+
 /// The float C-slice. When `uncertain` is false, every decision was certified
 /// and the slice has the exact slice's boundary pieces, contacts and C-edge
-/// labels (exact channels, which need an exact tie, never occur then).
+/// labels (exact channels, which need an exact tie, never occur then), and
+/// the exact slice's vertical decomposition of C_free: the same cells
+/// (bottom and top pieces, walls within x_err), the same G_free and G_contact.
+///   G_free: nodes = cells, arcs = free_adjacency.
+///   G_contact: nodes = pieces, arcs = contact_adjacency.
 struct Slice {
   Rotation rotation;
   double rotation_err = 0.0;  ///< bound on |c − cos φ|, |s − sin φ| of the intended φ
@@ -63,8 +116,17 @@ struct Slice {
   std::vector<CFaceSegment> candidates;
   std::vector<SliceVertex> vertices;
   std::vector<ContactPiece> pieces;
+  std::vector<Wall> walls;  ///< left to right
+  std::vector<FreeCell> cells;
+  std::vector<FreeAdjacency> free_adjacency;
+  std::vector<ContactAdjacency> contact_adjacency;
+  std::size_t free_components = 0;     ///< connected components of G_free
+  std::size_t contact_components = 0;  ///< connected components of G_contact
   bool uncertain = false;
   std::size_t uncertain_decisions = 0;
+  /// Of those, the decisions of the vertical decomposition (the order of
+  /// abscissae, of pieces along a wall, of vertices against pieces).
+  std::size_t uncertain_cell_decisions = 0;
 };
 
 /// The slice at orientation φ (cos and sin from libm, within kLibmRelative).
