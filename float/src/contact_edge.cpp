@@ -388,6 +388,12 @@ Bounded BetaRange::beta_M() const noexcept {
 // hull (if any) is inside the outer one: ½(O.hi − O.lo).
 Bounded BetaRange::beta_e() const noexcept {
   if (observations == 0) return {0.0, 0.0};
+  return detail::beta_e_observed(*this);
+}
+
+Bounded detail::beta_e_observed(const BetaRange& r) noexcept {
+  const BetaSet& outer = r.outer;
+  const BetaSet& inner = r.inner;
   if (outer.empty()) return {0.0, kInfinity};
   const double sum = outer.lo() + outer.hi();
   const double v = 0.5 * sum;

@@ -11,6 +11,9 @@ namespace gur::fast::detail {
 /// operations as update(), without building the RangeUpdate.
 RangeKind update_into(const BetaRange& old, const EdgeObservation& obs, BetaRange& out) noexcept;
 
+/// r.beta_e() as it is once r.observations > 0, whatever r.observations is.
+Bounded beta_e_observed(const BetaRange& r) noexcept;
+
 }  // namespace gur::fast::detail
 
 namespace gur::fast::detail {

@@ -252,7 +252,7 @@ ContactEstimator::ContactEstimator(Key, const Contact& c, const ContactFeatures&
 // rotation of φ_o is computed once and shared by the placement, V_e in {T}
 // and the modified C-face, and V_e in {T} once for (16) and (30): each
 // building block gives bit for bit what its public function gives.
-void ContactEstimator::run(const Config& c, EstimatorState& n, StepDecisions& s,
+void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, StepDecisions& s,
                            Memo& memo) const noexcept {
   s = StepDecisions{};
   const Rotation rot = std::isfinite(c.phi) ? Rotation::of(c.phi) : Rotation{};
@@ -274,19 +274,23 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, StepDecisions& s,
 
   // The contact edge (17)–(28): the full update, unless both pairs of this
   // observation certainly leave the committed R_β as it is.
+  // When kept, R_β is the committed one with one more observation: n holds
+  // it only when it came as a copy of the state (n_is_state); otherwise
+  // s.range_kept tells the caller to commit it so.
   if (pairs_keep_range(o, rot, memo)) {
-    n.beta_range = state_.beta_range;
-    n.beta_range.observations = state_.beta_range.observations + 1;
-    s.range = n.beta_range.kind();
+    s.range_kept = true;
+    if (n_is_state) n.beta_range.observations = state_.beta_range.observations + 1;
+    s.range = state_.beta_range.kind();
+    n.beta_e = detail::beta_e_observed(state_.beta_range);
   } else {
     s.range = detail::update_into(state_.beta_range, edge_observation(o), n.beta_range);
+    n.beta_e = detail::beta_e_observed(n.beta_range);
   }
   if (s.range == RangeKind::empty) {
     s.status = EstimatorStatus::inconsistent_beta;
     return;
   }
   n.observations = state_.observations + 1;
-  n.beta_e = n.beta_range.beta_e();
 
   // (16) for type-B, and the estimated edge (29)–(30). V_e in {T} is
   // vertex_estimate_in_T(n.vertex, c): to_frame_T(c, V_e) when the vertex
@@ -425,7 +429,7 @@ EstimatorStep ContactEstimator::evaluate(const Config& c) const noexcept {
   s.state = state_;
   StepDecisions d;
   Memo memo = memo_;
-  run(c, s.state, d, memo);
+  run(c, s.state, true, d, memo);
   s.status = d.status;
   s.input = d.input;
   s.region = d.region;
@@ -440,9 +444,25 @@ ContactEstimator::Status ContactEstimator::observe(const Config& c_o) noexcept {
   EstimatorState n;
   StepDecisions d;
   Memo memo = memo_;
-  run(c_o, n, d, memo);
+  run(c_o, n, false, d, memo);
   if (d.status == EstimatorStatus::ok) {
-    state_ = n;
+    // Every field of EstimatorState (keep in step with estimator.hpp; the
+    // tests compare observe() with evaluate() bit for bit).
+    state_.observations = n.observations;
+    if (d.range_kept) {
+      ++state_.beta_range.observations;
+    } else {
+      state_.beta_range = n.beta_range;
+    }
+    state_.beta_e = n.beta_e;
+    state_.c_o = n.c_o;
+    state_.vertex = n.vertex;
+    state_.vertex_T = n.vertex_T;
+    state_.edge = n.edge;
+    state_.geometry = n.geometry;
+    state_.geometry_err = n.geometry_err;
+    state_.face = n.face;
+    state_.face_residual = n.face_residual;
     memo_ = memo;
   }
   return d.status;
@@ -453,7 +473,7 @@ ContactEstimator::Status ContactEstimator::observe(const Config& c_o,
   StepDecisions d;
   Memo memo = memo_;
   step.state = state_;
-  run(c_o, step.state, d, memo);
+  run(c_o, step.state, true, d, memo);
   step.status = d.status;
   step.input = d.input;
   step.region = d.region;

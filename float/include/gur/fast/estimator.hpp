@@ -252,6 +252,8 @@ class ContactEstimator {
     RegionKind region = RegionKind::uncertain;
     RangeKind range = RangeKind::uncertain;
     CStatus face = CStatus::invalid_input;
+    /// R_β is the committed one (plus one observation): see run().
+    bool range_kept = false;
   };
   /// libm results of the last committed observation that the next one can
   /// reuse when its inputs are bit for bit the same (β_e unchanged): the
@@ -272,7 +274,8 @@ class ContactEstimator {
   };
   /// The stages of one observation, into n (see estimator.cpp); memo: on
   /// entry the committed memo, on return the one this observation leaves.
-  void run(const Config& c, EstimatorState& n, StepDecisions& s, Memo& memo) const noexcept;
+  void run(const Config& c, EstimatorState& n, bool n_is_state, StepDecisions& s,
+           Memo& memo) const noexcept;
   /// R(β)·n₀ as estimated_geometry() computes it (memo: the committed one).
   Vec2 estimated_normal(double beta, Memo& memo) const noexcept;
   /// Whether both pairs of o certainly admit all of the committed R_β.
