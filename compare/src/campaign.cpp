@@ -32,7 +32,9 @@ void Report::add(const Case& c, const CaseResult& r) {
   ++cases_run;
   std::uint64_t checks = 0, uncertain = 0;
   for (std::size_t q = 0; q < kQuantityCount; ++q) {
-    quantities[q].merge(r.tally[q]);
+    Tally t = r.tally[q];
+    t.worst_case = t.worst_ratio > 0.0 ? c.index : 0;
+    quantities[q].merge(t);
     checks += r.tally[q].checks;
     uncertain += r.tally[q].uncertain;
   }
@@ -147,23 +149,24 @@ std::string format_report(const Report& r) {
     s += strf(", shards %s of %u", list.c_str(), r.shard_count);
   }
   s += strf(", %llu run\n\n", static_cast<unsigned long long>(r.cases_run));
-  s += strf("%-20s %12s %12s %10s %10s %10s %12s %10s\n", "quantity", "checks", "certified",
-            "uncertain", "violations", "unresolved", "worst ratio", "unsound");
+  s += strf("%-20s %12s %12s %10s %10s %10s %12s %10s %10s\n", "quantity", "checks", "certified",
+            "uncertain", "violations", "unresolved", "worst ratio", "(case)", "unsound");
   for (std::size_t q = 0; q < kQuantityCount; ++q) {
     const Tally& t = r.quantities[q];
     const auto ull = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
-    s += strf("%-20s %12llu %12llu %10llu %10llu %10llu %12s %10llu\n",
+    const std::string wc = t.worst_ratio > 0 ? strf("%llu", ull(t.worst_case)) : "-";
+    s += strf("%-20s %12llu %12llu %10llu %10llu %10llu %12s %10s %10llu\n",
               std::string(quantity_name(static_cast<Quantity>(q))).c_str(), ull(t.checks),
               ull(t.certified), ull(t.uncertain), ull(t.violations), ull(t.unresolved),
-              ratio_text(t).c_str(), ull(t.soundness_failures));
+              ratio_text(t).c_str(), wc.c_str(), ull(t.soundness_failures));
   }
   const Tally all = r.total();
-  s += strf("%-20s %12llu %12llu %10llu %10llu %10llu %12s %10llu\n", "total",
+  s += strf("%-20s %12llu %12llu %10llu %10llu %10llu %12s %10s %10llu\n", "total",
             static_cast<unsigned long long>(all.checks),
             static_cast<unsigned long long>(all.certified),
             static_cast<unsigned long long>(all.uncertain),
             static_cast<unsigned long long>(all.violations),
-            static_cast<unsigned long long>(all.unresolved), ratio_text(all).c_str(),
+            static_cast<unsigned long long>(all.unresolved), ratio_text(all).c_str(), "",
             static_cast<unsigned long long>(all.soundness_failures));
   s += strf("\n%-16s %10s %12s %10s %10s %12s %10s %10s\n", "generator", "cases", "uncertain",
             "rate", "failed", "checks", "skipped", "retried");

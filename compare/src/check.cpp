@@ -53,9 +53,16 @@ void two_diff(double a, double b, double& s, double& t) noexcept {
   t = (a - (s - bb)) + (-b - bb);
 }
 
+// a − b rounded up (exactly a − b when that is a double).
+double difference_up(double a, double b) noexcept {
+  double s = 0.0, t = 0.0;
+  two_diff(a, b, s, t);
+  return t > 0.0 ? up(s) : s;
+}
+
 // An upper bound on |v − y| over y ∈ [lo, hi]: max(hi − v, v − lo), rounded up.
 double farthest(double v, const exact::Enclosure& x) noexcept {
-  return std::max(up(x.hi - v), up(v - x.lo));
+  return std::max(difference_up(x.hi, v), difference_up(v, x.lo));
 }
 
 // Rational arithmetic for the undecidable corner of check_point: exact
@@ -103,6 +110,65 @@ void nearest_square(double p, const exact::Enclosure& x, Rational& out) {
   }
 }
 
+// π and 2π to 39 decimals: p/10³⁹ < value < (p + 1)/10³⁹.
+constexpr const char* kPiDigits = "3141592653589793238462643383279502884197";
+constexpr const char* kTwoPiDigits = "6283185307179586476925286766559005768394";
+constexpr const char* kScale = "1000000000000000000000000000000000000000";
+
+// [lo, hi] ∋ the period (π or 2π), rationally.
+void period_bounds(Period p, Rational& lo, Rational& hi) {
+  Rational scale;
+  mpq_set_str(scale.get(), kScale, 10);
+  mpz_set_str(mpq_numref(lo.get()), p == Period::pi ? kPiDigits : kTwoPiDigits, 10);
+  mpz_set_ui(mpq_denref(lo.get()), 1);
+  mpq_div(lo.get(), lo.get(), scale.get());
+  Rational step;
+  mpq_set_ui(step.get(), 1, 1);
+  mpq_div(step.get(), step.get(), scale.get());
+  mpq_add(hi.get(), lo.get(), step.get());
+}
+
+// max(hi − v, v − lo) over err, for the ratio of a rational comparison
+// (approximate: rounded to double; err = 0 gives 0 or +∞).
+double rational_ratio(double v, double err, mpq_srcptr lo, mpq_srcptr hi) {
+  Rational qv(v), a, b;
+  mpq_sub(a.get(), hi, qv.get());
+  mpq_sub(b.get(), qv.get(), lo);
+  const double d = std::max(mpq_get_d(a.get()), mpq_get_d(b.get()));
+  if (err > 0.0) return d / err;
+  return d <= 0.0 ? 0.0 : kInf;
+}
+
+// v ± err against the rational enclosure [lo, hi].
+Outcome rational_outcome(double v, double err, mpq_srcptr lo, mpq_srcptr hi) {
+  Rational qv(v), qe(err), t;
+  // certified: hi − v ≤ err and v − lo ≤ err.
+  mpq_sub(t.get(), hi, qv.get());
+  const bool hi_in = mpq_cmp(t.get(), qe.get()) <= 0;
+  mpq_sub(t.get(), qv.get(), lo);
+  const bool lo_in = mpq_cmp(t.get(), qe.get()) <= 0;
+  if (hi_in && lo_in) return Outcome::certified;
+  // violation: lo − v > err or v − hi > err.
+  mpq_sub(t.get(), lo, qv.get());
+  const bool above = mpq_cmp(t.get(), qe.get()) > 0;
+  mpq_sub(t.get(), qv.get(), hi);
+  const bool below = mpq_cmp(t.get(), qe.get()) > 0;
+  return above || below ? Outcome::violation : Outcome::undecided;
+}
+
+// x + k·P (P the period), as rational bounds.
+void shifted_rational(const exact::Enclosure& x, int k, Period p, Rational& lo, Rational& hi) {
+  Rational plo, phi, kq;
+  period_bounds(p, plo, phi);
+  mpq_set_si(kq.get(), k, 1);
+  Rational mlo, mhi;
+  mpq_mul(mlo.get(), kq.get(), k >= 0 ? plo.get() : phi.get());
+  mpq_mul(mhi.get(), kq.get(), k >= 0 ? phi.get() : plo.get());
+  Rational xlo(x.lo), xhi(x.hi);
+  mpq_add(lo.get(), xlo.get(), mlo.get());
+  mpq_add(hi.get(), xhi.get(), mhi.get());
+}
+
 bool finite_enclosure(const exact::Enclosure& x) noexcept {
   return std::isfinite(x.lo) && std::isfinite(x.hi) && x.lo <= x.hi;
 }
@@ -141,6 +207,7 @@ Check check_value(double v, double err, const exact::Enclosure& x0, Period perio
   if (!std::isfinite(v) || err < 0.0) return {Outcome::violation, kInf};
   if (!finite_enclosure(x0)) return {Outcome::undecided, kNaN};
   exact::Enclosure x = x0;
+  int k = 0;
   if (period != Period::none) {
     const double p = period == Period::pi ? kPi.lo : kTwoPi.lo;
     // An enclosure as wide as the period says nothing modulo the period.
@@ -148,7 +215,8 @@ Check check_value(double v, double err, const exact::Enclosure& x0, Period perio
     const double mid = 0.5 * x.lo + 0.5 * x.hi;
     const double kd = std::nearbyint((v - mid) / p);
     if (std::fabs(kd) > 64.0) return {Outcome::undecided, kNaN};
-    x = shift(x, static_cast<int>(kd), period);
+    k = static_cast<int>(kd);
+    x = shift(x, k, period);
   }
   const double dmax = farthest(v, x);
   const double ratio = err > 0.0 ? dmax / err : (x.lo == v && x.hi == v ? 0.0 : kInf);
@@ -160,7 +228,57 @@ Check check_value(double v, double err, const exact::Enclosure& x0, Period perio
   if (!difference_at_most(x.lo, v, err) || !difference_at_most(v, x.hi, err)) {
     return {Outcome::violation, std::max(ratio, up(1.0))};
   }
+  if (k != 0) {
+    // The shift by k periods widened the enclosure by rounding: redo it
+    // with rational bounds on the period.
+    Rational lo, hi;
+    shifted_rational(x0, k, period, lo, hi);
+    const Outcome o = rational_outcome(v, err, lo.get(), hi.get());
+    const double rr = rational_ratio(v, err, lo.get(), hi.get());
+    if (o == Outcome::certified) return {o, std::min(rr, 1.0)};
+    if (o == Outcome::violation) return {o, std::max(rr, up(1.0))};
+  }
   return {Outcome::undecided, ratio};
+}
+
+Check check_multiple_of_pi(double v, double err, int k) {
+  if (!(err < kInf) || std::isnan(err)) return {Outcome::uncertain, kNaN};
+  if (!std::isfinite(v) || err < 0.0) return {Outcome::violation, kInf};
+  Rational lo, hi;
+  shifted_rational({0.0, 0.0}, k, Period::pi, lo, hi);
+  const double ratio = rational_ratio(v, err, lo.get(), hi.get());
+  const Outcome o = rational_outcome(v, err, lo.get(), hi.get());
+  if (o == Outcome::certified) return {o, std::min(ratio, 1.0)};
+  if (o == Outcome::violation) return {o, std::max(ratio, up(1.0))};
+  return {o, ratio};
+}
+
+Check check_fine(double v, double err, const FineEnclosure& x) {
+  if (!(err < kInf) || std::isnan(err)) return {Outcome::uncertain, kNaN};
+  if (!std::isfinite(v) || err < 0.0) return {Outcome::violation, kInf};
+  if (!std::isfinite(x.lo_hi) || !std::isfinite(x.hi_hi)) return {Outcome::undecided, kNaN};
+  Rational lo(x.lo_hi), lo2(x.lo_lo), hi(x.hi_hi), hi2(x.hi_lo);
+  mpq_add(lo.get(), lo.get(), lo2.get());
+  mpq_add(hi.get(), hi.get(), hi2.get());
+  const double ratio = rational_ratio(v, err, lo.get(), hi.get());
+  const Outcome o = rational_outcome(v, err, lo.get(), hi.get());
+  if (o == Outcome::certified) {
+    // An exact match with err = 0 has ratio 0.
+    return {o, err > 0.0 ? std::min(ratio, 1.0) : 0.0};
+  }
+  if (o == Outcome::violation) return {o, std::max(ratio, up(1.0))};
+  return {o, ratio};
+}
+
+Check either(const Check& a, const Check& b, bool& contradiction) {
+  const bool ac = a.outcome == Outcome::certified, bc = b.outcome == Outcome::certified;
+  const bool av = a.outcome == Outcome::violation, bv = b.outcome == Outcome::violation;
+  contradiction = (ac && bv) || (av && bc);
+  if (ac && bc) return a.ratio <= b.ratio ? a : b;
+  if (ac || bc) return ac ? a : b;
+  if (av || bv) return av ? a : b;
+  if (a.outcome == Outcome::uncertain) return a;
+  return b.outcome == Outcome::uncertain ? b : a;
 }
 
 Check check_point(fast::Vec2 p, double err, const exact::EnclosedPoint& x) {
@@ -189,7 +307,10 @@ Check check_point(fast::Vec2 p, double err, const exact::EnclosedPoint& x) {
   farthest_square(p.x, x.x, a);
   farthest_square(p.y, x.y, b);
   mpq_add(sum.get(), a.get(), b.get());
-  if (mpq_cmp(sum.get(), e2.get()) <= 0) return {Outcome::certified, std::min(ratio, 1.0)};
+  if (mpq_cmp(sum.get(), e2.get()) <= 0) {
+    const double r = err > 0.0 ? std::sqrt(mpq_get_d(sum.get())) / err : 0.0;
+    return {Outcome::certified, std::min(r, 1.0)};
+  }
   nearest_square(p.x, x.x, a);
   nearest_square(p.y, x.y, b);
   mpq_add(sum.get(), a.get(), b.get());

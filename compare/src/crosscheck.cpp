@@ -22,6 +22,7 @@
 #include "gur/fast/estimator.hpp"
 #include "gur/fast/uncertainty.hpp"
 #include "interval.hpp"
+#include "rotation.hpp"
 
 namespace gur::compare {
 
@@ -120,7 +121,9 @@ const char* status_name(ex::Status s) { return ex::to_string(s); }
 // One attempt of the cross-check at a fixed precision.
 class Run {
  public:
-  Run(const Case& c, unsigned bits) : c_(c), bits_(bits) { out.bits = bits; }
+  Run(const Case& c, unsigned bits, bool explain) : c_(c), bits_(bits), explain_(explain) {
+    out.bits = bits;
+  }
 
   CaseResult out;
 
@@ -135,13 +138,21 @@ class Run {
  private:
   const Case& c_;
   unsigned bits_;
+  bool explain_;
   int step_ = -1;
 
   // --- Recording -----------------------------------------------------------
 
   template <class F>
   void rec(Quantity q, const Check& ch, F&& detail) {
-    out.tally[static_cast<std::size_t>(q)].add(ch);
+    Tally& t = out.tally[static_cast<std::size_t>(q)];
+    if (explain_ && !std::isnan(ch.ratio) &&
+        (ch.outcome == Outcome::certified || ch.outcome == Outcome::violation) &&
+        (out.worst[static_cast<std::size_t>(q)].empty() || ch.ratio > t.worst_ratio)) {
+      out.worst[static_cast<std::size_t>(q)] =
+          strf("ratio %.9g at observation %d: ", ch.ratio, step_) + detail();
+    }
+    t.add(ch);
     if ((ch.outcome == Outcome::violation || ch.outcome == Outcome::undecided) &&
         out.failures.size() < kMaxFailures) {
       out.failures.push_back({q, step_, std::string(to_string(ch.outcome)) + ": " + detail()});
@@ -215,7 +226,16 @@ class Run {
     }
     decision(Quantity::beta_max_case, fb.kind == fa::BetaMaxCase::uncertain, true,
              fa::to_string(fb.kind), ex::to_string(xb.kind));
-    value(Quantity::beta_max_value, fb.value, xb.value);
+    if (xb.kind == ex::BetaMaxCase::unbounded) {
+      // β_max = π exactly: compare with π itself, not its enclosure by
+      // adjacent doubles.
+      const Check ch = check_multiple_of_pi(fb.value.value, fb.value.err, 1);
+      rec(Quantity::beta_max_value, ch, [&] {
+        return strf("float %.17g ± %.17g, exact pi (unbounded)", fb.value.value, fb.value.err);
+      });
+    } else {
+      value(Quantity::beta_max_value, fb.value, xb.value);
+    }
     reference(xb.certified, "beta_max certificate");
   }
 
@@ -347,7 +367,23 @@ class Run {
     Quantity normal, psi, d, dpsi, dd;
   };
 
-  void face(const fa::CFace& ff, const ex::CFace& xf, const FaceRows& rows) {
+  // A per-component check against the reference's box and, when given, a
+  // tightened fine enclosure of the same vector.
+  void components_tight(Quantity q, fa::Vec2 v, double err, const ex::EnclosedPoint& x,
+                        const detail::FinePoint& tight) {
+    bool cx = false, cy = false;
+    const Check ch = worse(either(check_value(v.x, err, x.x), check_fine(v.x, err, tight.x), cx),
+                           either(check_value(v.y, err, x.y), check_fine(v.y, err, tight.y), cy));
+    reference(!cx && !cy, "the reference's enclosure and the tightened one are disjoint");
+    rec(q, ch, [&] {
+      const ex::EnclosedPoint t = detail::coarse(tight);
+      return strf("float (%.17g, %.17g) ± %.17g per component, exact ", v.x, v.y, err) + enc(x) +
+             ", tightened " + enc(t);
+    });
+  }
+
+  void face(const fa::CFace& ff, const ex::CFace& xf, const FaceRows& rows,
+            const detail::FinePoint* tight_normal = nullptr) {
     if (ff.status != fa::CStatus::ok || xf.input != ex::InputStatus::ok) {
       if (xf.input == ex::InputStatus::ok) {
         // The float path refused (a magnitude beyond its range, or a bound
@@ -358,7 +394,11 @@ class Run {
       }
       return;
     }
-    components(rows.normal, ff.normal, ff.normal_err, xf.normal);
+    if (tight_normal != nullptr) {
+      components_tight(rows.normal, ff.normal, ff.normal_err, xf.normal, *tight_normal);
+    } else {
+      components(rows.normal, ff.normal, ff.normal_err, xf.normal);
+    }
     value(rows.psi, ff.psi, xf.psi, Period::two_pi);
     value(rows.d, ff.d, xf.d);
     if (rows.dpsi != Quantity::count_) value(rows.dpsi, ff.dpsi_dphi, xf.dpsi_dphi);
@@ -369,17 +409,34 @@ class Run {
     Quantity kind, point, dpoint, det;
   };
 
-  void cedge(const fa::CEdge& fc, const ex::CEdge& xc, const EdgeRows& rows) {
+  // `kind`/`decided`: the exact decision (the reference's own unless a
+  // tighter one is known, see body()).
+  void cedge(const fa::CEdge& fc, const ex::CEdge& xc, const EdgeRows& rows,
+             std::optional<ex::CEdgeKind> kind = std::nullopt, bool kind_decided = true,
+             std::optional<FineEnclosure> tight_det = std::nullopt) {
     const bool f_unc = fc.status == fa::CStatus::uncertain ||
                        (fc.status == fa::CStatus::invalid_input && xc.input == ex::InputStatus::ok);
-    const bool decided = xc.decided_at_phi && xc.kind != ex::CEdgeKind::undetermined;
-    decision(rows.kind, f_unc, decided, cedge_name(fc.status), ex::to_string(xc.kind));
+    const ex::CEdgeKind xk = kind ? *kind : xc.kind;
+    const bool decided =
+        kind ? kind_decided : xc.decided_at_phi && xc.kind != ex::CEdgeKind::undetermined;
+    decision(rows.kind, f_unc, decided, cedge_name(fc.status), ex::to_string(xk));
     if (fc.status == fa::CStatus::ok && xc.kind == ex::CEdgeKind::point) {
       components(rows.point, fc.point, fc.point_err, xc.point);
       components(rows.dpoint, fc.dpoint_dphi, fc.dpoint_err, xc.dpoint_dphi);
     }
     if (fc.status != fa::CStatus::invalid_input && xc.input == ex::InputStatus::ok) {
-      value(rows.det, fc.det, xc.det);
+      if (tight_det) {
+        bool contra = false;
+        const Check ch = either(check_value(fc.det, xc.det),
+                                check_fine(fc.det.value, fc.det.err, *tight_det), contra);
+        reference(!contra, "the reference's determinant and the tightened one are disjoint");
+        rec(rows.det, ch, [&] {
+          return strf("float %.17g ± %.17g, exact ", fc.det.value, fc.det.err) + enc(xc.det) +
+                 ", tightened " + enc(detail::coarse(*tight_det));
+        });
+      } else {
+        value(rows.det, fc.det, xc.det);
+      }
     }
   }
 
@@ -418,6 +475,22 @@ class Run {
     }
 
     ex::EnclosedGeometry xg = ex::enclosed_geometry(f, bits_);
+    // The reference's estimated geometry carries ψ + β_e as an enclosure by
+    // doubles, which bounds its normals to about an ulp of ψ absolutely. The
+    // tight reference of the modified normal is R(β_e) applied to the exact
+    // nominal normal (docs/certification.md, "Tightening"): n0 is the C-face
+    // normal at φ = 0 (type-B: B's normal n_B; type-A: −n_T), the modified
+    // C-face normal at φ is R(β_e)n0 (type-B) or R(φ + β_e)n0 (type-A).
+    // β_e is known to be exactly 0 before any observation and when both ends
+    // of R_β's hull are the window ±β_max; then the modified normal is the
+    // nominal one exactly.
+    const ex::EnclosedPoint n0 = ex::cface(f, 0.0, bits_).normal;
+    ex::Enclosure xbeta_e{0.0, 0.0};
+    bool xbeta_zero = true;
+    auto modified_normal = [&](double phi) {
+      const ex::Enclosure beta = xbeta_zero ? ex::Enclosure{0.0, 0.0} : xbeta_e;
+      return detail::rotated(n0, f.type == fa::ContactType::A ? phi : 0.0, beta);
+    };
     std::vector<fa::Config> accepted;
     const std::size_t n = c_.observations.size();
     for (std::size_t k = 0; k < n; ++k) {
@@ -509,10 +582,15 @@ class Run {
           xg.edge_psi = xee.psi_T;
           xg.edge_d = xee.d_T;
         }
+        xbeta_e = xr->beta_e;
+        xbeta_zero = !xr->intervals.empty() && xr->intervals.front().lo_is_window &&
+                     xr->intervals.back().hi_is_window;
         const ex::CFace xmf = ex::cface(xg, co.phi, bits_);
+        const detail::FinePoint tight = modified_normal(co.phi);
         face(est.modified_cface(), xmf,
              {Quantity::mcface_normal, Quantity::mcface_psi, Quantity::mcface_d, Quantity::count_,
-              Quantity::mcface_dd});
+              Quantity::mcface_dd},
+             &tight);
         if (est.modified_cface().status == fa::CStatus::ok) {
           value(Quantity::mcface_residual, est.state().face_residual,
                 ex::cface_residual(xg, co, bits_));
@@ -522,14 +600,40 @@ class Run {
       }
 
       if (c_.cspace) {
+        // The nominal C-edge; exactly parallel lines have det = 0 exactly,
+        // which the reference's enclosure at φ (with cos φ, sin φ enclosed)
+        // cannot show.
+        const ex::CEdge xc = ex::cedge(f, f2, co.phi, bits_);
+        const bool parallel = xc.kind == ex::CEdgeKind::parallel && xc.decided_at_phi;
+        const std::optional<FineEnclosure> zero =
+            parallel ? std::optional<FineEnclosure>(FineEnclosure{}) : std::nullopt;
         cedge(fa::cedge(est.nominal_geometry(), est2->nominal_geometry(), co.phi,
                         est.nominal_geometry_error(), est2->nominal_geometry_error()),
-              ex::cedge(f, f2, co.phi, bits_),
+              xc,
               {Quantity::cedge_kind, Quantity::cedge_point, Quantity::cedge_dpoint,
-               Quantity::cedge_det});
-        cedge(fa::CEdgeEstimator(est, *est2).at(co.phi), ex::cedge(xg, xg2, co.phi, bits_),
+               Quantity::cedge_det},
+              std::nullopt, true, zero);
+        // The modified C-edge: the determinant from the tightened normals,
+        // and the kind from it. With β_e = 0 exactly the modified normal is
+        // the nominal one, and so are the kind and the determinant.
+        const ex::CEdge xm = ex::cedge(xg, xg2, co.phi, bits_);
+        const FineEnclosure det =
+            detail::cross(modified_normal(co.phi), ex::cface(f2, co.phi, bits_).normal);
+        std::optional<ex::CEdgeKind> kind;
+        bool kind_decided = true;
+        std::optional<FineEnclosure> tight_det = det;
+        if (xbeta_zero) {
+          kind = xc.kind;
+          kind_decided = xc.decided_at_phi && xc.kind != ex::CEdgeKind::undetermined;
+          if (parallel) tight_det = FineEnclosure{};
+        } else if (xm.kind == ex::CEdgeKind::undetermined) {
+          const ex::Enclosure d = detail::coarse(det);
+          if (d.lo > 0.0 || d.hi < 0.0) kind = ex::CEdgeKind::point;
+        }
+        cedge(fa::CEdgeEstimator(est, *est2).at(co.phi), xm,
               {Quantity::mcedge_kind, Quantity::mcedge_point, Quantity::mcedge_dpoint,
-               Quantity::mcedge_det});
+               Quantity::mcedge_det},
+              kind, kind_decided, tight_det);
       }
 
       if (c_.physical && k < c_.physical->realized.size() && c_.physical->realized[k].ok) {
@@ -718,6 +822,12 @@ void Tally::add(const Check& c) {
 }
 
 void Tally::merge(const Tally& o) {
+  // The worst case: the larger ratio, and on a tie the smaller index, so
+  // that merged shards name the case a single run names.
+  if (o.worst_ratio > worst_ratio ||
+      (o.worst_ratio == worst_ratio && o.worst_ratio > 0.0 && o.worst_case < worst_case)) {
+    worst_case = o.worst_case;
+  }
   checks += o.checks;
   certified += o.certified;
   uncertain += o.uncertain;
@@ -741,8 +851,8 @@ bool CaseResult::uncertain() const noexcept {
   return false;
 }
 
-CaseResult cross_check_at(const Case& c, unsigned bits) {
-  Run run(c, bits);
+CaseResult cross_check_at(const Case& c, unsigned bits, bool explain) {
+  Run run(c, bits, explain);
   run.go();
   return std::move(run.out);
 }
@@ -750,7 +860,7 @@ CaseResult cross_check_at(const Case& c, unsigned bits) {
 CaseResult cross_check(const Case& c, const CrossCheckOptions& opt) {
   unsigned bits = std::max(opt.bits, ex::kMinBits);
   for (;;) {
-    CaseResult r = cross_check_at(c, bits);
+    CaseResult r = cross_check_at(c, bits, opt.explain);
     bool undecided = false;
     for (const Tally& t : r.tally) undecided = undecided || t.unresolved > 0;
     if (!undecided || bits >= opt.max_bits) return r;

@@ -63,6 +63,31 @@ inline Check check_value(const fast::Bounded& b, const exact::Enclosure& x,
   return check_value(b.value, b.err, x, period);
 }
 
+/// v ± err against exactly k·π (the reference knows the value is k·π, for
+/// instance β_max = π when unbounded): decided with π to 39 digits, where an
+/// enclosure by adjacent doubles could not tell.
+Check check_multiple_of_pi(double v, double err, int k);
+
+/// An enclosure whose ends are double-double sums: lo = lo_hi + lo_lo and
+/// hi = hi_hi + hi_lo exactly. For references tighter than adjacent doubles
+/// can express (a normal within 10⁻³⁰⁰ of (1, 0), say).
+struct FineEnclosure {
+  double lo_hi = 0.0;
+  double lo_lo = 0.0;
+  double hi_hi = 0.0;
+  double hi_lo = 0.0;
+};
+
+/// v ± err against a fine enclosure (decided in rational arithmetic).
+Check check_fine(double v, double err, const FineEnclosure& x);
+
+/// Two checks of one float claim against two enclosures of the same real
+/// value (the reference's own and a tightened one): certified when either
+/// certifies, a violation when either refutes, else undecided.
+/// `contradiction` is set when one certifies and the other refutes: the two
+/// enclosures are disjoint, so one of them is wrong.
+Check either(const Check& a, const Check& b, bool& contradiction);
+
 /// A point with a Euclidean bound (fast::BoundedPoint) against a box: the
 /// farthest corner within err (certified), the nearest point of the box
 /// farther than err (violation).

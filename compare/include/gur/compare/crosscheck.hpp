@@ -160,8 +160,9 @@ struct Tally {
   /// Soundness rows: checks that failed.
   std::uint64_t soundness_failures = 0;
   /// The largest error/bound ratio among the certified and violating checks
-  /// (0 when none).
+  /// (0 when none), and the case it was met in (set by Report::add).
   double worst_ratio = 0.0;
+  std::uint64_t worst_case = 0;
 
   void add(const Check& c);
   void merge(const Tally& o);
@@ -180,12 +181,18 @@ struct CrossCheckOptions {
   /// undecided comparison is run again with twice the bits, up to max_bits.
   unsigned bits = exact::kDefaultBits;
   unsigned max_bits = 1024;
+  /// Also describe, per quantity, the check with the largest ratio
+  /// (CaseResult::worst; slower: for looking at one case).
+  bool explain = false;
 };
 
 /// The cross-check of one case.
 struct CaseResult {
   std::array<Tally, kQuantityCount> tally{};
   std::vector<Failure> failures;
+  /// With CrossCheckOptions::explain: per quantity, what its worst check
+  /// compared (empty when none).
+  std::array<std::string, kQuantityCount> worst{};
   /// The precision the final attempt used.
   unsigned bits = 0;
   /// Observations compared, and those skipped after the states parted.
@@ -203,6 +210,6 @@ struct CaseResult {
 CaseResult cross_check(const Case& c, const CrossCheckOptions& opt = {});
 
 /// One attempt at a fixed precision (undecided comparisons are left so).
-CaseResult cross_check_at(const Case& c, unsigned bits);
+CaseResult cross_check_at(const Case& c, unsigned bits, bool explain = false);
 
 }  // namespace gur::compare

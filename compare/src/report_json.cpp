@@ -1,0 +1,267 @@
+// The report and the case files of a campaign as JSON (report_json.hpp).
+#include "gur/compare/report_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+
+#include "gur/io/query.hpp"
+#include "gur/io/task_io.hpp"
+
+namespace gur::compare {
+
+namespace {
+
+using OJ = nlohmann::ordered_json;
+using J = nlohmann::json;
+
+constexpr const char* kFormat = "gur-certify-report/1";
+
+OJ number(double v) { return std::isfinite(v) ? OJ(v) : OJ(nullptr); }
+
+OJ tally_json(const Tally& t) {
+  return OJ{{"checks", t.checks},
+            {"certified", t.certified},
+            {"uncertain", t.uncertain},
+            {"violations", t.violations},
+            {"unresolved", t.unresolved},
+            {"soundness_failures", t.soundness_failures},
+            {"worst_ratio", number(t.worst_ratio)},
+            {"worst_case", t.worst_case}};
+}
+
+OJ generator_json(const GeneratorTally& g) {
+  return OJ{{"cases", g.cases},
+            {"uncertain_cases", g.uncertain_cases},
+            {"uncertain_rate", g.uncertain_rate()},
+            {"failed_cases", g.failed_cases},
+            {"checks", g.checks},
+            {"uncertain_checks", g.uncertain_checks},
+            {"steps_compared", g.steps_compared},
+            {"steps_skipped", g.steps_skipped},
+            {"retried_cases", g.retried_cases}};
+}
+
+// Reading: every key is required, with the type written.
+struct Reader {
+  std::string& error;
+  bool ok = true;
+
+  const J* member(const J& j, const char* key, const std::string& path) {
+    if (!ok) return nullptr;
+    if (!j.is_object() || !j.contains(key)) {
+      fail(path + "." + key + ": missing");
+      return nullptr;
+    }
+    return &j.at(key);
+  }
+  void fail(const std::string& what) {
+    if (ok) error = what;
+    ok = false;
+  }
+  std::uint64_t count(const J& j, const char* key, const std::string& path) {
+    const J* m = member(j, key, path);
+    if (m == nullptr) return 0;
+    if (!m->is_number_unsigned()) {
+      fail(path + "." + key + ": expected a non-negative integer");
+      return 0;
+    }
+    return m->get<std::uint64_t>();
+  }
+  double real(const J& j, const char* key, const std::string& path) {
+    const J* m = member(j, key, path);
+    if (m == nullptr) return 0.0;
+    if (m->is_null()) return std::numeric_limits<double>::infinity();
+    if (!m->is_number()) {
+      fail(path + "." + key + ": expected a number");
+      return 0.0;
+    }
+    return m->get<double>();
+  }
+  std::string text(const J& j, const char* key, const std::string& path) {
+    const J* m = member(j, key, path);
+    if (m == nullptr) return {};
+    if (!m->is_string()) {
+      fail(path + "." + key + ": expected a string");
+      return {};
+    }
+    return m->get<std::string>();
+  }
+};
+
+}  // namespace
+
+std::string report_to_json(const Report& r, int indent) {
+  OJ q = OJ::object();
+  for (std::size_t i = 0; i < kQuantityCount; ++i) {
+    q[std::string(quantity_name(static_cast<Quantity>(i)))] = tally_json(r.quantities[i]);
+  }
+  OJ g = OJ::object();
+  for (std::size_t i = 0; i < kGeneratorCount; ++i) {
+    g[std::string(generator_name(static_cast<Generator>(i)))] = generator_json(r.generators[i]);
+  }
+  OJ failed = OJ::array();
+  for (const FailedCase& f : r.failed) {
+    OJ findings = OJ::array();
+    for (const Failure& x : f.failures) {
+      findings.push_back(
+          {{"quantity", quantity_name(x.quantity)}, {"step", x.step}, {"detail", x.detail}});
+    }
+    failed.push_back({{"index", f.index}, {"generator", f.generator}, {"findings", findings}});
+  }
+  const double rate = r.cpu_seconds > 0 ? static_cast<double>(r.cases_run) / r.cpu_seconds : 0.0;
+  const OJ doc = {{"format", kFormat},
+                  {"seed", r.seed},
+                  {"cases", r.cases},
+                  {"shard_count", r.shard_count},
+                  {"shards", r.shards},
+                  {"cases_run", r.cases_run},
+                  {"result", r.failed_any() ? "failed" : "ok"},
+                  {"total", tally_json(r.total())},
+                  {"quantities", q},
+                  {"generators", g},
+                  {"failed_cases", r.failed_cases},
+                  {"failed", failed},
+                  {"timing",
+                   {{"wall_seconds", r.wall_seconds},
+                    {"max_wall_seconds", r.max_wall_seconds},
+                    {"cpu_seconds", r.cpu_seconds},
+                    {"cases_per_cpu_second", rate}}}};
+  return doc.dump(indent);
+}
+
+std::optional<Report> report_from_json(std::string_view text, std::string& error) {
+  J doc;
+  try {
+    doc = J::parse(text.begin(), text.end());
+  } catch (const std::exception& e) {
+    error = std::string("not JSON: ") + e.what();
+    return std::nullopt;
+  }
+  Reader rd{error};
+  if (rd.text(doc, "format", "") != kFormat) {
+    if (rd.ok) rd.fail(std::string("not a gur certify report (format is not ") + kFormat + ")");
+    return std::nullopt;
+  }
+  Report r;
+  r.seed = rd.count(doc, "seed", "");
+  r.cases = rd.count(doc, "cases", "");
+  r.shard_count = static_cast<std::uint32_t>(rd.count(doc, "shard_count", ""));
+  if (const J* s = rd.member(doc, "shards", ""); s != nullptr) {
+    if (!s->is_array()) rd.fail("shards: expected an array");
+    for (const J& k : *s) {
+      if (!k.is_number_unsigned() || k.get<std::uint64_t>() >= r.shard_count) {
+        rd.fail("shards: expected shard numbers below shard_count");
+        break;
+      }
+      r.shards.push_back(k.get<std::uint32_t>());
+    }
+  }
+  r.cases_run = rd.count(doc, "cases_run", "");
+  if (const J* q = rd.member(doc, "quantities", ""); q != nullptr) {
+    for (std::size_t i = 0; i < kQuantityCount && rd.ok; ++i) {
+      const std::string name(quantity_name(static_cast<Quantity>(i)));
+      const J* t = rd.member(*q, name.c_str(), "quantities");
+      if (t == nullptr) break;
+      const std::string p = "quantities." + name;
+      Tally& x = r.quantities[i];
+      x.checks = rd.count(*t, "checks", p);
+      x.certified = rd.count(*t, "certified", p);
+      x.uncertain = rd.count(*t, "uncertain", p);
+      x.violations = rd.count(*t, "violations", p);
+      x.unresolved = rd.count(*t, "unresolved", p);
+      x.soundness_failures = rd.count(*t, "soundness_failures", p);
+      x.worst_ratio = rd.real(*t, "worst_ratio", p);
+      x.worst_case = rd.count(*t, "worst_case", p);
+    }
+  }
+  if (const J* g = rd.member(doc, "generators", ""); g != nullptr) {
+    for (std::size_t i = 0; i < kGeneratorCount && rd.ok; ++i) {
+      const std::string name(generator_name(static_cast<Generator>(i)));
+      const J* t = rd.member(*g, name.c_str(), "generators");
+      if (t == nullptr) break;
+      const std::string p = "generators." + name;
+      GeneratorTally& x = r.generators[i];
+      x.cases = rd.count(*t, "cases", p);
+      x.uncertain_cases = rd.count(*t, "uncertain_cases", p);
+      x.failed_cases = rd.count(*t, "failed_cases", p);
+      x.checks = rd.count(*t, "checks", p);
+      x.uncertain_checks = rd.count(*t, "uncertain_checks", p);
+      x.steps_compared = rd.count(*t, "steps_compared", p);
+      x.steps_skipped = rd.count(*t, "steps_skipped", p);
+      x.retried_cases = rd.count(*t, "retried_cases", p);
+    }
+  }
+  r.failed_cases = rd.count(doc, "failed_cases", "");
+  if (const J* fs = rd.member(doc, "failed", ""); fs != nullptr && fs->is_array()) {
+    for (const J& f : *fs) {
+      FailedCase fc;
+      fc.index = rd.count(f, "index", "failed[]");
+      fc.generator = rd.text(f, "generator", "failed[]");
+      if (const J* xs = rd.member(f, "findings", "failed[]"); xs != nullptr && xs->is_array()) {
+        for (const J& x : *xs) {
+          Failure fl;
+          const auto q = quantity_from_name(rd.text(x, "quantity", "failed[].findings[]"));
+          if (!q) {
+            rd.fail("failed[].findings[].quantity: unknown quantity");
+            break;
+          }
+          fl.quantity = *q;
+          const J* st = rd.member(x, "step", "failed[].findings[]");
+          fl.step = st != nullptr && st->is_number_integer() ? st->get<int>() : -1;
+          fl.detail = rd.text(x, "detail", "failed[].findings[]");
+          fc.failures.push_back(std::move(fl));
+        }
+      }
+      r.failed.push_back(std::move(fc));
+    }
+  }
+  if (const J* t = rd.member(doc, "timing", ""); t != nullptr) {
+    r.wall_seconds = rd.real(*t, "wall_seconds", "timing");
+    r.max_wall_seconds = rd.real(*t, "max_wall_seconds", "timing");
+    r.cpu_seconds = rd.real(*t, "cpu_seconds", "timing");
+  }
+  if (!rd.ok) return std::nullopt;
+  if (r.shard_count == 0) {
+    error = "shard_count: must be at least 1";
+    return std::nullopt;
+  }
+  return r;
+}
+
+std::string case_to_query(const Case& c, int indent) {
+  return gur::io::estimate_query_to_json(c.task, {c.contact, c.observations}).dump(indent);
+}
+
+std::optional<Case> case_from_query(std::string_view text, std::string& error) {
+  std::vector<fast::Diagnostic> ds;
+  auto first_error = [&] {
+    for (const fast::Diagnostic& d : ds) {
+      if (d.severity == fast::Severity::error) return d.path + ": " + d.message;
+    }
+    return std::string("the query was refused");
+  };
+  const auto env = gur::io::parse_query(text, ds);
+  if (!env || fast::has_errors(ds)) {
+    error = first_error();
+    return std::nullopt;
+  }
+  if (env->kind != gur::io::QueryKind::estimate) {
+    error = "only estimate queries are cross-checked";
+    return std::nullopt;
+  }
+  const auto q = gur::io::estimate_query_from_json(env->body, env->task, ds, env->body_path);
+  if (!q || fast::has_errors(ds)) {
+    error = first_error();
+    return std::nullopt;
+  }
+  Case c;
+  c.task = env->task;
+  c.contact = q->contact;
+  c.observations = q->observations;
+  return c;
+}
+
+}  // namespace gur::compare
