@@ -1,0 +1,317 @@
+// gur certify: the certification campaign (docs/certification.md). Every
+// float result of the on-line path against the exact reference over
+// generated cases; a failed case is written as a `gur eval` query that
+// reproduces it.
+//
+//   gur certify --cases N --seed S [--shard K/M] [--out DIR] [--json] [--report FILE]
+//   gur certify --seed S --case I [--out DIR]        one case, regenerated alone
+//   gur certify --replay FILE...                     gur eval estimate queries
+//   gur certify --merge FILE...                      the reports of the shards, as one
+// Built only with the exact reference (GUR_HAVE_EXACT).
+#ifdef GUR_HAVE_EXACT
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "format.hpp"
+#include "gur/compare/campaign.hpp"
+#include "gur/compare/crosscheck.hpp"
+#include "gur/compare/generators.hpp"
+#include "gur/compare/report_json.hpp"
+
+namespace gur::cli {
+
+namespace {
+
+namespace cmp = gur::compare;
+
+struct CertifyOptions {
+  std::uint64_t cases = 1000;
+  std::uint64_t seed = 1;
+  std::string shard = "0/1";
+  std::string out = "certify-failures";
+  std::string report;
+  std::vector<std::string> merge;
+  std::vector<std::string> replay;
+  std::int64_t one_case = -1;
+  unsigned bits = 128;
+  unsigned max_bits = 1024;
+  bool json = false;
+  bool quiet = false;
+};
+
+// "K/M" with 0 ≤ K < M.
+bool parse_shard(const std::string& s, std::uint32_t& k, std::uint32_t& m) {
+  unsigned long kk = 0, mm = 0;
+  char tail = 0;
+  if (std::sscanf(s.c_str(), "%lu/%lu%c", &kk, &mm, &tail) != 2) return false;
+  if (mm == 0 || kk >= mm || mm > 1u << 20) return false;
+  k = static_cast<std::uint32_t>(kk);
+  m = static_cast<std::uint32_t>(mm);
+  return true;
+}
+
+std::string read_text(const std::string& path, std::string& error) {
+  std::vector<gur::fast::Diagnostic> ds;
+  const auto text = read_file(path, ds);
+  if (!text) {
+    error = ds.empty() ? path + ": cannot read" : ds.front().message;
+    return {};
+  }
+  return *text;
+}
+
+// The reproducer of a failed case: the gur eval query and a note saying
+// what failed and how to regenerate the whole case.
+std::string write_reproducer(const std::string& dir, const cmp::Case& c, const cmp::CaseResult& r) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const std::string base = dir + "/case-" + std::to_string(c.index);
+  {
+    std::ofstream q(base + ".json");
+    q << cmp::case_to_query(c) << '\n';
+    if (!q) return {};
+  }
+  std::ofstream n(base + ".txt");
+  n << "gur certify: case " << c.index << " of seed " << c.seed << " (generator " << c.generator
+    << ")\n"
+    << "regenerate the whole case: gur certify --seed " << c.seed << " --case " << c.index << "\n"
+    << "replay the estimator part: gur certify --replay " << base << ".json\n"
+    << "                           gur eval --input " << base << ".json\n\n";
+  for (const cmp::Failure& f : r.failures) {
+    n << cmp::quantity_name(f.quantity);
+    if (f.step >= 0) n << " (observation " << f.step << ")";
+    n << ": " << f.detail << '\n';
+  }
+  return base + ".json";
+}
+
+void print_failures(std::ostream& os, const cmp::Case& c, const cmp::CaseResult& r) {
+  for (const cmp::Failure& f : r.failures) {
+    os << "  case " << c.index << " (" << (c.generator.empty() ? "query" : c.generator) << ") "
+       << cmp::quantity_name(f.quantity);
+    if (f.step >= 0) os << " observation " << f.step;
+    os << ": " << f.detail << '\n';
+  }
+}
+
+int emit(const cmp::Report& r, const CertifyOptions& o) {
+  if (!o.report.empty()) {
+    std::ofstream f(o.report);
+    f << cmp::report_to_json(r) << '\n';
+    if (!f) {
+      std::cerr << "gur certify: cannot write " << o.report << '\n';
+      return kExitBadInput;
+    }
+  }
+  if (o.json) {
+    std::cout << cmp::report_to_json(r) << '\n';
+  } else {
+    std::cout << cmp::format_report(r);
+  }
+  return r.failed_any() ? kExitFailed : kExitOk;
+}
+
+int run_merge(const CertifyOptions& o) {
+  std::optional<cmp::Report> all;
+  for (const std::string& path : o.merge) {
+    std::string error;
+    const std::string text = read_text(path, error);
+    if (!error.empty()) {
+      std::cerr << "gur certify: " << error << '\n';
+      return kExitBadInput;
+    }
+    auto r = cmp::report_from_json(text, error);
+    if (!r) {
+      std::cerr << "gur certify: " << path << ": " << error << '\n';
+      return kExitBadInput;
+    }
+    if (!all) {
+      all = std::move(*r);
+    } else if (auto e = all->merge(*r)) {
+      std::cerr << "gur certify: " << path << ": " << *e << '\n';
+      return kExitBadInput;
+    }
+  }
+  if (!all->complete()) {
+    std::cerr << strf("gur certify: warning: %zu of %u shards merged\n", all->shards.size(),
+                      all->shard_count);
+  }
+  return emit(*all, o);
+}
+
+int run_replay(const CertifyOptions& o) {
+  bool failed = false;
+  const cmp::CrossCheckOptions copt{o.bits, o.max_bits};
+  for (const std::string& path : o.replay) {
+    std::string error;
+    const std::string text = read_text(path, error);
+    if (!error.empty()) {
+      std::cerr << "gur certify: " << error << '\n';
+      return kExitBadInput;
+    }
+    const auto c = cmp::case_from_query(text, error);
+    if (!c) {
+      std::cerr << "gur certify: " << path << ": " << error << '\n';
+      return kExitBadInput;
+    }
+    const cmp::CaseResult r = cmp::cross_check(*c, copt);
+    cmp::Tally all;
+    for (const cmp::Tally& t : r.tally) all.merge(t);
+    std::cout << strf(
+        "%s: %llu checks, %llu certified, %llu uncertain, %llu violations, %llu "
+        "unresolved, worst ratio %.3g: %s\n",
+        path.c_str(), static_cast<unsigned long long>(all.checks),
+        static_cast<unsigned long long>(all.certified),
+        static_cast<unsigned long long>(all.uncertain),
+        static_cast<unsigned long long>(all.violations),
+        static_cast<unsigned long long>(all.unresolved), all.worst_ratio,
+        r.failed() ? "FAILED" : "ok");
+    print_failures(std::cout, *c, r);
+    failed = failed || r.failed();
+  }
+  return failed ? kExitFailed : kExitOk;
+}
+
+int run_one(const CertifyOptions& o) {
+  const auto index = static_cast<std::uint64_t>(o.one_case);
+  const cmp::Case c = cmp::generate(o.seed, index);
+  const cmp::CaseResult r = cmp::cross_check(c, {o.bits, o.max_bits, true});
+  cmp::Report rep;
+  rep.seed = o.seed;
+  rep.cases = index + 1;
+  rep.shards = {0};
+  rep.add(c, r);
+  std::cout << strf("case %llu of seed %llu: generator %s, contact %s, %zu observations, %u bits\n",
+                    static_cast<unsigned long long>(index), static_cast<unsigned long long>(o.seed),
+                    c.generator.c_str(), gur::fast::label(c.contact).c_str(), c.observations.size(),
+                    r.bits);
+  if (r.failed()) {
+    print_failures(std::cout, c, r);
+    const std::string file = write_reproducer(o.out, c, r);
+    if (!file.empty()) std::cout << "reproducer: " << file << '\n';
+  }
+  std::cout << "\nthe worst check of each quantity:\n";
+  for (std::size_t q = 0; q < cmp::kQuantityCount; ++q) {
+    if (r.worst[q].empty()) continue;
+    std::cout << "  " << cmp::quantity_name(static_cast<cmp::Quantity>(q)) << ": " << r.worst[q]
+              << '\n';
+  }
+  std::cout << '\n' << cmp::format_report(rep);
+  return r.failed() ? kExitFailed : kExitOk;
+}
+
+int run_campaign(const CertifyOptions& o) {
+  cmp::CampaignOptions c;
+  c.cases = o.cases;
+  c.seed = o.seed;
+  c.check = {o.bits, o.max_bits};
+  if (!parse_shard(o.shard, c.shard, c.shard_count)) {
+    std::cerr << "gur certify: --shard expects K/M with 0 <= K < M (e.g. 0/2 and 1/2), got \""
+              << o.shard << "\"\n";
+    return kExitBadInput;
+  }
+  const bool tty = isatty(STDERR_FILENO) != 0 && !o.quiet;
+  const std::uint64_t mine =
+      c.cases > c.shard ? (c.cases - c.shard + c.shard_count - 1) / c.shard_count : 0;
+  auto last = std::chrono::steady_clock::now();
+  std::size_t written = 0;
+  const cmp::CaseObserver observer = [&](const cmp::Case& k, const cmp::CaseResult& r,
+                                         const cmp::Report& rep) {
+    if (r.failed()) {
+      if (written < cmp::kMaxReportedFailures) {
+        const std::string file = write_reproducer(o.out, k, r);
+        if (!file.empty()) ++written;
+        if (tty) std::cerr << '\n';
+        std::cerr << "gur certify: case " << k.index << " failed; reproducer " << file << '\n';
+      }
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (tty && (now - last > std::chrono::milliseconds(250) || rep.cases_run == mine)) {
+      last = now;
+      const cmp::Tally t = rep.total();
+      const double rate = rep.wall_seconds > 0 ? rep.cases_run / rep.wall_seconds : 0.0;
+      const double eta = rate > 0 ? (mine - rep.cases_run) / rate : 0.0;
+      std::cerr << strf(
+                       "\rcertify: %llu/%llu cases (%.1f%%), %.0f cases/s, %llu violations, "
+                       "%llu unsound, ETA %.0f s   ",
+                       static_cast<unsigned long long>(rep.cases_run),
+                       static_cast<unsigned long long>(mine),
+                       mine ? 100.0 * rep.cases_run / mine : 100.0, rate,
+                       static_cast<unsigned long long>(t.violations),
+                       static_cast<unsigned long long>(t.soundness_failures), eta)
+                << std::flush;
+    }
+  };
+  const cmp::Report r = cmp::run_campaign(c, observer);
+  if (tty) std::cerr << '\n';
+  if (!o.quiet) {
+    std::cerr << strf("certify: %llu cases in %.1f s (%.1f CPU s), %s\n",
+                      static_cast<unsigned long long>(r.cases_run), r.wall_seconds, r.cpu_seconds,
+                      r.failed_any() ? "FAILED" : "no violation, no soundness failure");
+  }
+  return emit(r, o);
+}
+
+int run_certify(const CertifyOptions& o) {
+  if (o.max_bits < o.bits) {
+    std::cerr << "gur certify: --max-bits must be at least --bits\n";
+    return kExitBadInput;
+  }
+  if (!o.merge.empty()) return run_merge(o);
+  if (!o.replay.empty()) return run_replay(o);
+  if (o.one_case >= 0) return run_one(o);
+  return run_campaign(o);
+}
+
+}  // namespace
+
+Command add_certify(CLI::App& parent) {
+  auto o = std::make_shared<CertifyOptions>();
+  CLI::App* cmd = parent.add_subcommand(
+      "certify",
+      "Cross-check every float result of the on-line path against the exact reference over "
+      "generated cases (docs/certification.md): per quantity, the checks certified, uncertain "
+      "and in violation, the worst error/bound ratio and the soundness failures. Exit 1 on any "
+      "violation or soundness failure, each written as a gur eval query in --out.");
+  cmd->add_option("--cases", o->cases, "Number of cases of the campaign (N)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of the campaign (S): a case is a function of (S, index)")
+      ->capture_default_str();
+  cmd->add_option("--shard", o->shard,
+                  "Run only the cases with index = K (mod M), K in [0, M); the reports of all M "
+                  "shards merge with --merge")
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "Directory for the reproducers of failed cases")
+      ->capture_default_str();
+  cmd->add_option("--report", o->report, "Also write the report as JSON to this file");
+  cmd->add_option("--case", o->one_case, "Regenerate and cross-check case I of --seed alone");
+  cmd->add_option("--replay", o->replay,
+                  "Cross-check gur eval estimate queries (reproducers) instead of a campaign");
+  cmd->add_option("--merge", o->merge,
+                  "Merge the JSON reports of the shards of one campaign into one report");
+  cmd->add_option("--bits", o->bits, "Precision of the exact reference's first attempt")
+      ->capture_default_str();
+  cmd->add_option("--max-bits", o->max_bits,
+                  "Highest precision tried before a comparison is called unresolved")
+      ->capture_default_str();
+  cmd->add_flag("--quiet", o->quiet, "No progress or summary line on standard error");
+  add_json_flag(*cmd, o->json);
+  return {cmd, [o] { return run_certify(*o); }};
+}
+
+}  // namespace gur::cli
+
+#endif  // GUR_HAVE_EXACT
