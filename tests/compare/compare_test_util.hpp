@@ -1,0 +1,55 @@
+// Shared helpers of the gur::compare tests.
+#pragma once
+
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+#include "gur/compare/crosscheck.hpp"
+
+namespace compare_test {
+
+/// Known violations that have been reported and await a fix where they
+/// live (outside gur::compare), each with its reproducer in
+/// tests/data/certify/ and a [!mayfail] test that replays it. They are
+/// counted, and printed, but do not fail the campaign tests; remove the
+/// entry once the fix lands (the reproducer's test then passes and stays).
+///
+///   beta_max.value, exact β_max = π (unbounded possible) and the float
+///   kind `uncertain`: float/src/beta_max.cpp clamps the hull to
+///   fl(π_d + 1.3e-16) = π_d < π, so value + err misses π by ~1.2e-16
+///   (tests/data/certify/beta-max-hull-misses-pi.json).
+inline bool known_issue(const gur::compare::Failure& f) {
+  return f.quantity == gur::compare::Quantity::beta_max_value &&
+         f.detail.find("exact pi (unbounded)") != std::string::npos &&
+         f.detail.rfind("violation", 0) == 0;
+}
+
+/// Whether every failure of a case is a known issue (and there is one).
+inline bool only_known_issues(const gur::compare::CaseResult& r) {
+  if (r.failures.empty()) return false;
+  for (const gur::compare::Failure& f : r.failures) {
+    if (!known_issue(f)) return false;
+  }
+  return true;
+}
+
+/// An environment variable as a number, or the default.
+inline unsigned long long env_or(const char* name, unsigned long long fallback) {
+  const char* v = std::getenv(name);
+  return v != nullptr && *v != '\0' ? std::strtoull(v, nullptr, 10) : fallback;
+}
+
+/// A readable list of a case's failures.
+inline std::string describe(const gur::compare::Case& c, const gur::compare::CaseResult& r) {
+  std::string s = "case " + std::to_string(c.index) + " of seed " + std::to_string(c.seed) + " (" +
+                  c.generator + "), rerun: gur certify --seed " + std::to_string(c.seed) +
+                  " --case " + std::to_string(c.index) + "\n";
+  for (const gur::compare::Failure& f : r.failures) {
+    s += "  " + std::string(gur::compare::quantity_name(f.quantity)) + " step " +
+         std::to_string(f.step) + ": " + f.detail + "\n";
+  }
+  return s;
+}
+
+}  // namespace compare_test

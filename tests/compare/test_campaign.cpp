@@ -1,0 +1,163 @@
+// Campaigns (campaign.hpp, report_json.hpp): determinism, shards that merge
+// into the report of one run, the JSON files, the reproducer queries, and
+// the CI campaign itself (GUR_CERTIFY_CASES cases of seed GUR_CERTIFY_SEED;
+// 20 000 of seed 1 by default, 2 000 under AddressSanitizer).
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <string>
+
+#include "compare_test_util.hpp"
+#include "gur/compare/campaign.hpp"
+#include "gur/compare/generators.hpp"
+#include "gur/compare/report_json.hpp"
+#include "gur/fast/validate.hpp"
+
+namespace cmp = gur::compare;
+namespace fa = gur::fast;
+
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAsan = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAsan = true;
+#else
+constexpr bool kAsan = false;
+#endif
+#else
+constexpr bool kAsan = false;
+#endif
+
+// The deterministic content of a report: everything but the timing.
+std::string content(cmp::Report r) {
+  r.wall_seconds = r.cpu_seconds = r.max_wall_seconds = 0.0;
+  return cmp::report_to_json(r, -1);
+}
+
+// The same without the shard bookkeeping.
+std::string counts(cmp::Report r) {
+  r.shard_count = 1;
+  r.shards = {0};
+  return content(std::move(r));
+}
+
+}  // namespace
+
+TEST_CASE("generators: a case is a function of (seed, index)", "[campaign]") {
+  for (std::uint64_t i = 0; i < 40; ++i) {
+    const cmp::Case a = cmp::generate(5, i), b = cmp::generate(5, i);
+    INFO("case " << i);
+    CHECK(a.generator == std::string(cmp::generator_name(cmp::generator_of(i))));
+    CHECK(a.task == b.task);
+    CHECK(a.contact == b.contact);
+    CHECK(a.observations == b.observations);
+    CHECK(a.physical.has_value() == (a.generator == "physical"));
+    CHECK(!fa::has_errors(fa::validate(a.task)));
+    CHECK(fa::in_range(a.task, a.contact));
+  }
+  // Different seeds give different cases.
+  CHECK_FALSE(cmp::generate(5, 0).task == cmp::generate(6, 0).task);
+  // The schedule: 20 consecutive indices hold every generator.
+  for (std::size_t g = 0; g < cmp::kGeneratorCount; ++g) {
+    bool seen = false;
+    for (std::uint64_t i = 100; i < 120; ++i) {
+      seen = seen || cmp::generator_of(i) == static_cast<cmp::Generator>(g);
+    }
+    CHECK(seen);
+  }
+}
+
+TEST_CASE("campaign: shards merge into the report of one run", "[campaign]") {
+  cmp::CampaignOptions o;
+  o.cases = 60;
+  o.seed = 3;
+  const cmp::Report whole = cmp::run_campaign(o);
+  CHECK(whole.cases_run == 60);
+  CHECK(whole.complete());
+  o.shard_count = 3;
+  cmp::Report merged;
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    o.shard = k;
+    const cmp::Report part = cmp::run_campaign(o);
+    CHECK(part.cases_run == 20);
+    // Through the JSON file, as `gur certify --merge` reads it.
+    std::string error;
+    const auto back = cmp::report_from_json(cmp::report_to_json(part), error);
+    REQUIRE(back.has_value());
+    CHECK(content(*back) == content(part));
+    if (k == 0) {
+      merged = *back;
+      CHECK_FALSE(merged.complete());
+    } else {
+      CHECK_FALSE(merged.merge(*back).has_value());
+    }
+  }
+  CHECK(merged.complete());
+  CHECK(counts(merged) == counts(whole));
+  // A second run is the same report.
+  o.shard_count = 1;
+  o.shard = 0;
+  CHECK(content(cmp::run_campaign(o)) == content(whole));
+}
+
+TEST_CASE("campaign: merge refuses reports that do not belong together", "[campaign]") {
+  cmp::CampaignOptions o;
+  o.cases = 4;
+  o.shard_count = 2;
+  const cmp::Report a = cmp::run_campaign(o);
+  cmp::Report b = a;
+  CHECK(b.merge(a).has_value());  // the same shard twice
+  o.seed = 99;
+  o.shard = 1;
+  cmp::Report c = a;
+  CHECK(c.merge(cmp::run_campaign(o)).has_value());  // another seed
+  std::string error;
+  CHECK_FALSE(cmp::report_from_json("{\"format\": \"something else\"}", error).has_value());
+  CHECK(error.find("gur-certify-report/1") != std::string::npos);
+  CHECK_FALSE(cmp::report_from_json("[1, 2", error).has_value());
+}
+
+TEST_CASE("campaign: a case's gur eval query reproduces its estimator part", "[campaign]") {
+  for (std::uint64_t i = 0; i < 20; ++i) {
+    const cmp::Case c = cmp::generate(8, i);
+    std::string error;
+    const auto back = cmp::case_from_query(cmp::case_to_query(c), error);
+    INFO("case " << i << ": " << error);
+    REQUIRE(back.has_value());
+    CHECK(back->task == c.task);
+    CHECK(back->contact == c.contact);
+    CHECK(back->observations == c.observations);
+  }
+  std::string error;
+  CHECK_FALSE(cmp::case_from_query("{\"task\": 1}", error).has_value());
+  CHECK_FALSE(error.empty());
+}
+
+TEST_CASE("the CI campaign: no violation, no soundness failure", "[campaign][ci]") {
+  cmp::CampaignOptions o;
+  o.cases = compare_test::env_or("GUR_CERTIFY_CASES", kAsan ? 2000 : 20000);
+  o.seed = compare_test::env_or("GUR_CERTIFY_SEED", 1);
+  std::uint64_t known = 0;
+  const cmp::Report r =
+      cmp::run_campaign(o, [&](const cmp::Case& c, const cmp::CaseResult& res, const cmp::Report&) {
+        if (!res.failed()) return;
+        if (compare_test::only_known_issues(res)) {
+          ++known;
+          return;
+        }
+        FAIL_CHECK(compare_test::describe(c, res));
+      });
+  std::printf("%s", cmp::format_report(r).c_str());
+  if (known > 0) WARN(known << " cases failed on known issues only (compare_test_util.hpp)");
+  const cmp::Tally all = r.total();
+  CHECK(all.soundness_failures == 0);
+  CHECK(all.unresolved == 0);
+  CHECK(r.failed_cases == known);
+  // The uncertain rate of the random generator (issue 4: below 0.1 %).
+  const cmp::GeneratorTally& random =
+      r.generators[static_cast<std::size_t>(cmp::Generator::random)];
+  CHECK(random.cases > 0);
+  CHECK(random.uncertain_rate() < 0.001);
+}
