@@ -75,7 +75,9 @@ std::string read_text(const std::string& path, std::string& error) {
 
 // The reproducer of a failed case: the gur eval query and a note saying
 // what failed and how to regenerate the whole case.
-std::string write_reproducer(const std::string& dir, const cmp::Case& c, const cmp::CaseResult& r) {
+std::string write_reproducer(const std::string& out, const cmp::Case& c, const cmp::CaseResult& r) {
+  // Unresolved comparisons (not failures) go to OUT/unresolved/.
+  const std::string dir = r.failed() ? out : out + "/unresolved";
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   const std::string base = dir + "/case-" + std::to_string(c.index);
@@ -178,8 +180,9 @@ int run_replay(const CertifyOptions& o) {
         static_cast<unsigned long long>(all.uncertain),
         static_cast<unsigned long long>(all.violations),
         static_cast<unsigned long long>(all.unresolved), all.worst_ratio,
-        r.failed() ? "FAILED" : "ok");
+        r.failed() ? "FAILED" : (r.unresolved() ? "ok (unresolved comparisons listed)" : "ok"));
     print_failures(std::cout, *c, r);
+    // Unresolved comparisons are listed, not failures (docs/certification.md).
     failed = failed || r.failed();
   }
   return failed ? kExitFailed : kExitOk;
@@ -198,7 +201,7 @@ int run_one(const CertifyOptions& o) {
                     static_cast<unsigned long long>(index), static_cast<unsigned long long>(o.seed),
                     c.generator.c_str(), gur::fast::label(c.contact).c_str(), c.observations.size(),
                     r.bits);
-  if (r.failed()) {
+  if (r.failed() || r.unresolved()) {
     print_failures(std::cout, c, r);
     const std::string file = write_reproducer(o.out, c, r);
     if (!file.empty()) std::cout << "reproducer: " << file << '\n';
@@ -230,12 +233,14 @@ int run_campaign(const CertifyOptions& o) {
   std::size_t written = 0;
   const cmp::CaseObserver observer = [&](const cmp::Case& k, const cmp::CaseResult& r,
                                          const cmp::Report& rep) {
-    if (r.failed()) {
-      if (written < cmp::kMaxReportedFailures) {
+    if (r.failed() || r.unresolved()) {
+      if (written < 2 * cmp::kMaxReportedFailures) {
         const std::string file = write_reproducer(o.out, k, r);
         if (!file.empty()) ++written;
         if (tty) std::cerr << '\n';
-        std::cerr << "gur certify: case " << k.index << " failed; reproducer " << file << '\n';
+        std::cerr << "gur certify: case " << k.index
+                  << (r.failed() ? " failed" : " has an unresolved comparison") << "; reproducer "
+                  << file << '\n';
       }
     }
     const auto now = std::chrono::steady_clock::now();

@@ -17,6 +17,7 @@ void GeneratorTally::merge(const GeneratorTally& o) {
   cases += o.cases;
   uncertain_cases += o.uncertain_cases;
   failed_cases += o.failed_cases;
+  unresolved_cases += o.unresolved_cases;
   checks += o.checks;
   uncertain_checks += o.uncertain_checks;
   steps_compared += o.steps_compared;
@@ -46,6 +47,7 @@ void Report::add(const Case& c, const CaseResult& r) {
     g.uncertain_checks += uncertain;
     g.uncertain_cases += r.uncertain() ? 1 : 0;
     g.failed_cases += r.failed() ? 1 : 0;
+    g.unresolved_cases += !r.failed() && r.unresolved() ? 1 : 0;
     g.steps_compared += r.steps_compared;
     g.steps_skipped += r.steps_skipped;
     g.retried_cases += r.bits > CrossCheckOptions{}.bits ? 1 : 0;
@@ -53,12 +55,17 @@ void Report::add(const Case& c, const CaseResult& r) {
   if (r.failed()) {
     ++failed_cases;
     if (failed.size() < kMaxReportedFailures) failed.push_back({c.index, c.generator, r.failures});
+  } else if (r.unresolved()) {
+    ++unresolved_cases;
+    if (unresolved.size() < kMaxReportedFailures) {
+      unresolved.push_back({c.index, c.generator, r.failures});
+    }
   }
 }
 
 bool Report::failed_any() const noexcept {
   for (const Tally& t : quantities) {
-    if (t.violations > 0 || t.unresolved > 0 || t.soundness_failures > 0) return true;
+    if (t.violations > 0 || t.soundness_failures > 0) return true;
   }
   return failed_cases > 0;
 }
@@ -90,11 +97,16 @@ std::optional<std::string> Report::merge(const Report& o) {
   cases_run += o.cases_run;
   for (std::size_t q = 0; q < kQuantityCount; ++q) quantities[q].merge(o.quantities[q]);
   for (std::size_t g = 0; g < kGeneratorCount; ++g) generators[g].merge(o.generators[g]);
-  failed.insert(failed.end(), o.failed.begin(), o.failed.end());
-  std::sort(failed.begin(), failed.end(),
-            [](const FailedCase& a, const FailedCase& b) { return a.index < b.index; });
-  if (failed.size() > kMaxReportedFailures) failed.resize(kMaxReportedFailures);
+  auto join = [](std::vector<FailedCase>& into, const std::vector<FailedCase>& from) {
+    into.insert(into.end(), from.begin(), from.end());
+    std::sort(into.begin(), into.end(),
+              [](const FailedCase& a, const FailedCase& b) { return a.index < b.index; });
+    if (into.size() > kMaxReportedFailures) into.resize(kMaxReportedFailures);
+  };
+  join(failed, o.failed);
+  join(unresolved, o.unresolved);
   failed_cases += o.failed_cases;
+  unresolved_cases += o.unresolved_cases;
   wall_seconds += o.wall_seconds;
   cpu_seconds += o.cpu_seconds;
   max_wall_seconds = std::max(max_wall_seconds, o.max_wall_seconds);
@@ -168,23 +180,26 @@ std::string format_report(const Report& r) {
             static_cast<unsigned long long>(all.violations),
             static_cast<unsigned long long>(all.unresolved), ratio_text(all).c_str(), "",
             static_cast<unsigned long long>(all.soundness_failures));
-  s += strf("\n%-16s %10s %12s %10s %10s %12s %10s %10s\n", "generator", "cases", "uncertain",
-            "rate", "failed", "checks", "skipped", "retried");
+  s += strf("\n%-16s %10s %12s %10s %10s %10s %12s %10s %10s\n", "generator", "cases", "uncertain",
+            "rate", "failed", "unresolved", "checks", "skipped", "retried");
   for (std::size_t g = 0; g < kGeneratorCount; ++g) {
     const GeneratorTally& t = r.generators[g];
-    s += strf("%-16s %10llu %12llu %9.4f%% %10llu %12llu %10llu %10llu\n",
+    s += strf("%-16s %10llu %12llu %9.4f%% %10llu %10llu %12llu %10llu %10llu\n",
               std::string(generator_name(static_cast<Generator>(g))).c_str(),
               static_cast<unsigned long long>(t.cases),
               static_cast<unsigned long long>(t.uncertain_cases), 100.0 * t.uncertain_rate(),
               static_cast<unsigned long long>(t.failed_cases),
+              static_cast<unsigned long long>(t.unresolved_cases),
               static_cast<unsigned long long>(t.checks),
               static_cast<unsigned long long>(t.steps_skipped),
               static_cast<unsigned long long>(t.retried_cases));
   }
-  if (!r.failed.empty()) {
-    s += strf("\nfailed cases: %llu (first %zu below)\n",
-              static_cast<unsigned long long>(r.failed_cases), r.failed.size());
-    for (const FailedCase& f : r.failed) {
+  auto list = [&](const char* what, std::uint64_t total, const std::vector<FailedCase>& cases) {
+    if (cases.empty()) return;
+    s += strf("\n%s: %llu (first %zu below; rerun one: gur certify --seed %llu --case I)\n", what,
+              static_cast<unsigned long long>(total), cases.size(),
+              static_cast<unsigned long long>(r.seed));
+    for (const FailedCase& f : cases) {
       for (const Failure& x : f.failures) {
         s += strf("  case %llu (%s) %s", static_cast<unsigned long long>(f.index),
                   f.generator.c_str(), std::string(quantity_name(x.quantity)).c_str());
@@ -192,13 +207,14 @@ std::string format_report(const Report& r) {
         s += ": " + x.detail + "\n";
       }
     }
-  }
+  };
+  list("failed cases", r.failed_cases, r.failed);
+  list("cases with unresolved comparisons (not failures)", r.unresolved_cases, r.unresolved);
   const double rate = r.cpu_seconds > 0 ? static_cast<double>(r.cases_run) / r.cpu_seconds : 0.0;
   s += strf("\ntime: %.1f s wall, %.1f s CPU: %.1f cases per CPU-second\n", r.max_wall_seconds,
             r.cpu_seconds, rate);
-  s += r.failed_any()
-           ? "result: FAILED (violations, unresolved comparisons or soundness failures)\n"
-           : "result: no violation, no soundness failure\n";
+  s += r.failed_any() ? "result: FAILED (violations or soundness failures)\n"
+                      : "result: no violation, no soundness failure\n";
   return s;
 }
 

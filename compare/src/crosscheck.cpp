@@ -839,7 +839,14 @@ void Tally::merge(const Tally& o) {
 
 bool CaseResult::failed() const noexcept {
   for (const Tally& t : tally) {
-    if (t.violations > 0 || t.unresolved > 0 || t.soundness_failures > 0) return true;
+    if (t.violations > 0 || t.soundness_failures > 0) return true;
+  }
+  return false;
+}
+
+bool CaseResult::unresolved() const noexcept {
+  for (const Tally& t : tally) {
+    if (t.unresolved > 0) return true;
   }
   return false;
 }

@@ -37,6 +37,7 @@ OJ generator_json(const GeneratorTally& g) {
             {"uncertain_cases", g.uncertain_cases},
             {"uncertain_rate", g.uncertain_rate()},
             {"failed_cases", g.failed_cases},
+            {"unresolved_cases", g.unresolved_cases},
             {"checks", g.checks},
             {"uncertain_checks", g.uncertain_checks},
             {"steps_compared", g.steps_compared},
@@ -102,15 +103,18 @@ std::string report_to_json(const Report& r, int indent) {
   for (std::size_t i = 0; i < kGeneratorCount; ++i) {
     g[std::string(generator_name(static_cast<Generator>(i)))] = generator_json(r.generators[i]);
   }
-  OJ failed = OJ::array();
-  for (const FailedCase& f : r.failed) {
-    OJ findings = OJ::array();
-    for (const Failure& x : f.failures) {
-      findings.push_back(
-          {{"quantity", quantity_name(x.quantity)}, {"step", x.step}, {"detail", x.detail}});
+  auto cases_json = [](const std::vector<FailedCase>& cases) {
+    OJ out = OJ::array();
+    for (const FailedCase& f : cases) {
+      OJ findings = OJ::array();
+      for (const Failure& x : f.failures) {
+        findings.push_back(
+            {{"quantity", quantity_name(x.quantity)}, {"step", x.step}, {"detail", x.detail}});
+      }
+      out.push_back({{"index", f.index}, {"generator", f.generator}, {"findings", findings}});
     }
-    failed.push_back({{"index", f.index}, {"generator", f.generator}, {"findings", findings}});
-  }
+    return out;
+  };
   const double rate = r.cpu_seconds > 0 ? static_cast<double>(r.cases_run) / r.cpu_seconds : 0.0;
   const OJ doc = {{"format", kFormat},
                   {"seed", r.seed},
@@ -123,7 +127,9 @@ std::string report_to_json(const Report& r, int indent) {
                   {"quantities", q},
                   {"generators", g},
                   {"failed_cases", r.failed_cases},
-                  {"failed", failed},
+                  {"failed", cases_json(r.failed)},
+                  {"unresolved_cases", r.unresolved_cases},
+                  {"unresolved", cases_json(r.unresolved)},
                   {"timing",
                    {{"wall_seconds", r.wall_seconds},
                     {"max_wall_seconds", r.max_wall_seconds},
@@ -187,6 +193,7 @@ std::optional<Report> report_from_json(std::string_view text, std::string& error
       x.cases = rd.count(*t, "cases", p);
       x.uncertain_cases = rd.count(*t, "uncertain_cases", p);
       x.failed_cases = rd.count(*t, "failed_cases", p);
+      x.unresolved_cases = rd.count(*t, "unresolved_cases", p);
       x.checks = rd.count(*t, "checks", p);
       x.uncertain_checks = rd.count(*t, "uncertain_checks", p);
       x.steps_compared = rd.count(*t, "steps_compared", p);
@@ -194,30 +201,39 @@ std::optional<Report> report_from_json(std::string_view text, std::string& error
       x.retried_cases = rd.count(*t, "retried_cases", p);
     }
   }
-  r.failed_cases = rd.count(doc, "failed_cases", "");
-  if (const J* fs = rd.member(doc, "failed", ""); fs != nullptr && fs->is_array()) {
+  auto read_cases = [&](const char* key, std::vector<FailedCase>& into) {
+    const J* fs = rd.member(doc, key, "");
+    if (fs == nullptr || !fs->is_array()) {
+      if (fs != nullptr) rd.fail(std::string(key) + ": expected an array");
+      return;
+    }
+    const std::string path = std::string(key) + "[]";
     for (const J& f : *fs) {
       FailedCase fc;
-      fc.index = rd.count(f, "index", "failed[]");
-      fc.generator = rd.text(f, "generator", "failed[]");
-      if (const J* xs = rd.member(f, "findings", "failed[]"); xs != nullptr && xs->is_array()) {
+      fc.index = rd.count(f, "index", path);
+      fc.generator = rd.text(f, "generator", path);
+      if (const J* xs = rd.member(f, "findings", path); xs != nullptr && xs->is_array()) {
         for (const J& x : *xs) {
           Failure fl;
-          const auto q = quantity_from_name(rd.text(x, "quantity", "failed[].findings[]"));
+          const auto q = quantity_from_name(rd.text(x, "quantity", path + ".findings[]"));
           if (!q) {
-            rd.fail("failed[].findings[].quantity: unknown quantity");
+            rd.fail(path + ".findings[].quantity: unknown quantity");
             break;
           }
           fl.quantity = *q;
-          const J* st = rd.member(x, "step", "failed[].findings[]");
+          const J* st = rd.member(x, "step", path + ".findings[]");
           fl.step = st != nullptr && st->is_number_integer() ? st->get<int>() : -1;
-          fl.detail = rd.text(x, "detail", "failed[].findings[]");
+          fl.detail = rd.text(x, "detail", path + ".findings[]");
           fc.failures.push_back(std::move(fl));
         }
       }
-      r.failed.push_back(std::move(fc));
+      into.push_back(std::move(fc));
     }
-  }
+  };
+  r.failed_cases = rd.count(doc, "failed_cases", "");
+  read_cases("failed", r.failed);
+  r.unresolved_cases = rd.count(doc, "unresolved_cases", "");
+  read_cases("unresolved", r.unresolved);
   if (const J* t = rd.member(doc, "timing", ""); t != nullptr) {
     r.wall_seconds = rd.real(*t, "wall_seconds", "timing");
     r.max_wall_seconds = rd.real(*t, "max_wall_seconds", "timing");

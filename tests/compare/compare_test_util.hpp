@@ -25,13 +25,16 @@ inline bool known_issue(const gur::compare::Failure& f) {
          f.detail.rfind("violation", 0) == 0;
 }
 
-/// Whether every failure of a case is a known issue (and there is one).
+/// Whether every failure of a case is a known issue or an unresolved
+/// comparison (listed, not a failure), and there is one known issue.
 inline bool only_known_issues(const gur::compare::CaseResult& r) {
-  if (r.failures.empty()) return false;
+  bool any = false;
   for (const gur::compare::Failure& f : r.failures) {
+    if (f.detail.rfind("undecided", 0) == 0) continue;
     if (!known_issue(f)) return false;
+    any = true;
   }
-  return true;
+  return any;
 }
 
 /// An environment variable as a number, or the default.

@@ -24,6 +24,7 @@ struct GeneratorTally {
   std::uint64_t cases = 0;
   std::uint64_t uncertain_cases = 0;
   std::uint64_t failed_cases = 0;
+  std::uint64_t unresolved_cases = 0;
   std::uint64_t checks = 0;
   std::uint64_t uncertain_checks = 0;
   std::uint64_t steps_compared = 0;
@@ -61,6 +62,12 @@ struct Report {
   std::vector<FailedCase> failed;
   /// Failed cases in total (failed holds at most kMaxReportedFailures).
   std::uint64_t failed_cases = 0;
+  /// Cases with an unresolved comparison and no failure: the reference could
+  /// not decide at its highest precision (its enclosures are doubles), the
+  /// float claim being consistent with it. Not a failure; listed (at most
+  /// kMaxReportedFailures) so that the reference can be made finer there.
+  std::vector<FailedCase> unresolved;
+  std::uint64_t unresolved_cases = 0;
   /// Timing (not part of the deterministic content): wall-clock and CPU
   /// seconds, summed over merged shards, and the largest wall time.
   double wall_seconds = 0.0;
@@ -69,7 +76,7 @@ struct Report {
 
   /// Adds one case.
   void add(const Case& c, const CaseResult& r);
-  /// Whether any violation, unresolved comparison or soundness failure.
+  /// Whether any violation or soundness failure.
   bool failed_any() const noexcept;
   /// Totals over every quantity.
   Tally total() const noexcept;

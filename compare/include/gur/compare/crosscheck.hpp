@@ -199,8 +199,9 @@ struct CaseResult {
   std::uint32_t steps_compared = 0;
   std::uint32_t steps_skipped = 0;
 
-  bool failed() const noexcept;     ///< any violation, unresolved or soundness failure
-  bool uncertain() const noexcept;  ///< any uncertain check
+  bool failed() const noexcept;      ///< any violation or soundness failure
+  bool unresolved() const noexcept;  ///< any comparison undecided at the highest precision
+  bool uncertain() const noexcept;   ///< any uncertain check
 };
 
 /// Runs the cross-check of `c` (retrying undecided comparisons with more
