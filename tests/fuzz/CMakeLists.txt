@@ -41,3 +41,32 @@ if(GUR_BUILD_TESTS)
            COMMAND fuzz_task_parser_replay ${GUR_FUZZ_CORPUS}/task_parser)
   set_tests_properties(fuzz_task_parser_replay PROPERTIES LABELS fuzz)
 endif()
+
+# fuzz_eval: the certification oracle over gur eval queries (certified or
+# uncertain, never a violation; docs/certification.md). It needs the exact
+# reference, which the `fuzz` preset leaves out; the `fuzz-exact` preset
+# builds it with clang, ASan, UBSan and libFuzzer:
+#   cmake --preset fuzz-exact && cmake --build --preset fuzz-exact --target fuzz_eval
+#   build/fuzz-exact/tests/fuzz/fuzz_eval -max_total_time=300 -max_len=8192 \
+#       -timeout=60 corpus-dir tests/fuzz/corpus/eval
+if(TARGET gur_compare)
+  if(GUR_BUILD_FUZZERS)
+    add_executable(fuzz_eval fuzz_eval.cpp)
+    target_link_libraries(fuzz_eval PRIVATE gur::compare gur::exact gur::io gur::fast)
+    gur_target_defaults(fuzz_eval)
+    if(DEFINED ENV{LIB_FUZZING_ENGINE} AND NOT "$ENV{LIB_FUZZING_ENGINE}" STREQUAL "")
+      separate_arguments(_gur_fuzz_engine UNIX_COMMAND "$ENV{LIB_FUZZING_ENGINE}")
+      target_link_libraries(fuzz_eval PRIVATE ${_gur_fuzz_engine})
+    elseif(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      target_compile_options(fuzz_eval PRIVATE -fsanitize=fuzzer)
+      target_link_options(fuzz_eval PRIVATE -fsanitize=fuzzer)
+    endif()
+  endif()
+  if(GUR_BUILD_TESTS)
+    add_executable(fuzz_eval_replay fuzz_eval.cpp replay_main.cpp)
+    target_link_libraries(fuzz_eval_replay PRIVATE gur::compare gur::exact gur::io gur::fast)
+    gur_target_defaults(fuzz_eval_replay)
+    add_test(NAME fuzz_eval_replay COMMAND fuzz_eval_replay ${GUR_FUZZ_CORPUS}/eval)
+    set_tests_properties(fuzz_eval_replay PROPERTIES LABELS fuzz)
+  endif()
+endif()
