@@ -122,8 +122,11 @@ BetaMax beta_max(double l0, double eps_e, double eps_te, double l0_err) noexcept
   if (!surely_bounded) include(kPiBounded);
   if (!surely_length) include(tangent_value());
   if (!surely_tangent) include(length_value());
+  // β_max ≤ π: the hull is clamped to the double above π_d (π_d < π <
+  // next_up(π_d)); fl(π_d + 1.3·10⁻¹⁶) would round back to π_d < π and
+  // leave the real π = β_max of an unbounded edge outside the hull.
   lo = std::max(lo, 0.0);
-  hi = std::min(hi, kPiBounded.value + kPiBounded.err);
+  hi = std::min(hi, next_up(kPiBounded.value + kPiBounded.err));
   r.value = hull(lo, hi);
   return r;
 }
