@@ -15,3 +15,27 @@ foreach(src ${GUR_BENCH_SOURCES})
   endif()
   gur_target_defaults(${name})
 endforeach()
+
+# The fixed workload that benchmarks/callgrind.py counts instructions of
+# (no Google Benchmark: a plain loop over a fixed number of calls).
+add_executable(callgrind_driver ${CMAKE_CURRENT_SOURCE_DIR}/callgrind_driver.cpp)
+target_link_libraries(callgrind_driver PRIVATE gur::fast)
+gur_target_defaults(callgrind_driver)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _gur_bt)
+target_compile_definitions(callgrind_driver PRIVATE
+  GUR_CG_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_gur_bt}} -ffp-contract=off"
+  GUR_CG_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# The instruction-count check (benchmarks/callgrind.py against
+# benchmarks/baseline/callgrind.json), label `perf`. It is registered only
+# for Release builds with valgrind and Python 3 present, and skips itself
+# (exit 77) where the CPU, glibc, compiler or flags differ from the
+# baseline's, since the counts are then not comparable.
+find_program(GUR_VALGRIND valgrind)
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(GUR_BUILD_TESTS AND GUR_VALGRIND AND Python3_Interpreter_FOUND AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME perf_callgrind
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/callgrind.py
+            --driver $<TARGET_FILE:callgrind_driver> --ctest)
+  set_tests_properties(perf_callgrind PROPERTIES LABELS perf SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

@@ -1,8 +1,11 @@
 // The on-line path in real time (issue 3 "Done when", issue 6): observe()
 // per observation (type-A and type-B, on the default task and on random
 // tasks), a whole insertion sequence, the modified C-edge plus v_t, the
-// modified C-arc update, contact identification over all 64 basic contacts
-// of the default task, and the stages observe() is made of.
+// modified C-arc update, a point of the nominal C-arc, contact
+// identification over all 64 basic contacts of the default task, and the
+// stages observe() is made of. bench_exact_online.cpp times the same
+// operations in the exact reference on the same inputs (online_inputs.hpp);
+// benchmarks/report.py prints both side by side with the ratio.
 //
 // Fixed seeds; every input is prepared outside the timed loop and every
 // result kept alive with benchmark::DoNotOptimize. Each benchmark runs
@@ -30,72 +33,13 @@
 #include "gur/fast/identify.hpp"
 #include "gur/fast/task.hpp"
 #include "gur/fast/uncertainty.hpp"
-#include "gur/fast/validate.hpp"
+#include "online_inputs.hpp"
 
 namespace {
 
-using namespace gur::fast;
+using namespace gur::bench;
 
-constexpr std::uint64_t kSeed = 20261213;
 constexpr int kRepetitions = 10;
-constexpr std::size_t kObservations = 1024;
-
-// The default task's contacts (Contact{type, vertex, edge, object}).
-constexpr Contact kLeftWall{ContactType::B, 0, 5, 0};   // A.v0 on the left wall
-constexpr Contact kBottomV1{ContactType::B, 1, 4, 0};   // A.v1 on the bottom
-constexpr Contact kRightWall{ContactType::B, 1, 3, 0};  // A.v1 on the right wall
-constexpr Contact kRightSide{ContactType::A, 3, 1, 0};  // A's right side on w3
-
-double u01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1p-53; }
-
-ContactEstimator estimator(const Task& t, const Contact& c) {
-  return *ContactEstimator::create(t, c).estimator;
-}
-
-// Observations of contact c realized with an actual geometry: orientation in
-// [φ_lo, φ_hi], contact point anywhere on the edge.
-std::vector<Config> realized(const Task& t, const Task& actual, const Contact& c, double phi_lo,
-                             double phi_hi, std::size_t n, std::mt19937_64& g) {
-  std::vector<Config> v;
-  v.reserve(n);
-  while (v.size() < n) {
-    const double phi = phi_lo + (phi_hi - phi_lo) * u01(g);
-    const RealizedContact r = realize_contact(t, actual, c, phi, u01(g));
-    if (r.ok) v.push_back(r.c);
-  }
-  return v;
-}
-
-// A random valid task: a star-shaped moving polygon and one static polygon,
-// radii a few percent of the size (validate() must accept it).
-Task random_task(std::mt19937_64& g) {
-  auto star = [&g](double cx, double cy, double radius) {
-    Polygon p;
-    const int n = 3 + static_cast<int>(g() % 8);
-    const double turn = u01(g);
-    for (int i = 0; i < n; ++i) {
-      const double th = 2 * M_PI * (i + turn + 0.45 * u01(g)) / n;
-      const double r = radius * (0.4 + 0.6 * u01(g));
-      p.vertices.push_back({cx + r * std::cos(th), cy + r * std::sin(th)});
-    }
-    double shortest = INFINITY;
-    for (int i = 0; i < n; ++i) {
-      const Vec2 d = p.vertices[(i + 1) % n] - p.vertices[i];
-      shortest = std::min(shortest, std::hypot(d.x, d.y));
-    }
-    const double eps = shortest * (0.005 + 0.04 * u01(g));
-    p.eps.assign(n, eps);
-    p.eps_t.assign(n, eps * u01(g));
-    return p;
-  };
-  for (;;) {
-    Task t;
-    t.name = "random";
-    t.moving = star(0.0, 0.0, 1.0);
-    t.statics.push_back(star(3.0, 0.0, 1.0));
-    if (!has_errors(validate(t))) return t;
-  }
-}
 
 // Runs observe() over a prepared list, resetting when it wraps around.
 void observe_loop(benchmark::State& state, ContactEstimator e, const std::vector<Config>& obs) {
@@ -139,22 +83,6 @@ void observe_latency(benchmark::State& state, ContactEstimator e, const std::vec
   }
 }
 
-struct DefaultInputs {
-  Task task = default_task();
-  ActualTask actual = draw_actual_task(task, kSeed);
-  std::vector<Config> wall;  // type-B: A.v0 on the left wall, φ ∈ [−0.05, 0]
-  std::vector<Config> side;  // type-A: A's right side on w3, φ ∈ [−0.05, 0]
-  DefaultInputs() {
-    std::mt19937_64 g(kSeed);
-    wall = realized(task, actual.task, kLeftWall, -0.05, 0.0, kObservations, g);
-    side = realized(task, actual.task, kRightSide, -0.05, 0.0, kObservations, g);
-  }
-};
-const DefaultInputs& inputs() {
-  static const DefaultInputs in;
-  return in;
-}
-
 void BM_observe_typeB_default(benchmark::State& state) {
   observe_loop(state, estimator(inputs().task, kLeftWall), inputs().wall);
 }
@@ -175,24 +103,18 @@ void BM_observe_rejected(benchmark::State& state) {
   observe_loop(state, estimator(inputs().task, kLeftWall), far);
 }
 
-// Random tasks: 64 tasks, one random contact each, 16 realized observations
-// per task, interleaved.
+// Random tasks (online_inputs.hpp): 64 tasks, one random contact each, 16
+// realized observations per task, interleaved.
 void BM_observe_random_tasks(benchmark::State& state) {
-  std::mt19937_64 g(kSeed + 1);
+  const RandomInputs in;
   std::vector<ContactEstimator> est;
-  std::vector<std::vector<Config>> obs;
-  for (int k = 0; k < 64; ++k) {
-    const Task t = random_task(g);
-    const ActualTask a = draw_actual_task(t, g);
-    const std::vector<Contact> all = enumerate_contacts(t);
-    const Contact c = all[g() % all.size()];
-    est.push_back(estimator(t, c));
-    obs.push_back(realized(t, a.task, c, -M_PI, M_PI, 16, g));
+  for (std::size_t k = 0; k < in.tasks.size(); ++k) {
+    est.push_back(estimator(in.tasks[k], in.contacts[k]));
   }
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i % 64;
-    const EstimatorStatus s = est[k].observe(obs[k][(i / 64) % 16]);
+    const EstimatorStatus s = est[k].observe(in.obs[k][(i / 64) % 16]);
     benchmark::DoNotOptimize(s);
     if (++i == 64 * 16) {
       i = 0;
@@ -202,41 +124,16 @@ void BM_observe_random_tasks(benchmark::State& state) {
   benchmark::DoNotOptimize(est.data());
 }
 
-// A whole insertion on the default task, with an actual geometry: the peg
-// tilted clockwise slides down the left wall on A.v0 (24 observations),
-// jams against the corner w3 with its right side (both contacts observed,
-// 8 + 8), straightens (A.v1 on the right wall, 8) and lands on the bottom
-// (A.v1 on the bottom, 8): 56 observations, each with its contact's
-// estimator. Reported per sequence; items = observations.
+// The insertion sequence of online_inputs.hpp (56 observations over four
+// estimators). Reported per sequence; items = observations.
 void BM_insertion_sequence(benchmark::State& state) {
-  const Task& t = inputs().task;
-  const Task& actual = inputs().actual.task;
-  std::vector<ContactEstimator> est = {estimator(t, kLeftWall), estimator(t, kRightSide),
-                                       estimator(t, kRightWall), estimator(t, kBottomV1)};
-  struct Step {
-    std::size_t estimator;
-    Config c;
-  };
-  std::vector<Step> seq;
-  for (int i = 0; i < 24; ++i) {
-    const double phi = -0.04 + 0.001 * i;
-    seq.push_back({0, realize_contact(t, actual, kLeftWall, phi, 0.9 - 0.03 * i).c});
-  }
-  for (int i = 0; i < 8; ++i) {
-    const double phi = -0.02 + 0.0025 * i;
-    seq.push_back({0, realize_contact(t, actual, kLeftWall, phi, 0.2).c});
-    seq.push_back({1, realize_contact(t, actual, kRightSide, phi, 0.1 + 0.02 * i).c});
-  }
-  for (int i = 0; i < 8; ++i) {
-    seq.push_back({2, realize_contact(t, actual, kRightWall, -0.002 * i, 0.5 + 0.05 * i).c});
-  }
-  for (int i = 0; i < 8; ++i) {
-    seq.push_back({3, realize_contact(t, actual, kBottomV1, 0.0001 * i, 0.1 + 0.05 * i).c});
-  }
+  std::vector<ContactEstimator> est;
+  for (const Contact& c : insertion_contacts()) est.push_back(estimator(inputs().task, c));
+  const std::vector<InsertionStep> seq = insertion_sequence();
   int ok = 0;
   for (auto _ : state) {
     for (ContactEstimator& e : est) e.reset();
-    for (const Step& s : seq) {
+    for (const InsertionStep& s : seq) {
       const EstimatorStatus r = est[s.estimator].observe(s.c);
       benchmark::DoNotOptimize(r);
       ok += r == EstimatorStatus::ok;
@@ -247,34 +144,9 @@ void BM_insertion_sequence(benchmark::State& state) {
   state.counters["accepted"] = benchmark::Counter(ok, benchmark::Counter::kAvgIterations);
 }
 
-// The errata's C-item: v1 on the bottom between the right wall and A's right
-// side against w3; the face estimator has observed the actual contact.
-struct ArcInputs {
-  ContactEstimator face = estimator(inputs().task, kBottomV1);
-  ContactEstimator first = estimator(inputs().task, kRightWall);
-  ContactEstimator second = estimator(inputs().task, kRightSide);
-  Config n_i, n_g;
-  std::vector<Config> current;
-  ArcInputs() {
-    const Task& t = inputs().task;
-    auto on_item = [&](double phi, double alpha) {
-      const CEdge e1 = cedge(face.nominal_geometry(), first.nominal_geometry(), phi);
-      const CEdge e2 = cedge(face.nominal_geometry(), second.nominal_geometry(), phi);
-      const Vec2 p = e1.point + alpha * (e2.point - e1.point);
-      return Config{p.x, p.y, phi};
-    };
-    n_i = on_item(-0.05, 0.25);
-    n_g = on_item(-0.08, 0.75);
-    face.observe(realize_contact_near(t, inputs().actual.task, kBottomV1, n_i).c);
-    std::mt19937_64 g(kSeed + 2);
-    for (int i = 0; i < 256; ++i) {
-      const double s = u01(g);
-      Config c = on_item(-0.05 - 0.03 * s, 0.25 + 0.5 * s);
-      current.push_back(c);
-    }
-  }
-};
-
+// The errata's C-item (online_inputs.hpp, ArcInputs): the modified C-edge of
+// A.v1 on the bottom (observed) with A's right side on w3, and v_t on the
+// modified C-arc of that face between the right wall and w3.
 void BM_modified_cedge_and_vt(benchmark::State& state) {
   ArcInputs in;
   CArcEstimator arc(in.face, in.first, in.second, in.n_i, in.n_g,
@@ -315,6 +187,22 @@ void BM_modified_carc_update_and_vt(benchmark::State& state) {
     const Tangent v = arc.tangent(in.current[i]);
     benchmark::DoNotOptimize(s);
     benchmark::DoNotOptimize(v);
+    i = (i + 1) & 255;
+  }
+}
+
+// A point of the nominal C-arc (8)–(9) of that C-item at the 256
+// orientations: the float twin of bench_exact_online's BM_exact_carc_point.
+void BM_carc_point(benchmark::State& state) {
+  const ArcInputs in;
+  const CItem item{in.face.nominal_geometry(),        in.first.nominal_geometry(),
+                   in.second.nominal_geometry(),      in.face.nominal_geometry_error(),
+                   in.first.nominal_geometry_error(), in.second.nominal_geometry_error()};
+  const CArcResult arc = carc(item, in.n_i, in.n_g, kInfinity);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const CArcPoint p = carc_point_at_phi(arc.arc, in.current[i].phi);
+    benchmark::DoNotOptimize(p);
     i = (i + 1) & 255;
   }
 }
@@ -424,6 +312,7 @@ GUR_BENCH(BM_insertion_sequence);
 GUR_BENCH(BM_modified_cedge_and_vt);
 GUR_BENCH(BM_modified_cedge);
 GUR_BENCH(BM_modified_carc_update_and_vt);
+GUR_BENCH(BM_carc_point);
 GUR_BENCH(BM_identify_default);
 GUR_BENCH(BM_stage_observe_contact);
 GUR_BENCH(BM_stage_contact_vertex);
@@ -431,8 +320,14 @@ GUR_BENCH(BM_stage_edge_observation);
 GUR_BENCH(BM_stage_beta_update);
 GUR_BENCH(BM_stage_estimated_edge);
 GUR_BENCH(BM_stage_modified_cface);
-BENCHMARK(BM_observe_typeB_latency)->Repetitions(3)->ReportAggregatesOnly(true);
-BENCHMARK(BM_observe_typeA_latency)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_observe_typeB_latency)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true)
+    ->ComputeStatistics("max", max_of);
+BENCHMARK(BM_observe_typeA_latency)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true)
+    ->ComputeStatistics("max", max_of);
 
 }  // namespace
 

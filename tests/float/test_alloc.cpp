@@ -15,6 +15,7 @@
 #include <new>
 #include <vector>
 
+#include "gur/fast/actual.hpp"
 #include "gur/fast/estimator.hpp"
 #include "gur/fast/identify.hpp"
 #include "gur/fast/task.hpp"
@@ -134,4 +135,40 @@ TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
   CHECK(after - before == 0);
   CHECK(statuses > 0);
   CHECK(std::isfinite(sink));
+}
+
+TEST_CASE("long realized sequences allocate nothing, whether a pair narrows R_beta or not",
+          "[alloc]") {
+  // observe() either intersects R_β with the pairs of an observation or,
+  // when both pairs certainly admit the whole committed range, keeps it
+  // (estimator.cpp, pairs_keep_range): a long sequence of realized
+  // observations takes both paths, and neither allocates.
+  const Task t = default_task();
+  const ActualTask actual = draw_actual_task(t, 20261213);
+  for (const Contact& c : {kLeftWall, Contact{ContactType::A, 3, 1, 0}}) {
+    ContactEstimator e = make(t, c);
+    std::vector<Config> obs;
+    for (int i = 0; i < 200; ++i) {
+      const RealizedContact r =
+          realize_contact(t, actual.task, c, -0.05 + 0.00025 * i, 0.05 + 0.0045 * i);
+      if (r.ok) obs.push_back(r.c);
+    }
+    REQUIRE(obs.size() > 100);
+    int narrowed = 0, kept = 0, accepted = 0;
+    const std::size_t before = g_allocations.load();
+    for (const Config& co : obs) {
+      const BetaSet old = e.beta_range().outer;
+      accepted += e.observe(co) == EstimatorStatus::ok;
+      if (e.beta_range().outer == old) {
+        ++kept;
+      } else {
+        ++narrowed;
+      }
+    }
+    const std::size_t after = g_allocations.load();
+    CHECK(after - before == 0);
+    CHECK(accepted > 100);
+    CHECK(narrowed > 0);
+    CHECK(kept > 0);
+  }
 }
