@@ -242,6 +242,33 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
     }
   }
 
+  // Two candidates that continue each other through a straight vertex: the
+  // two edges of B_k at a straight vertex against one vertex of A, or the two
+  // edges of A at a straight vertex against one vertex of B_k. Their
+  // segments are translates (or, for A, images under one rigid motion) of
+  // consecutive collinear edges, so they lie on one line and meet only at
+  // the shared end — exactly, whatever the rotation.
+  const auto straight_at = [](const std::vector<Vec2>& v, std::size_t i) {
+    const std::size_t n = v.size();
+    return orient2d(v[(i + n - 1) % n], v[i], v[(i + 1) % n]) == Sign::zero;
+  };
+  const auto straight_continuation = [&](const Contact& x, const Contact& y) {
+    if (x.type != y.type || x.object != y.object) return false;
+    if (x.type == ContactType::B) {
+      if (x.vertex != y.vertex) return false;
+      const std::vector<Vec2>& b = task.statics[x.object].vertices;
+      const std::uint32_t nb = static_cast<std::uint32_t>(b.size());
+      if ((x.edge + 1) % nb == y.edge) return straight_at(b, y.edge);
+      if ((y.edge + 1) % nb == x.edge) return straight_at(b, x.edge);
+      return false;
+    }
+    if (x.vertex != y.vertex) return false;
+    const std::uint32_t n = static_cast<std::uint32_t>(na);
+    if ((x.edge + 1) % n == y.edge) return straight_at(a, y.edge);
+    if ((y.edge + 1) % n == x.edge) return straight_at(a, x.edge);
+    return false;
+  };
+
   // Pairs: shared structural ends, crossings, and everything else uncertain.
   const std::size_t nc = cands.size();
   for (std::size_t i = 0; i < nc; ++i) {
@@ -252,7 +279,9 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
       const bool shared =
           p.end0 == q.end0 || p.end0 == q.end1 || p.end1 == q.end0 || p.end1 == q.end1;
       if (shared) {
-        // They meet at the shared end; anything more is a collinear overlap.
+        // They meet at the shared end; anything more is a collinear overlap,
+        // except where they continue each other along a straight vertex.
+        if (straight_continuation(p.seg.contact, q.seg.contact)) continue;
         const Vec2 other_q = (p.end0 == q.end0 || p.end1 == q.end0) ? q1 : q0;
         const Vec2 other_p = (p.end0 == q.end0 || p.end0 == q.end1) ? p1 : p0;
         if (!orient(p0, p1, other_q, E).certain() || !orient(q0, q1, other_p, E).certain()) {
@@ -363,38 +392,58 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
     }
     bps.push_back({1.0, end_index(c.end1, p1)});
 
-    for (std::size_t k = 0; k + 1 < bps.size(); ++k) {
-      const double sm = 0.5 * (bps[k].first + bps[k + 1].first);
+    // Whether the free side of the piece around parameter sm is free: a test
+    // placement at `frac` of the way from the face to the nearest other
+    // candidate hit by the ray mid + h·nr (so inside the arrangement face
+    // next to the piece), certainly free, certainly overlapping, or maybe.
+    const auto free_side_at = [&](double sm, double frac) {
       const Vec2 mid = p0 + sm * d;
-      // How far the free side of this piece reaches along the normal: the
-      // nearest other candidate hit by the ray mid + h·nr.
       double hmin = std::numeric_limits<double>::infinity();
       for (std::uint32_t o = 0; o < nc; ++o) {
         if (o == ci) continue;
         const Vec2 q0 = cands[o].seg.source, qd = cands[o].seg.target - q0;
         const double den = cross(nr, qd);
-        if (den == 0) continue;
         const Vec2 w = q0 - mid;
+        // A candidate nearly parallel to the ray: its hit distance is
+        // ill-conditioned; trust no placement near it.
+        if (std::fabs(den) <= 1e-6 * (std::fabs(qd.x) + std::fabs(qd.y))) {
+          const double lateral = std::fabs(cross(nr, w));
+          if (lateral <= 1e-6 * (std::fabs(w.x) + std::fabs(w.y) + scale)) return Tri::maybe;
+          continue;
+        }
         const double h = cross(w, qd) / den;
         const double along = cross(w, nr) / den;
         if (h > 0 && along >= -0.01 && along <= 1.01) hmin = std::min(hmin, h);
       }
-      double delta = std::isfinite(hmin) ? 0.5 * hmin : 0.5 * scale;
+      double delta = std::isfinite(hmin) ? frac * hmin : 0.5 * scale;
       delta = std::min(delta, 0.5 * scale);
       // The test point must be clearly off the face: far beyond the errors of
       // the face's position and of the ray's hit.
       const double margin =
           kSafety * (4 * E + 8 * u * (std::fabs(mid.x) + std::fabs(mid.y) + scale));
+      if (!(delta > margin && (!std::isfinite(hmin) || hmin - delta > margin))) return Tri::maybe;
+      const Vec2 q = mid + delta * nr;
+      for (std::size_t i = 0; i < na; ++i) placed[i] = q + rot(a[i]);
+      // Placed vertices: the rotation's error and one rounding of the sum.
+      const double eq = kSafety * (u * (std::fabs(q.x) + std::fabs(q.y) + (1 + rho) * la) +
+                                   (1 + u) * rot_rel * la);
+      Tri any = Tri::no;
+      for (const auto& b : statics) any = tri_or(any, polygons_intersect(placed, b, eq));
+      return any == Tri::no ? Tri::yes : (any == Tri::yes ? Tri::no : Tri::maybe);
+    };
+
+    for (std::size_t k = 0; k + 1 < bps.size(); ++k) {
+      // Any placement in the face next to the piece decides; an exact tie at
+      // one (a placed vertex exactly on an edge of B, as nice rational
+      // rotations give) is retried at others.
       Tri free_side = Tri::maybe;
-      if (delta > margin && (!std::isfinite(hmin) || hmin - delta > margin)) {
-        const Vec2 q = mid + delta * nr;
-        for (std::size_t i = 0; i < na; ++i) placed[i] = q + rot(a[i]);
-        // Placed vertices: the rotation's error and one rounding of the sum.
-        const double eq = kSafety * (u * (std::fabs(q.x) + std::fabs(q.y) + (1 + rho) * la) +
-                                     (1 + u) * rot_rel * la);
-        Tri any = Tri::no;
-        for (const auto& b : statics) any = tri_or(any, polygons_intersect(placed, b, eq));
-        free_side = any == Tri::no ? Tri::yes : (any == Tri::yes ? Tri::no : Tri::maybe);
+      for (const double f : {0.5, 0.3, 0.7, 0.2, 0.8}) {
+        const double sm = bps[k].first + f * (bps[k + 1].first - bps[k].first);
+        for (const double frac : {0.5, 0.25}) {
+          free_side = free_side_at(sm, frac);
+          if (free_side != Tri::maybe) break;
+        }
+        if (free_side != Tri::maybe) break;
       }
       if (free_side == Tri::no) continue;
       ContactPiece piece;

@@ -1032,12 +1032,20 @@ Partition Solver::run() {
   for (std::size_t k = 0; k < nb; ++k) {
     const double a = cl[k].hi;
     const double b = k + 1 < nb ? cl[k + 1].lo : cl[0].lo + 2 * kPi;
-    const double theta = 0.5 * (a + b);
-    const double phi = phi_of(theta);
-    const Slice s = compute_slice(task_, phi);
-    ++stats_.slices;
+    // Away from the interval's middle (symmetric tasks have ties there that
+    // concern the free cells, not C_contact), retried where the pieces of
+    // the slice are uncertain: the combinatorics are the same all along.
+    double phi = 0.0;
+    Slice s;
+    for (const double f : {0.4142135623730950, 0.2928932188134524, 0.6180339887498949,
+                           0.1464466094067262, 0.8535533905932738}) {
+      phi = phi_of(a + f * (b - a));
+      s = compute_slice(task_, phi);
+      ++stats_.slices;
+      if (s.uncertain_decisions == s.uncertain_cell_decisions) break;
+    }
     out.samples.push_back(phi);
-    out.sample_uncertain.push_back(s.uncertain);
+    out.sample_uncertain.push_back(s.uncertain_decisions > s.uncertain_cell_decisions);
     for (const ContactPiece& p : s.pieces) {
       const std::string sig = signature(s, p);
       ++counts[k][sig];
@@ -1054,7 +1062,7 @@ Partition Solver::run() {
     if (b.exact != AxisAngle::none) {
       const Slice s = compute_slice(task_, rotation_of_axis(b.exact), 0.0);
       ++stats_.slices;
-      if (!s.uncertain) {
+      if (s.uncertain_decisions == s.uncertain_cell_decisions) {
         std::map<std::string, int> here;
         for (const ContactPiece& p : s.pieces) ++here[signature(s, p)];
         b.point_known = true;
