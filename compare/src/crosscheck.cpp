@@ -471,6 +471,10 @@ class Run {
       f3 = fa::contact_features(task, cs.third);
       est2 = fa::ContactEstimator::create(task, cs.second).estimator;
       est3 = fa::ContactEstimator::create(task, cs.third).estimator;
+      if (!est2 || !est3) {
+        fail(Quantity::reference, "the float estimator refused a C-space contact");
+        return;
+      }
       xg2 = ex::enclosed_geometry(f2, bits_);
     }
 
