@@ -57,9 +57,12 @@ struct Slice {
 
 Slice slice_at(const CItem& item, double phi) noexcept {
   Slice s;
-  s.face = cface(item.face, phi, item.face_err);
-  const CFace first = cface(item.first, phi, item.first_err);
-  const CFace second = cface(item.second, phi, item.second_err);
+  // One rotation for the three faces; ψ_W is not needed (the C-edges and
+  // the residual use the normals and d_f only).
+  const Rotation r = detail::face_rotation_of(phi);
+  s.face = detail::cface_without_psi(item.face, phi, r, item.face_err);
+  const CFace first = detail::cface_without_psi(item.first, phi, r, item.first_err);
+  const CFace second = detail::cface_without_psi(item.second, phi, r, item.second_err);
   s.e1 = detail::cedge_of(item.face, s.face, item.face_err, item.first, first, item.first_err);
   s.e2 = detail::cedge_of(item.face, s.face, item.face_err, item.second, second, item.second_err);
   if (s.e1.status != CStatus::ok) {

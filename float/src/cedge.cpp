@@ -140,7 +140,10 @@ CEdge cedge_of(const ContactGeometry& gi, const CFace& fi, const GeometryError& 
 
 CEdge cedge(const ContactGeometry& gi, const ContactGeometry& gj, double phi,
             const GeometryError& ei, const GeometryError& ej) noexcept {
-  return detail::cedge_of(gi, cface(gi, phi, ei), ei, gj, cface(gj, phi, ej), ej);
+  // One rotation for both faces; ψ_W is not needed by the C-edge.
+  const Rotation r = detail::face_rotation_of(phi);
+  return detail::cedge_of(gi, detail::cface_without_psi(gi, phi, r, ei), ei, gj,
+                          detail::cface_without_psi(gj, phi, r, ej), ej);
 }
 
 }  // namespace gur::fast

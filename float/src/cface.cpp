@@ -182,8 +182,11 @@ Rotation face_rotation(const Rotation& libm_rotation, double phi) noexcept {
   return libm_rotation;
 }
 
-CFace cface(const ContactGeometry& g, double phi, const Rotation& r, const GeometryError& input,
-            NormalAngle& memo) noexcept {
+namespace {
+
+// The C-face; ψ_W (one atan2) only when memo is given, else ψ_W = 0 ± ∞.
+CFace cface_impl(const ContactGeometry& g, double phi, const Rotation& r,
+                 const GeometryError& input, NormalAngle* memo) noexcept {
   CFace f;
   f.type = g.type;
   f.phi = phi;
@@ -225,14 +228,18 @@ CFace cface(const ContactGeometry& g, double phi, const Rotation& r, const Geome
                    input.d);
   f.dd_dphi.err = mr::up(kSlopeP * big_p + underflow + propagated);
 
-  if (!memo.valid ||
-      std::bit_cast<std::uint64_t>(memo.normal.x) != std::bit_cast<std::uint64_t>(f.normal.x) ||
-      std::bit_cast<std::uint64_t>(memo.normal.y) != std::bit_cast<std::uint64_t>(f.normal.y)) {
-    memo = {true, f.normal, std::atan2(f.normal.y, f.normal.x)};
+  if (memo != nullptr) {
+    if (!memo->valid ||
+        std::bit_cast<std::uint64_t>(memo->normal.x) != std::bit_cast<std::uint64_t>(f.normal.x) ||
+        std::bit_cast<std::uint64_t>(memo->normal.y) != std::bit_cast<std::uint64_t>(f.normal.y)) {
+      *memo = {true, f.normal, std::atan2(f.normal.y, f.normal.x)};
+    }
+    f.psi.value = memo->psi;
+    f.psi.err = f.normal_err <= kPsiNormalMax ? mr::up(kPsiNormal * f.normal_err + kPsiLibm)
+                                              : 3.1415926535897936;  // π rounded up
+  } else {
+    f.psi = {0.0, kInfinity};
   }
-  f.psi.value = memo.psi;
-  f.psi.err = f.normal_err <= kPsiNormalMax ? mr::up(kPsiNormal * f.normal_err + kPsiLibm)
-                                            : 3.1415926535897936;  // π rounded up
 
   // The inputs are bounded by kMaxMagnitude = 2⁵⁰⁰, so nothing above can
   // overflow; the check keeps that promise visible.
@@ -243,6 +250,18 @@ CFace cface(const ContactGeometry& g, double phi, const Rotation& r, const Geome
   }
   f.status = CStatus::ok;
   return f;
+}
+
+}  // namespace
+
+CFace cface(const ContactGeometry& g, double phi, const Rotation& r, const GeometryError& input,
+            NormalAngle& memo) noexcept {
+  return cface_impl(g, phi, r, input, &memo);
+}
+
+CFace cface_without_psi(const ContactGeometry& g, double phi, const Rotation& r,
+                        const GeometryError& input) noexcept {
+  return cface_impl(g, phi, r, input, nullptr);
 }
 
 }  // namespace detail

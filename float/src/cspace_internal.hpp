@@ -2,6 +2,8 @@
 // carc.cpp). Not installed, not part of the API.
 #pragma once
 
+#include <cmath>
+
 #include "gur/fast/cspace.hpp"
 #include "gur/fast/geometry.hpp"
 
@@ -32,6 +34,18 @@ struct NormalAngle {
 /// normal is bit for bit the same), on return this face's (when computed).
 CFace cface(const ContactGeometry& g, double phi, const Rotation& r, const GeometryError& input,
             NormalAngle& memo) noexcept;
+
+/// cface(g, φ, input) without ψ_W (psi = 0 ± ∞, no atan2), for the C-edges
+/// and C-arcs, which use the normal, d_f and their derivatives only; every
+/// other field is cface()'s bit for bit.
+CFace cface_without_psi(const ContactGeometry& g, double phi, const Rotation& r,
+                        const GeometryError& input) noexcept;
+
+/// rotation_of(φ), or the identity when φ is not finite (then every C-face
+/// is invalid_input and the rotation is not read).
+inline Rotation face_rotation_of(double phi) noexcept {
+  return std::isfinite(phi) ? rotation_of(phi) : Rotation{};
+}
 
 /// cedge(gi, gj, φ, ei, ej) from already computed faces fi = cface(gi, φ, ei)
 /// and fj = cface(gj, φ, ej), so a C-item computes its own face once.
