@@ -88,7 +88,7 @@ TEST_CASE("contact_features: type-B takes A's vertex and B's edge", "[task]") {
   CHECK(g.edge.a == Vec2{-5, 0});
 }
 
-TEST_CASE("features: angles lie in (-pi, pi), pi included, and no signed zero leaks out", "[task]") {
+TEST_CASE("features: angles are above -pi and at most pi, and no signed zero leaks out", "[task]") {
   const Task t = default_task();
   // Edge 3 of the peg runs straight down, (-5,40) -> (-5,0): its outward
   // normal is (-1, 0), whose angle is +pi, not -pi.
