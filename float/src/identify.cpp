@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gur/fast/validate.hpp"
+#include "uncertainty_detail.hpp"
 
 namespace gur::fast {
 
@@ -210,12 +211,19 @@ IdentifierCreated ContactIdentifier::create(const Task& task) {
 // θ_out = θ_out,T + φ and ν = ψ (B's edge); type-A θ_out is B's and
 // ν = ψ_T + φ: x = y + φ, resp. y − φ, with y precomputed.
 ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c) const noexcept {
+  return classify(index, c, std::isfinite(c.phi) ? Rotation::of(c.phi) : Rotation{});
+}
+
+// classify() with the rotation of φ_o given (rot = Rotation::of(c.phi)):
+// identify() rotates once for every contact. Identical results.
+ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c,
+                                           const Rotation& rot) const noexcept {
   ContactVerdict v;
   if (index >= entries_.size()) return v;
   const Entry& e = entries_[index];
   v.contact = e.contact;
   v.beta_max = upper(e.beta_max);
-  const ObservedContact o = observe_contact(e.prepared, c);
+  const ObservedContact o = detail::observe_contact(e.prepared, c, rot);
   if (o.input != InputStatus::ok) return v;
 
   // 1. V_v ∩ E(0).
@@ -333,15 +341,16 @@ IdentifySummary ContactIdentifier::identify(const Config& c_o,
     s.status = IdentifyStatus::buffer_too_small;
     return s;
   }
+  const Rotation rot = std::isfinite(c_o.phi) ? Rotation::of(c_o.phi) : Rotation{};
   if (!entries_.empty()) {
-    s.input = observe_contact(entries_[0].prepared, c_o).input;
+    s.input = detail::observe_contact(entries_[0].prepared, c_o, rot).input;
     if (s.input != InputStatus::ok) {
       s.status = IdentifyStatus::invalid_input;
       return s;
     }
   }
   for (std::size_t i = 0; i < entries_.size(); ++i) {
-    out[i] = classify(i, c_o);
+    out[i] = classify(i, c_o, rot);
     switch (out[i].verdict) {
       case Compatibility::compatible:
         ++s.compatible;

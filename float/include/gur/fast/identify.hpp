@@ -180,6 +180,9 @@ class ContactIdentifier {
   std::span<const Entry> entries() const noexcept { return entries_; }
 
  private:
+  /// classify() with the rotation of c_o.phi given (identify() rotates once).
+  ContactVerdict classify(std::size_t index, const Config& c_o, const Rotation& rot) const noexcept;
+
   std::vector<Contact> contacts_;
   std::vector<Entry> entries_;
 };
