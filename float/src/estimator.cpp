@@ -9,6 +9,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <new>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -440,8 +441,14 @@ EstimatorStep ContactEstimator::evaluate(const Config& c) const noexcept {
 
 ContactEstimator::Status ContactEstimator::observe(const Config& c_o) noexcept {
   // The candidate state lives on the stack: a rejected observation must
-  // leave every byte of the estimator unchanged.
-  EstimatorState n;
+  // leave every byte of the estimator unchanged. It is left uninitialized
+  // (zeroing its ~900 bytes would cost about a tenth of the call):
+  // EstimatorState is an implicit-lifetime aggregate, so the byte array
+  // implicitly creates one (C++20 [intro.object]), and run() writes every
+  // field it or the commit below reads before reading it (on ok every field
+  // but a kept R_β, which the commit takes from state_).
+  alignas(EstimatorState) unsigned char storage[sizeof(EstimatorState)];
+  EstimatorState& n = *std::launder(reinterpret_cast<EstimatorState*>(storage));
   StepDecisions d;
   Memo memo = memo_;
   run(c_o, n, false, d, memo);
