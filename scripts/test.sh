@@ -3,7 +3,8 @@
 # runs (.ci/run). Stages, each timed:
 #   release     configure + build the `release` preset, run CTest
 #   tidy        clang-tidy over gur's own sources (scripts/lint.sh), using
-#               the release build's compile_commands.json
+#               the release build's compile_commands.json; not in the default
+#               set (it takes ~10 minutes on two cores): --only release,tidy
 #   asan-ubsan  the same under AddressSanitizer + UndefinedBehaviorSanitizer
 #   float-only  GUR_BUILD_EXACT=OFF: float/ and its tests with CGAL, Boost,
 #               GMP and MPFR headers made unreachable, then a check that no
@@ -17,7 +18,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 werror="${GUR_WERROR:-OFF}"
-stages="release,tidy,asan-ubsan,float-only,fuzz"
+stages="release,asan-ubsan,float-only,fuzz"
 fuzz_seconds=60
 while (($#)); do
   case "$1" in
