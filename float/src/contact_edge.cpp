@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "contact_edge_internal.hpp"
+#include "gur/fast/cspace.hpp"
 #include "uncertainty_internal.hpp"
 
 namespace gur::fast {
@@ -475,6 +476,70 @@ EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
   out.psi_T = unc::reduce_angle(unc::add(o.psi_T, beta_e));
   out.d_W = line_distance(out.psi_W, vertex_estimate_W, trig_W);
   out.d_T = line_distance(out.psi_T, vertex_estimate_T, trig_T);
+  return out;
+}
+
+// The estimator's variant (contact_edge_internal.hpp). ψ and d in the
+// edge's own frame ({W} for type-B, {T} for type-A) exactly as above, with
+// the remembered cos/sin of that frame's angle; the other frame's distance
+// from the rotation of φ_o instead of a second sincos:
+//
+// Type-B, d_T. With ψ = ψ_W + β_e (real), ψ_T + β_e = ψ − φ − π (2), so the
+// real n_T = −R(φ)ᵀ n(ψ) and, for the real V (V_e in {W}) and c = (x, y) of
+// c_o, d_T = n_T·R(φ)ᵀ(V − c) = −n(ψ)·(V − c). Computed
+// d̃_T = −fl(ñ·D̃), ñ = (c̃, s̃) the libm cos/sin of ψ̃ = psi_W.value, D̃ =
+// fl(Ṽ − c):
+//   |ñ − n(ψ)| ≤ |ñ − n(ψ̃)| + |n(ψ̃) − n(ψ)| ≤ λ + e_ψ   (libm per component
+//       within λ of a unit vector's components; a chord is at most its angle),
+//   |D̃ − (V − c)| ≤ e_V + u|D̃| =: e_D   (one rounding per component),
+//   |fl(ñ·D̃) − ñ·D̃| ≤ γ₂|ñ||D̃| ≤ γ₂(1 + λ)|D̃|,
+// so |d̃_T − d_T| ≤ (λ + e_ψ + γ₂(1 + λ))|D̃| + e_D, e_ψ = psi_W.err.
+//
+// Type-A, d_W. ψ = ψ_T + β_e, n_W = −R(φ)n(ψ), d_W = n_W·V. Computed
+// ñ_W = −fl(R̃(φ)ñ), ñ = (c̃, s̃) of ψ̃ = psi_T.value, R̃ the libm rotation:
+// per component ((1 + λ)(1 + u)² − 1)(|ñ|) ≤ kNormalA·kNormMax as for the
+// type-A C-face normal (cface.cpp), so
+//   |ñ_W − n_W| ≤ λ + e_ψ + √2·kNormalA·kNormMax =: E,
+//   |d̃_W − d_W| ≤ |ñ_W − n_W||Ṽ| + |n_W|e_V + γ₂|ñ_W||Ṽ| ≤ (E + γ₂(1 + E))|Ṽ| + e_V.
+// Each bound is a handful of roundings of non-negative terms (eup covers
+// them); |D̃| and |Ṽ| are the computed norms times (1 + λ).
+EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
+                             const BoundedPoint& vertex_estimate_W,
+                             const BoundedPoint& vertex_estimate_T, const Rotation& rot,
+                             AngleTrig& trig_own) noexcept {
+  EstimatedEdge out;
+  auto refuse = [&out](InputStatus s) noexcept {
+    out = EstimatedEdge{};
+    out.input = s;
+    out.psi_W.err = out.d_W.err = out.psi_T.err = out.d_T.err = kInfinity;
+    return out;
+  };
+  if (o.input != InputStatus::ok) return refuse(o.input);
+  if (!finite_all({beta_e.value, vertex_estimate_W.p.x, vertex_estimate_W.p.y}) ||
+      std::isnan(beta_e.err) || std::isnan(vertex_estimate_W.err)) {
+    return refuse(InputStatus::not_finite);
+  }
+  out.psi_W = unc::reduce_angle(unc::add(o.psi_W, beta_e));
+  out.psi_T = unc::reduce_angle(unc::add(o.psi_T, beta_e));
+  constexpr double kG2u = 2.0 * u / (1.0 - 2.0 * u);
+  const Vec2 v = vertex_estimate_W.p;
+  const double e_v = vertex_estimate_W.err;
+  if (o.type == ContactType::B) {
+    out.d_W = line_distance(out.psi_W, vertex_estimate_W, trig_own);
+    const Vec2 n{trig_own.c, trig_own.s};
+    const Vec2 d = v - o.c_o.position();
+    const double nd = unc::hyp(d.x, d.y) * (1.0 + kLam);
+    const double e_d = e_v + u * nd;
+    out.d_T = {-dot(n, d), eup((kLam + out.psi_W.err + kG2u * (1.0 + kLam)) * nd + e_d)};
+  } else {
+    out.d_T = line_distance(out.psi_T, vertex_estimate_T, trig_own);
+    const Vec2 n = -rot.apply(Vec2{trig_own.c, trig_own.s});
+    const double big_e =
+        eup(kLam + out.psi_T.err +
+            1.4142135623730952 * cspace_bounds::kNormalA * cspace_bounds::kNormMax);
+    const double nv = unc::hyp(v.x, v.y) * (1.0 + kLam);
+    out.d_W = {dot(n, v), eup((big_e + kG2u * (1.0 + big_e)) * nv + e_v)};
+  }
   return out;
 }
 

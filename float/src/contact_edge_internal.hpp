@@ -38,4 +38,15 @@ EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
                              const BoundedPoint& vertex_estimate_T, AngleTrig& trig_W,
                              AngleTrig& trig_T) noexcept;
 
+/// The estimator's estimated edge (29)–(30): ψ_W, ψ_T and the distance in
+/// the edge's own frame ({W} for type-B, {T} for type-A) as estimated_edge()
+/// computes them (trig_own as trig_W, resp. trig_T, above); the distance in
+/// the other frame from rot = Rotation::of(φ_o) and the own frame's normal,
+/// with its own bound (derivation in contact_edge.cpp), instead of a second
+/// sincos. Refusals as estimated_edge().
+EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
+                             const BoundedPoint& vertex_estimate_W,
+                             const BoundedPoint& vertex_estimate_T, const Rotation& rot,
+                             AngleTrig& trig_own) noexcept;
+
 }  // namespace gur::fast::detail

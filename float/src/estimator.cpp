@@ -305,17 +305,15 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, 
     n.vertex_T = unobserved_point_in_T();
     vt = detail::to_frame_T_point(c, rot, n.vertex.estimate);
   }
-  detail::AngleTrig trig_W{memo.w_valid, memo.w_psi, memo.w_c, memo.w_s};
-  detail::AngleTrig trig_T{memo.t_valid, memo.t_psi, memo.t_c, memo.t_s};
-  n.edge = detail::estimated_edge(o, n.beta_e, n.vertex.estimate, vt, trig_W, trig_T);
-  memo.w_valid = trig_W.valid;
-  memo.w_psi = trig_W.psi;
-  memo.w_c = trig_W.c;
-  memo.w_s = trig_W.s;
-  memo.t_valid = trig_T.valid;
-  memo.t_psi = trig_T.psi;
-  memo.t_c = trig_T.c;
-  memo.t_s = trig_T.s;
+  // The edge's own frame ({W} for type-B, {T} for type-A) has a constant ψ
+  // (its cos/sin remembered while β_e is unchanged); the other frame's
+  // distance comes from the rotation of φ_o.
+  detail::AngleTrig trig{memo.w_valid, memo.w_psi, memo.w_c, memo.w_s};
+  n.edge = detail::estimated_edge(o, n.beta_e, n.vertex.estimate, vt, rot, trig);
+  memo.w_valid = trig.valid;
+  memo.w_psi = trig.psi;
+  memo.w_c = trig.c;
+  memo.w_s = trig.s;
 
   // The estimated geometry and the modified C-face (31)–(33).
   const Vec2 gv = type_b ? n.vertex_T.p.p : n.vertex.estimate.p;

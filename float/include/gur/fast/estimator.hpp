@@ -258,16 +258,15 @@ class ContactEstimator {
   /// libm results of the last committed observation that the next one can
   /// reuse when its inputs are bit for bit the same (β_e unchanged): the
   /// estimated normal R(β_e)·n₀, cos/sin of the estimated edge's normal
-  /// angles in {W} and {T}, and the modified C-face's ψ_W. Identical results
-  /// either way; updated only when an observation is committed.
+  /// angle in the edge's own frame (w_*), and the modified C-face's ψ_W.
+  /// Identical results either way; updated only when an observation is
+  /// committed.
   struct Memo {
     bool geometry_valid = false;
     double geometry_beta_e = 0.0;
     Vec2 geometry_normal;
     bool w_valid = false;
     double w_psi = 0.0, w_c = 1.0, w_s = 0.0;
-    bool t_valid = false;
-    double t_psi = 0.0, t_c = 1.0, t_s = 0.0;
     bool face_valid = false;
     Vec2 face_normal;
     double face_psi = 0.0;
