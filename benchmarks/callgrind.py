@@ -11,8 +11,8 @@ so that only the instructions executed inside the counted function are
 collected, divides by the number of calls the driver reports, prints one
 line per operation, and compares the counts with a committed baseline
 (benchmarks/baseline/callgrind.json), which records the machine it was taken
-on (CPU model, glibc, compiler and flags: libm's instruction counts depend on
-the CPU through glibc's ifunc selection).
+on (CPU model and the ISA extensions glibc's ifuncs select on, glibc,
+compiler and flags: libm's instruction counts depend on all of them).
 
   callgrind.py --driver build/release/benchmarks/callgrind_driver
       counts and compares; exit 1 when an operation exceeds its baseline
@@ -56,6 +56,20 @@ def cpu_model():
     return platform.processor() or "unknown"
 
 
+def cpu_isa():
+    """The instruction-set extensions glibc's libm dispatches on (ifunc)."""
+    wanted = ("avx", "avx2", "fma", "avx512f", "sse4_1", "sse4_2")
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as f:
+            for line in f:
+                if line.startswith("flags"):
+                    have = set(line.split(":", 1)[1].split())
+                    return " ".join(w for w in wanted if w in have)
+    except OSError:
+        pass
+    return "unknown"
+
+
 def glibc_version():
     try:
         return os.confstr("CS_GNU_LIBC_VERSION") or "unknown"
@@ -84,6 +98,7 @@ def machine(driver, valgrind):
     info, _ = driver_info(driver)
     return {
         "cpu": cpu_model(),
+        "isa": cpu_isa(),
         "glibc": glibc_version(),
         "compiler": info.get("compiler", "unknown"),
         "flags": info.get("flags", "unknown"),
@@ -187,7 +202,7 @@ def main():
             base = json.load(f)
     comparable = True
     if base is not None:
-        for key in ("cpu", "glibc", "compiler", "flags", "build_type"):
+        for key in ("cpu", "isa", "glibc", "compiler", "flags", "build_type"):
             if base["machine"].get(key) != here[key]:
                 print(f"note: {key} differs from the baseline's: "
                       f"{here[key]!r} here, {base['machine'].get(key)!r} there")
