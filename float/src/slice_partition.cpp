@@ -59,6 +59,13 @@ std::pair<int, double> chart_of(double theta) {
   if (theta <= kPi / 2 && theta >= -kPi / 2) return {0, std::tan(theta / 2)};
   return {1, std::tan((kPi - theta) / 2)};
 }
+// An enclosure moved by k turns: 2π is not a double and the sum rounds, so
+// each end moves outward by 2⁻⁴⁸ (> 2 ulps at |θ| < 8 plus the error of
+// the double 2π times |k| ≤ 2).
+constexpr double kTurnSlack = 0x1p-48;
+double turn_lo(double v, int k) { return v + k * (2 * kPi) - kTurnSlack; }
+double turn_hi(double v, int k) { return v + k * (2 * kPi) + kTurnSlack; }
+
 // φ ∈ (−π, π] of θ.
 double phi_of(double theta) {
   double p = theta;
@@ -680,7 +687,7 @@ void Solver::candidacy_cells() {
   }
   if (clusters.size() > 1 && clusters.back().hi - 2 * kPi >= clusters.front().lo) {
     Cell& f = clusters.front();
-    f.lo = clusters.back().lo - 2 * kPi;
+    f.lo = turn_lo(clusters.back().lo, -1);
     f.roots.insert(f.roots.end(), clusters.back().roots.begin(), clusters.back().roots.end());
     clusters.pop_back();
   }
@@ -972,7 +979,7 @@ Partition Solver::run() {
   }
   while (cl.size() > 1 && cl.back().hi - 2 * kPi >= cl.front().lo) {
     Cluster& f = cl.front();
-    f.lo = cl.back().lo - 2 * kPi;
+    f.lo = turn_lo(cl.back().lo, -1);
     f.members.insert(f.members.end(), cl.back().members.begin(), cl.back().members.end());
     cl.pop_back();
   }
@@ -987,8 +994,8 @@ Partition Solver::run() {
   // Unroll so that the θ ranges increase from the half turn on.
   for (std::size_t c = 1; c < cl.size(); ++c) {
     while (cl[c].lo < cl[c - 1].lo) {
-      cl[c].lo += 2 * kPi;
-      cl[c].hi += 2 * kPi;
+      cl[c].lo = turn_lo(cl[c].lo, 1);
+      cl[c].hi = turn_hi(cl[c].hi, 1);
     }
   }
   const std::size_t nb = cl.size();
@@ -1079,12 +1086,20 @@ Partition Solver::run() {
       b.hi = kPiHi;
       continue;
     }
-    double shift = 0.0;
-    while (b.phi + shift > kPi) shift -= 2 * kPi;
-    while (b.phi + shift <= -kPi) shift += 2 * kPi;
-    b.phi = b.exact != AxisAngle::none ? theta_of_axis(b.exact) : b.phi + shift;
-    b.lo += shift;
-    b.hi += shift;
+    int turns = 0;
+    while (b.phi + turns * (2 * kPi) > kPi) --turns;
+    while (b.phi + turns * (2 * kPi) <= -kPi) ++turns;
+    if (b.exact != AxisAngle::none) {
+      // Proved exact: the axis angle's own enclosure.
+      b.phi = theta_of_axis(b.exact);
+      b.lo = b.exact == AxisAngle::zero ? 0.0 : std::nextafter(b.phi, -kInfinity);
+      b.hi = b.exact == AxisAngle::zero ? 0.0 : std::nextafter(b.phi, kInfinity);
+      continue;
+    }
+    if (turns == 0) continue;
+    b.phi += turns * (2 * kPi);
+    b.lo = turn_lo(b.lo, turns);
+    b.hi = turn_hi(b.hi, turns);
   }
 
   // C-items: maximal cyclic runs of intervals showing a signature.
