@@ -21,6 +21,8 @@ Command add_describe(CLI::App& parent);
 Command add_eval(CLI::App& parent);
 Command add_estimate(CLI::App& parent);
 Command add_demo(CLI::App& parent);
+Command add_slice(CLI::App& parent);
+Command add_partition(CLI::App& parent);
 Command add_certify(CLI::App& parent);  // exact builds only (GUR_HAVE_EXACT)
 
 }  // namespace gur::cli

@@ -7,8 +7,12 @@
 #include "gur/io/json.hpp"
 
 #ifdef GUR_HAVE_EXACT
+#include "gur/compare/slice_check.hpp"
 #include "gur/exact/partition.hpp"
 #include "gur/exact/slice.hpp"
+#include "gur/fast/slice.hpp"
+#include "gur/fast/slice_partition.hpp"
+#include "slice_view.hpp"
 #endif
 
 namespace gur::cli {
@@ -204,7 +208,40 @@ OrderedJson partition_json(const ex::Partition& p) {
   return {{"critical", crit}, {"items", items}};
 }
 
+OrderedJson check_json(const gur::compare::SliceReport& r) {
+  OrderedJson out;
+  for (std::size_t q = 0; q < gur::compare::kSliceQuantityCount; ++q) {
+    const auto& c = r.counts[q];
+    if (c.checks == 0) continue;
+    out[std::string(gur::compare::slice_quantity_name(
+        static_cast<gur::compare::SliceQuantity>(q)))] = {{"checks", c.checks},
+                                                          {"certified", c.certified},
+                                                          {"uncertain", c.uncertain},
+                                                          {"violations", c.violations}};
+  }
+  out["violations"] = r.violations;
+  return out;
+}
+
 }  // namespace
+
+OrderedJson slice_answer(const gur::fast::Task& task, const ex::Slice& s,
+                         const gur::io::Json& body) {
+  OrderedJson out = slice_json(s, body);
+  const gur::compare::FloatRotation fr = gur::compare::float_rotation(s);
+  const gur::fast::Slice fl = gur::fast::compute_slice(task, fr.r, fr.err);
+  out["float"] = float_slice_json(fl);
+  out["check"] = check_json(gur::compare::check_slice(s, fl));
+  return out;
+}
+
+OrderedJson partition_answer(const gur::fast::Task& task, const ex::Partition& p) {
+  OrderedJson out = partition_json(p);
+  const gur::fast::Partition fl = gur::fast::compute_partition(task);
+  out["float"] = float_partition_json(fl);
+  out["check"] = check_json(gur::compare::check_partition(task, p, fl));
+  return out;
+}
 
 OrderedJson answer_exact_query(const gur::io::QueryEnvelope& env, int& exit_code) {
   std::vector<Diagnostic> ds;
@@ -216,7 +253,7 @@ OrderedJson answer_exact_query(const gur::io::QueryEnvelope& env, int& exit_code
         exit_code = 2;
         return gur::io::error_answer(ds);
       }
-      return {{"slice", slice_json(ex::compute_slice(env.task, t), env.body)}};
+      return {{"slice", slice_answer(env.task, ex::compute_slice(env.task, t), env.body)}};
     }
     if (!env.body.is_object() || !env.body.empty()) {
       return refuse(
@@ -224,7 +261,7 @@ OrderedJson answer_exact_query(const gur::io::QueryEnvelope& env, int& exit_code
           "a partition query is {\"partition\": {}}, got " + gur::io::describe_value(env.body),
           exit_code);
     }
-    return {{"partition", partition_json(ex::compute_partition(env.task))}};
+    return {{"partition", partition_answer(env.task, ex::compute_partition(env.task))}};
   } catch (const std::invalid_argument& e) {
     return refuse(env.body_path, "invalid_task", e.what(), exit_code);
   }

@@ -3,6 +3,8 @@
 // an error answer that says so.
 #pragma once
 
+#include "gur/fast/task.hpp"
+#include "gur/io/json.hpp"
 #include "gur/io/query.hpp"
 
 namespace gur::cli {
@@ -12,3 +14,25 @@ namespace gur::cli {
 gur::io::OrderedJson answer_exact_query(const gur::io::QueryEnvelope& env, int& exit_code);
 
 }  // namespace gur::cli
+
+#ifdef GUR_HAVE_EXACT
+namespace gur::exact {
+struct Slice;
+struct Partition;
+}  // namespace gur::exact
+
+namespace gur::cli {
+
+/// The "slice" object of a slice answer (docs/cell-partition.md §11): the
+/// exact slice, the float slice at the same rational rotation ("float") and
+/// their cross-check ("check"). `body` is the query's slice object (its
+/// "phi" is echoed).
+gur::io::OrderedJson slice_answer(const gur::fast::Task& task, const gur::exact::Slice& s,
+                                  const gur::io::Json& body);
+
+/// The "partition" object of a partition answer: the exact partition, the
+/// float one ("float") and their cross-check ("check").
+gur::io::OrderedJson partition_answer(const gur::fast::Task& task, const gur::exact::Partition& p);
+
+}  // namespace gur::cli
+#endif

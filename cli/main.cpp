@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
       gur::cli::add_eval(app),
       gur::cli::add_estimate(app),
       gur::cli::add_demo(app),
+      gur::cli::add_slice(app),
+      gur::cli::add_partition(app),
 #ifdef GUR_HAVE_EXACT
       gur::cli::add_certify(app),
 #endif

@@ -122,3 +122,35 @@ else()
   gur_cli_test("eval refuses exact queries in a float-only build" EXIT 2 STDOUT ".code.:.exact_unavailable."
     STDIN ${data}/slice-query.json ARGS eval --indent -1)
 endif()
+
+# slice and partition (docs/cell-partition.md §11)
+gur_cli_test("slice --help" EXIT 0 STDOUT "--phi.*--svg.*--view.*--at" ARGS slice --help)
+gur_cli_test("partition --help" EXIT 0 STDOUT "C-item table" ARGS partition --help)
+gur_cli_test("slice needs exactly one orientation" EXIT 2 STDERR "give exactly one of --phi" ARGS slice)
+gur_cli_test("slice refuses a bad --view" EXIT 2 STDERR "--view expects x0,y0,x1,y1"
+  ARGS slice --phi 0.05 --svg ${CMAKE_CURRENT_BINARY_DIR}/bad.svg --view 1,2,3)
+gur_cli_test("slice --float of the peg at 0.05: 12 pieces, 11 free cells, certified" EXIT 0
+  STDOUT "C_contact: 12 pieces.*free cells: 11 trapezoids.*certified: every decision"
+  ARGS slice --phi 0.05 --float)
+gur_cli_test("slice --svg writes a self-contained SVG" EXIT 0 STDOUT "wrote .*peg-slice\\.svg"
+  ARGS slice --phi 0.05 --svg ${CMAKE_CURRENT_BINARY_DIR}/peg-slice.svg)
+gur_cli_test("partition --float of the peg: 12 critical orientations, 68 C-items, certified" EXIT 0
+  STDOUT "12 critical orientations, 68 C-items of the generic orientations .certified"
+  ARGS partition --float)
+if(TARGET gur_exact)
+  gur_cli_test("slice certifies the float slice of the peg at 0.05 against the exact one" EXIT 0
+    STDOUT "t = tan.phi/2. = 23999/959760.*float slice: certified against the exact one"
+    ARGS slice --phi 0.05)
+  gur_cli_test("slice at t = 0: double contacts, the float slice uncertain, no violation" EXIT 0
+    STDOUT "A:A\\.e1-B0\\.v3, B:A\\.v1-B0\\.e3.*float slice: uncertain.*0 violations"
+    ARGS slice --t 0)
+  gur_cli_test("slice --json carries the float slice and the check" EXIT 0
+    STDOUT ".float.:.*.check.:.*.slice\\.pieces.:"
+    ARGS slice --phi 0.05 --json)
+  gur_cli_test("partition: the exact and float partitions of the peg agree" EXIT 0
+    STDOUT "exact partition: 12 critical orientations, 136 C-items.*0 violations.*agrees with the exact one"
+    ARGS partition)
+else()
+  gur_cli_test("slice --t needs the exact reference in a float-only build" EXIT 2
+    STDERR "needs the exact reference" ARGS slice --t 1/40)
+endif()

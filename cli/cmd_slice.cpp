@@ -1,0 +1,255 @@
+// gur slice [FILE] --phi PHI [--t T] [--svg OUT.svg] [--json] [--float]: the
+// C-slice at one orientation — the candidate C-faces, C_contact (pieces and
+// C-edges), the free cells — as text, JSON or an SVG drawing
+// (docs/cell-partition.md §11). Exact builds compute the exact slice at the
+// rational t = tan(φ/2) nearest φ and certify the float one against it; a
+// GUR_BUILD_EXACT=OFF build gives the float slice.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "format.hpp"
+#include "gur/fast/slice.hpp"
+#include "slice_view.hpp"
+
+#ifdef GUR_HAVE_EXACT
+#include "eval_exact.hpp"
+#include "gur/compare/slice_check.hpp"
+#include "gur/exact/slice.hpp"
+#endif
+
+namespace gur::cli {
+
+namespace {
+
+struct SliceOptions {
+  std::string file;
+  double phi = std::numeric_limits<double>::quiet_NaN();
+  std::string t;
+  double tolerance = 1e-12;
+  std::string svg;
+  std::string view;
+  std::string at;
+  bool json = false;
+  bool float_path = false;
+};
+
+#ifdef GUR_HAVE_EXACT
+namespace ex = gur::exact;
+
+SliceView view_of_exact(const gur::fast::Task& task, const ex::Slice& s) {
+  SliceView v;
+  v.task_name = task.name;
+  v.path = "exact";
+  v.phi = s.t.phi();
+  v.t = s.t.str();
+  const auto labels = [](const std::vector<gur::fast::Contact>& cs) {
+    std::vector<std::string> out;
+    for (const auto& c : cs) out.push_back(gur::fast::label(c));
+    return out;
+  };
+  for (const auto& c : s.candidates) {
+    v.candidates.push_back(
+        {gur::fast::label(c.contact), c.contact.type, c.source.approx(), c.target.approx()});
+  }
+  for (const auto& p : s.pieces) {
+    v.pieces.push_back(
+        {labels(p.contacts), p.source, p.target, p.kind == ex::PieceKind::channel, false});
+  }
+  for (const auto& x : s.vertices)
+    v.vertices.push_back({x.p.approx(), labels(x.contacts), x.isolated});
+  for (const auto& c : s.cells) {
+    v.cells.push_back({c.left_unbounded, c.right_unbounded, c.x_left.value, c.x_right.value,
+                       c.bottom, c.top, c.y_bottom_left, c.y_bottom_right, c.y_top_left,
+                       c.y_top_right, c.component});
+  }
+  for (const auto& a : s.free_adjacency) v.free_adjacency.push_back({a.a, a.b});
+  v.free_components = s.free_components;
+  v.contact_components = s.contact_components;
+  return v;
+}
+
+std::string status_of(const gur::compare::SliceReport& r, const gur::fast::Slice& fl) {
+  const auto& p = r[gur::compare::SliceQuantity::slice_pieces];
+  const auto t = r.total();
+  if (!r.ok()) {
+    return strf("float slice: %llu VIOLATIONS against the exact slice: %s",
+                static_cast<unsigned long long>(r.violation_count),
+                r.violations.empty() ? "" : r.violations.front().c_str());
+  }
+  if (p.uncertain > 0 || fl.uncertain) {
+    return strf(
+        "float slice: uncertain (%zu decisions within their bounds of a tie, %zu of them about "
+        "the free cells): %llu of %llu checks certified, the rest not decided by the float path, "
+        "0 violations",
+        fl.uncertain_decisions, fl.uncertain_cell_decisions,
+        static_cast<unsigned long long>(t.certified), static_cast<unsigned long long>(t.checks));
+  }
+  return strf(
+      "float slice: certified against the exact one (%llu checks: same pieces, contacts, C-edges "
+      "and free cells, vertices within their bounds)",
+      static_cast<unsigned long long>(t.checks));
+}
+#endif
+
+// "a,b,…" as n finite numbers.
+bool parse_numbers(const std::string& text, std::size_t n, std::vector<double>& out) {
+  out.clear();
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t comma = text.find(',', pos);
+    const std::string item =
+        text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(item, &used);
+      if (used != item.size() || !std::isfinite(v)) return false;
+      out.push_back(v);
+    } catch (const std::exception&) {
+      return false;
+    }
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return out.size() == n;
+}
+
+int write_svg(const SliceOptions& o, const gur::fast::Task& task, const SliceView& v) {
+  if (o.svg.empty()) return kExitOk;
+  DrawOptions d;
+  std::vector<double> xs;
+  if (!o.view.empty()) {
+    if (!parse_numbers(o.view, 4, xs) || !(xs[2] > xs[0]) || !(xs[3] > xs[1])) {
+      std::cerr << "gur slice: --view expects x0,y0,x1,y1 with x0 < x1 and y0 < y1, got \""
+                << o.view << "\"\n";
+      return kExitBadInput;
+    }
+    d.has_view = true;
+    d.view_x0 = xs[0], d.view_y0 = xs[1], d.view_x1 = xs[2], d.view_y1 = xs[3];
+  }
+  if (!o.at.empty()) {
+    if (!parse_numbers(o.at, 2, xs)) {
+      std::cerr << "gur slice: --at expects x,y, got \"" << o.at << "\"\n";
+      return kExitBadInput;
+    }
+    d.has_at = true;
+    d.at = {xs[0], xs[1]};
+  }
+  std::ofstream f(o.svg, std::ios::binary);
+  if (!f) {
+    std::cerr << "gur slice: cannot write " << o.svg << '\n';
+    return kExitBadInput;
+  }
+  f << slice_svg(task, v, d);
+  f.close();
+  if (!f) {
+    std::cerr << "gur slice: cannot write " << o.svg << '\n';
+    return kExitBadInput;
+  }
+  if (!o.json) std::cout << "wrote " << o.svg << '\n';
+  return kExitOk;
+}
+
+int run_slice(const SliceOptions& o) {
+  const bool have_phi = std::isfinite(o.phi);
+  if (have_phi == !o.t.empty()) {
+    std::cerr << "gur slice: give exactly one of --phi (radians) and --t (tan(phi/2), exact)\n";
+    return kExitBadInput;
+  }
+  if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) {
+    std::cerr << "gur slice: --tolerance must be a positive finite number\n";
+    return kExitBadInput;
+  }
+  const auto loaded = load_task(o.file, std::cerr);
+  if (!loaded) return kExitBadInput;
+  const gur::fast::Task& task = loaded->task;
+
+#ifdef GUR_HAVE_EXACT
+  if (!o.float_path) {
+    ex::HalfAngle t;
+    try {
+      t = have_phi ? ex::HalfAngle::near(o.phi, o.tolerance) : ex::HalfAngle::parse(o.t);
+    } catch (const std::exception& e) {
+      std::cerr << "gur slice: " << (have_phi ? "--phi" : "--t") << ": " << e.what() << '\n';
+      return kExitBadInput;
+    }
+    const ex::Slice s = ex::compute_slice(task, t);
+    const gur::compare::FloatRotation fr = gur::compare::float_rotation(s);
+    const gur::fast::Slice fl = gur::fast::compute_slice(task, fr.r, fr.err);
+    const gur::compare::SliceReport rep = gur::compare::check_slice(s, fl);
+    SliceView v = view_of_exact(task, s);
+    v.status = status_of(rep, fl);
+    if (o.json) {
+      gur::io::Json body = gur::io::Json::object();
+      if (have_phi) body["phi"] = o.phi;
+      std::cout << OJson{{"slice", slice_answer(task, s, body)}}.dump(2) << '\n';
+    } else {
+      print_slice(std::cout, v);
+    }
+    const int code = write_svg(o, task, v);
+    if (code != kExitOk) return code;
+    return rep.ok() ? kExitOk : kExitFailed;
+  }
+#endif
+  if (!o.t.empty()) {
+    std::cerr << "gur slice: --t (an exact orientation) needs the exact reference; this gur was "
+                 "built with GUR_BUILD_EXACT=OFF (use --phi for the float slice)\n";
+    return kExitBadInput;
+  }
+  const gur::fast::Slice fl = gur::fast::compute_slice(task, o.phi);
+  const SliceView v = view_of(task, fl, o.phi);
+  if (o.json) {
+    std::cout << OJson{{"slice", {{"phi", o.phi}, {"float", float_slice_json(fl)}}}}.dump(2)
+              << '\n';
+  } else {
+    print_slice(std::cout, v);
+#ifndef GUR_HAVE_EXACT
+    std::cout << "(float path only: this gur was built with GUR_BUILD_EXACT=OFF, so the float "
+                 "slice is not certified against the exact one)\n";
+#endif
+  }
+  return write_svg(o, task, v);
+}
+
+}  // namespace
+
+Command add_slice(CLI::App& parent) {
+  auto o = std::make_shared<SliceOptions>();
+  CLI::App* cmd = parent.add_subcommand(
+      "slice",
+      "The C-slice of a task at one orientation: the candidate C-faces with their labels, "
+      "C_contact (pieces and C-edges), the free cells (vertical decomposition of C_free) and "
+      "G_free, as text, JSON (--json) or an SVG drawing (--svg). Exact builds compute the exact "
+      "slice at the rational t = tan(phi/2) nearest phi and certify the float slice against it "
+      "(exit 1 on a violation); otherwise the float slice (docs/cell-partition.md).");
+  cmd->add_option("FILE", o->file,
+                  "Task file (gur-task/1), - for standard input; default: the built-in "
+                  "peg-in-hole");
+  cmd->add_option("--phi", o->phi, "Orientation of A, radians");
+  cmd->add_option("--t", o->t,
+                  "Orientation as t = tan(phi/2), exactly: p/q, a decimal, or inf (exact builds)");
+  cmd->add_option("--tolerance", o->tolerance,
+                  "With --phi: relative distance allowed between tan(phi/2) and the rational t")
+      ->capture_default_str();
+  cmd->add_option("--svg", o->svg, "Also draw the slice into this SVG file");
+  cmd->add_option("--view", o->view,
+                  "With --svg: the window of {W} to draw, x0,y0,x1,y1 (default: all of it)");
+  cmd->add_option("--at", o->at,
+                  "With --svg: draw A with its reference point at x,y (default: at the C-edge "
+                  "deepest in a slot of C_contact)");
+  cmd->add_flag("--float", o->float_path,
+                "Use the float path only (no exact slice, no certification)");
+  add_json_flag(*cmd, o->json);
+  return {cmd, [o] { return run_slice(*o); }};
+}
+
+}  // namespace gur::cli

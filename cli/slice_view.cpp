@@ -1,0 +1,595 @@
+// The text, SVG and JSON forms of a C-slice and of the float partition
+// (docs/cell-partition.md §11).
+#include "slice_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <sstream>
+
+#include "format.hpp"
+
+namespace gur::cli {
+
+namespace fast = gur::fast;
+
+namespace {
+
+std::string join(const std::vector<std::string>& xs, const char* sep) {
+  std::string s;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    if (i) s += sep;
+    s += xs[i];
+  }
+  return s;
+}
+
+std::vector<std::string> labels(const std::vector<fast::Contact>& cs) {
+  std::vector<std::string> out;
+  for (const auto& c : cs) out.push_back(fast::label(c));
+  return out;
+}
+
+OJson num(double v) { return std::isfinite(v) ? OJson(v) : OJson(nullptr); }
+OJson pt(fast::Vec2 p) { return {num(p.x), num(p.y)}; }
+
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '&':
+        o += "&amp;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
+SliceView view_of(const fast::Task& task, const fast::Slice& s, double phi) {
+  SliceView v;
+  v.task_name = task.name;
+  v.path = "float";
+  v.phi = phi;
+  for (const auto& c : s.candidates) {
+    v.candidates.push_back({fast::label(c.contact), c.contact.type, c.source, c.target});
+  }
+  for (const auto& p : s.pieces) {
+    v.pieces.push_back({{fast::label(p.contact)}, p.source, p.target, false, p.uncertain});
+  }
+  for (const auto& x : s.vertices) v.vertices.push_back({x.p, labels(x.contacts), false});
+  for (const auto& c : s.cells) {
+    v.cells.push_back({c.left_unbounded, c.right_unbounded, c.x_left, c.x_right, c.bottom, c.top,
+                       c.y_bottom_left, c.y_bottom_right, c.y_top_left, c.y_top_right,
+                       c.component});
+  }
+  for (const auto& a : s.free_adjacency) v.free_adjacency.push_back({a.a, a.b});
+  v.free_components = s.free_components;
+  v.contact_components = s.contact_components;
+  v.status = s.uncertain
+                 ? strf(
+                       "uncertain: %zu decisions within their bounds of a tie (%zu of them about "
+                       "the free cells); the float path does not decide them",
+                       s.uncertain_decisions, s.uncertain_cell_decisions)
+                 : std::string("certified: every decision beyond its error bound");
+  return v;
+}
+
+void print_slice(std::ostream& os, const SliceView& v) {
+  os << "gur slice: " << (v.task_name.empty() ? "task" : v.task_name)
+     << " at phi = " << strf("%.17g", v.phi);
+  if (!v.t.empty()) os << " (exact slice at t = tan(phi/2) = " << v.t << ")";
+  os << " [" << v.path << " path]\n";
+
+  os << "\nC-faces: " << v.candidates.size()
+     << " candidate segments (the positions where each basic contact holds)\n";
+  os << "    label                    source                          target\n";
+  for (const auto& c : v.candidates) {
+    os << strf("    %-22s (%13.6f, %13.6f)  (%13.6f, %13.6f)\n", c.label.c_str(), c.a.x, c.a.y,
+               c.b.x, c.b.y);
+  }
+
+  std::size_t cedges = 0;
+  std::vector<char> used(v.vertices.size(), 0);
+  for (const auto& p : v.pieces) used[p.source] = used[p.target] = 1;
+  for (std::size_t i = 0; i < v.vertices.size(); ++i) {
+    if ((used[i] || v.vertices[i].isolated) && v.vertices[i].contacts.size() >= 2) ++cedges;
+  }
+  os << "\nC_contact: " << v.pieces.size() << " pieces, " << cedges << " C-edges, "
+     << v.contact_components << " component" << (v.contact_components == 1 ? "" : "s")
+     << " of G_contact\n";
+  os << "  pieces (CB on the left of source -> target):\n";
+  os << "    #    contacts                                   source  target\n";
+  for (std::size_t i = 0; i < v.pieces.size(); ++i) {
+    const auto& p = v.pieces[i];
+    std::string c = join(p.contacts, ", ");
+    if (p.channel) c += " (channel)";
+    if (p.uncertain) c += " (uncertain)";
+    os << strf("    p%-3zu %-42s v%-5u v%-5u\n", i, c.c_str(), p.source, p.target);
+  }
+  os << "  C-edges (vertices of C_contact, with every basic contact holding there):\n";
+  os << "    #      x              y              contacts\n";
+  for (std::size_t i = 0; i < v.vertices.size(); ++i) {
+    if (!used[i] && !v.vertices[i].isolated) continue;
+    const auto& x = v.vertices[i];
+    os << strf("    v%-4zu %14.6f %14.6f  {%s}%s\n", i, x.p.x, x.p.y, join(x.contacts, ",").c_str(),
+               x.isolated ? " (isolated)" : "");
+  }
+
+  os << "\nfree cells: " << v.cells.size() << " trapezoids of the vertical decomposition of "
+     << "C_free, " << v.free_adjacency.size() << " arcs of G_free, " << v.free_components
+     << " component" << (v.free_components == 1 ? "" : "s") << " ("
+     << (v.free_components > 0 ? v.free_components - 1 : 0) << " hole"
+     << (v.free_components == 2 ? "" : "s") << " of CB)\n";
+  os << "    #     x_left          x_right         bottom  top     component\n";
+  const auto piece = [](std::int32_t p) { return p < 0 ? std::string("-") : strf("p%d", p); };
+  for (std::size_t i = 0; i < v.cells.size(); ++i) {
+    const auto& c = v.cells[i];
+    const std::string xl = c.left_unbounded ? "-inf" : strf("%.6f", c.x_left);
+    const std::string xr = c.right_unbounded ? "+inf" : strf("%.6f", c.x_right);
+    os << strf("    c%-4zu %-15s %-15s %-7s %-7s %u\n", i, xl.c_str(), xr.c_str(),
+               piece(c.bottom).c_str(), piece(c.top).c_str(), c.component);
+  }
+  os << "  G_free arcs:";
+  for (const auto& [a, b] : v.free_adjacency) os << " c" << a << "-c" << b;
+  os << "\n\n" << v.status << "\n";
+}
+
+// ---------------------------------------------------------------------------
+// SVG
+
+namespace {
+
+// The default placement of A: the C-edge deepest inside the convex hull of
+// the C-edges (the bottom of a slot of C_contact), the lowest one on ties.
+fast::Vec2 default_at(const SliceView& v, bool& found) {
+  std::vector<char> used(v.vertices.size(), 0);
+  for (const auto& p : v.pieces) used[p.source] = used[p.target] = 1;
+  std::vector<fast::Vec2> pts;
+  for (std::size_t i = 0; i < v.vertices.size(); ++i) {
+    if (used[i]) pts.push_back(v.vertices[i].p);
+  }
+  found = !pts.empty();
+  if (!found) return {0, 0};
+  // Andrew's monotone chain.
+  std::vector<fast::Vec2> sorted = pts, hull;
+  std::sort(sorted.begin(), sorted.end(),
+            [](fast::Vec2 a, fast::Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t base = hull.size();
+    for (const fast::Vec2& p : sorted) {
+      while (hull.size() >= base + 2 && fast::cross(hull[hull.size() - 1] - hull[hull.size() - 2],
+                                                    p - hull[hull.size() - 2]) <= 0) {
+        hull.pop_back();
+      }
+      hull.push_back(p);
+    }
+    hull.pop_back();
+    std::reverse(sorted.begin(), sorted.end());
+  }
+  fast::Vec2 best = pts.front();
+  double best_depth = -1;
+  for (const fast::Vec2& p : pts) {
+    double depth = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      const fast::Vec2 a = hull[i], b = hull[(i + 1) % hull.size()];
+      const double len = fast::norm(b - a);
+      if (len > 0) depth = std::min(depth, std::fabs(fast::cross(b - a, p - a)) / len);
+    }
+    if (!std::isfinite(depth)) depth = 0;
+    const double tol = 1e-9 * (std::fabs(p.x) + std::fabs(p.y) + 1);
+    if (depth > best_depth + tol || (std::fabs(depth - best_depth) <= tol && p.y < best.y)) {
+      best = p;
+      best_depth = depth;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::string slice_svg(const fast::Task& task, const SliceView& v, const DrawOptions& d) {
+  const fast::Rotation r = fast::Rotation::of(v.phi);
+  bool have_at = d.has_at;
+  fast::Vec2 at = d.at;
+  if (!have_at) at = default_at(v, have_at);
+  std::vector<fast::Vec2> placed;
+  for (const fast::Vec2& a : task.moving.vertices) placed.push_back(at + r.apply(a));
+
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  const auto grow = [&](fast::Vec2 p) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+    x0 = std::min(x0, p.x);
+    x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y);
+    y1 = std::max(y1, p.y);
+  };
+  for (const auto& b : task.statics) {
+    for (const auto& p : b.vertices) grow(p);
+  }
+  for (const auto& c : v.candidates) {
+    grow(c.a);
+    grow(c.b);
+  }
+  for (const auto& p : placed) grow(p);
+  if (!(x1 > x0)) x0 -= 1, x1 += 1;
+  if (!(y1 > y0)) y0 -= 1, y1 += 1;
+  double pad = 0.06 * std::max(x1 - x0, y1 - y0);
+  x0 -= pad, x1 += pad, y0 -= pad, y1 += pad;
+  if (d.has_view) {
+    x0 = d.view_x0, y0 = d.view_y0, x1 = d.view_x1, y1 = d.view_y1;
+    pad = 0.06 * std::max(x1 - x0, y1 - y0);
+  }
+
+  // Pixels: the drawing on the left, the legend on the right.
+  const double draw_w = 900.0;
+  const double s = draw_w / (x1 - x0);
+  const double draw_h = (y1 - y0) * s;
+  const double top = 70.0, left = 10.0, legend_w = 330.0;
+  const double W = left + draw_w + legend_w + 10.0;
+  const double H = std::max(top + draw_h + 40.0, 640.0);
+  const auto X = [&](double x) { return left + (x - x0) * s; };
+  const auto Y = [&](double y) { return top + (y1 - y) * s; };
+  const auto P = [&](fast::Vec2 p) { return strf("%.2f,%.2f", X(p.x), Y(p.y)); };
+
+  std::ostringstream o;
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  o << strf(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 %.0f %.0f\" width=\"%.0f\" "
+      "height=\"%.0f\" font-family=\"DejaVu Sans, Arial, Helvetica, sans-serif\">\n",
+      W, H, W, H);
+  o << strf("<rect x=\"0\" y=\"0\" width=\"%.0f\" height=\"%.0f\" fill=\"white\"/>\n", W, H);
+  // Title.
+  std::string title = "C-slice of " + xml_escape(v.task_name.empty() ? "the task" : v.task_name) +
+                      strf(" at φ = %.6g rad", v.phi);
+  if (!v.t.empty()) title += " (t = tan(φ/2) = " + xml_escape(v.t) + ")";
+  o << strf("<text x=\"%.0f\" y=\"28\" font-size=\"20\" font-weight=\"bold\">%s</text>\n", left,
+            title.c_str());
+  o << strf(
+      "<text x=\"%.0f\" y=\"52\" font-size=\"14\" fill=\"#333\">%s path: %zu pieces of C_contact, "
+      "%zu free cells, %zu component%s of C_free. %s</text>\n",
+      left, v.path.c_str(), v.pieces.size(), v.cells.size(), v.free_components,
+      v.free_components == 1 ? "" : "s",
+      xml_escape(v.status.substr(0, v.status.find(':'))).c_str());
+
+  if (have_at) {
+    o << strf(
+        "<text x=\"%.0f\" y=\"%.0f\" font-size=\"12\" fill=\"#1c3f8a\">A drawn at (x, y, "
+        "φ) = (%.6g, %.6g, %.6g)</text>\n",
+        left + draw_w - 330, top - 6.0, at.x, at.y, v.phi);
+  }
+  // The drawing area: CB (forbidden) everywhere, free cells on top.
+  o << "<clipPath id=\"area\">"
+    << strf("<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\"/>", left, top, draw_w,
+            draw_h)
+    << "</clipPath>\n";
+  o << "<g clip-path=\"url(#area)\">\n";
+  o << strf("<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"#f4cccc\"/>\n", left,
+            top, draw_w, draw_h);
+  static const char* fills[] = {"#d9f2d9", "#cfe2ff", "#fff2b3", "#e6d5f5"};
+  for (const auto& c : v.cells) {
+    const double xl = c.left_unbounded ? x0 - pad : c.x_left;
+    const double xr = c.right_unbounded ? x1 + pad : c.x_right;
+    const auto yb = [&](double y) { return c.bottom < 0 || !std::isfinite(y) ? y0 - pad : y; };
+    const auto yt = [&](double y) { return c.top < 0 || !std::isfinite(y) ? y1 + pad : y; };
+    const double ybl = yb(c.y_bottom_left), ybr = yb(c.y_bottom_right);
+    const double ytl = yt(c.y_top_left), ytr = yt(c.y_top_right);
+    o << "<polygon points=\"" << P({xl, ybl}) << ' ' << P({xr, ybr}) << ' ' << P({xr, ytr}) << ' '
+      << P({xl, ytl}) << "\" fill=\"" << fills[std::min<std::size_t>(c.component, 3)]
+      << "\" stroke=\"#7fb77f\" stroke-width=\"0.6\"/>\n";
+  }
+  // B.
+  for (std::size_t k = 0; k < task.statics.size(); ++k) {
+    o << "<polygon points=\"";
+    for (const auto& p : task.statics[k].vertices) o << P(p) << ' ';
+    o << "\" fill=\"#8c8c8c\" fill-opacity=\"0.55\" stroke=\"#404040\" stroke-width=\"1.2\"/>\n";
+  }
+  // Candidate C-faces (thin dashes).
+  for (const auto& c : v.candidates) {
+    o << strf(
+        "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#777\" "
+        "stroke-width=\"0.7\" stroke-dasharray=\"4 3\"/>\n",
+        X(c.a.x), Y(c.a.y), X(c.b.x), Y(c.b.y));
+  }
+  // A at the contact configuration, and its reference point.
+  if (have_at) {
+    o << "<polygon points=\"";
+    for (const auto& p : placed) o << P(p) << ' ';
+    o << "\" fill=\"#3b6fd1\" fill-opacity=\"0.30\" stroke=\"#1c3f8a\" stroke-width=\"1.4\"/>\n";
+    o << strf(
+        "<path d=\"M %.2f %.2f h 12 M %.2f %.2f v -12\" stroke=\"#1c3f8a\" "
+        "stroke-width=\"1.6\"/>\n",
+        X(at.x), Y(at.y), X(at.x), Y(at.y));
+  }
+  // C_contact: pieces by type, vertices, labels.
+  const auto type_of = [&](const SliceView::Piece& p) {
+    if (p.contacts.size() >= 2) return std::string("#8e24aa");
+    return p.contacts.front().rfind("A:", 0) == 0 ? std::string("#1f5fbf") : std::string("#d35400");
+  };
+  for (const auto& p : v.pieces) {
+    const fast::Vec2 a = v.vertices[p.source].p, b = v.vertices[p.target].p;
+    o << strf(
+        "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\" "
+        "stroke-width=\"3\" stroke-linecap=\"round\"%s/>\n",
+        X(a.x), Y(a.y), X(b.x), Y(b.y), type_of(p).c_str(),
+        p.channel || p.uncertain ? " stroke-dasharray=\"8 4\"" : "");
+  }
+  for (std::size_t i = 0; i < v.vertices.size(); ++i) {
+    bool used = v.vertices[i].isolated;
+    for (const auto& p : v.pieces) used = used || p.source == i || p.target == i;
+    if (!used) continue;
+    o << strf("<circle cx=\"%.2f\" cy=\"%.2f\" r=\"3.2\" fill=\"black\"/>\n", X(v.vertices[i].p.x),
+              Y(v.vertices[i].p.y));
+  }
+  o << "</g>\n";
+  // Piece labels, on the free side (the right of source → target), drawn
+  // unclipped above everything, with a white halo for legibility.
+  for (std::size_t i = 0; i < v.pieces.size(); ++i) {
+    const auto& p = v.pieces[i];
+    const fast::Vec2 a = v.vertices[p.source].p, b = v.vertices[p.target].p;
+    const double ax = X(a.x), ay = Y(a.y), bx = X(b.x), by = Y(b.y);
+    const double dx = bx - ax, dy = by - ay, len = std::hypot(dx, dy);
+    if (!(len > 0)) continue;
+    // The free side is the right of source → target in {W}; with pixel y
+    // pointing down that is (−dy, dx)/len in pixels.
+    const double nx = -dy / len, ny = dx / len;
+    double ang = std::atan2(dy, dx) * 180.0 / 3.141592653589793;
+    if (ang > 90) ang -= 180;
+    if (ang < -90) ang += 180;
+    // Staggered along the piece so that labels of nearby pieces (the two
+    // walls of a slot) do not overlap.
+    const double f = 0.3 + 0.4 * std::fmod(0.6180339887498949 * static_cast<double>(i), 1.0);
+    const double mx = ax + f * dx + 11 * nx, my = ay + f * dy + 11 * ny;
+    const std::string text = strf("p%zu ", i) + join(p.contacts, " + ");
+    o << strf(
+        "<text x=\"%.2f\" y=\"%.2f\" font-size=\"11\" text-anchor=\"middle\" "
+        "dominant-baseline=\"middle\" transform=\"rotate(%.1f %.2f %.2f)\" fill=\"%s\" "
+        "stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">%s</text>\n",
+        mx, my, ang, mx, my, type_of(p).c_str(), xml_escape(text).c_str());
+  }
+  // B's names.
+  for (std::size_t k = 0; k < task.statics.size(); ++k) {
+    fast::Vec2 c{0, 0};
+    for (const auto& p : task.statics[k].vertices) c = c + p;
+    c = (1.0 / static_cast<double>(task.statics[k].vertices.size())) * c;
+    o << strf(
+        "<text x=\"%.2f\" y=\"%.2f\" font-size=\"13\" fill=\"#202020\" "
+        "text-anchor=\"middle\">B%zu</text>\n",
+        X(c.x), Y(c.y), k);
+  }
+  // Frame and a scale bar.
+  o << strf(
+      "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"none\" stroke=\"#444\" "
+      "stroke-width=\"1\"/>\n",
+      left, top, draw_w, draw_h);
+  {
+    double unit = std::pow(10.0, std::floor(std::log10((x1 - x0) / 5.0)));
+    if ((x1 - x0) / unit > 25) unit *= 5;
+    const double sx = left + 20, sy = top + draw_h - 18;
+    o << strf("<path d=\"M %.2f %.2f h %.2f\" stroke=\"black\" stroke-width=\"2\"/>\n", sx, sy,
+              unit * s);
+    o << strf("<text x=\"%.2f\" y=\"%.2f\" font-size=\"12\">%g %s</text>\n", sx, sy - 6, unit,
+              xml_escape(task.units).c_str());
+  }
+
+  // Legend.
+  const double lx = left + draw_w + 20;
+  double ly = top + 10;
+  o << strf("<text x=\"%.0f\" y=\"%.0f\" font-size=\"15\" font-weight=\"bold\">Legend</text>\n", lx,
+            ly);
+  ly += 22;
+  const auto swatch = [&](const std::string& shape, const std::string& text) {
+    o << shape;
+    o << strf(
+        "<text x=\"%.0f\" y=\"%.0f\" font-size=\"13\" dominant-baseline=\"middle\">%s</text>\n",
+        lx + 42, ly, text.c_str());
+    ly += 24;
+  };
+  const auto box = [&](const char* fill, const char* stroke, double opacity) {
+    return strf(
+        "<rect x=\"%.0f\" y=\"%.0f\" width=\"32\" height=\"14\" fill=\"%s\" fill-opacity=\"%.2f\" "
+        "stroke=\"%s\"/>\n",
+        lx, ly - 7, fill, opacity, stroke);
+  };
+  const auto line = [&](const char* stroke, double width, const char* dash) {
+    return strf(
+        "<line x1=\"%.0f\" y1=\"%.0f\" x2=\"%.0f\" y2=\"%.0f\" stroke=\"%s\" "
+        "stroke-width=\"%.1f\"%s/>\n",
+        lx, ly, lx + 32, ly, stroke, width, dash);
+  };
+  swatch(box("#f4cccc", "#c99", 1.0), "C-obstacle CB(φ) (forbidden)");
+  swatch(box("#d9f2d9", "#7fb77f", 1.0), "free cell (trapezoid of C_free)");
+  swatch(box("#cfe2ff", "#7fb77f", 1.0), "free cell of another component");
+  swatch(box("#8c8c8c", "#404040", 0.55), "static object B_k");
+  swatch(box("#3b6fd1", "#1c3f8a", 0.30),
+         d.has_at ? "A at (x, y) = --at (+ = {T})" : "A at a C-edge (+ = {T})");
+  swatch(line("#d35400", 3, ""), "piece, type-B (vertex of A on edge of B)");
+  swatch(line("#1f5fbf", 3, ""), "piece, type-A (edge of A on vertex of B)");
+  swatch(line("#8e24aa", 3, ""), "piece with two or more contacts");
+  swatch(line("#555", 3, " stroke-dasharray=\"8 4\""), "channel or uncertain piece");
+  swatch(line("#777", 0.7, " stroke-dasharray=\"4 3\""), "candidate C-face (inside CB)");
+  swatch(strf("<circle cx=\"%.0f\" cy=\"%.0f\" r=\"3.2\" fill=\"black\"/>\n", lx + 16, ly),
+         "C-edge (vertex of C_contact)");
+  ly += 8;
+  const std::vector<std::string> notes = {"Positions are of the reference point",
+                                          "of A ({T}'s origin) in {W}; CB lies on",
+                                          "the left of each piece, labels on its",
+                                          "free side. Labels: B:A.v<i>-B<k>.e<j> =",
+                                          "vertex i of A on edge j of B_k;",
+                                          "A:A.e<i>-B<k>.v<j> = edge i of A on",
+                                          "vertex j of B_k."};
+  for (const auto& n : notes) {
+    o << strf("<text x=\"%.0f\" y=\"%.0f\" font-size=\"12\" fill=\"#333\">%s</text>\n", lx, ly,
+              xml_escape(n).c_str());
+    ly += 17;
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+// ---------------------------------------------------------------------------
+// JSON
+
+OJson float_slice_json(const fast::Slice& s) {
+  OJson out;
+  out["rotation"] = {s.rotation.c, s.rotation.s};
+  out["rotation_err"] = s.rotation_err;
+  out["point_err"] = s.point_err;
+  out["uncertain"] = s.uncertain;
+  out["uncertain_decisions"] = s.uncertain_decisions;
+  out["uncertain_cell_decisions"] = s.uncertain_cell_decisions;
+  OJson cands = OJson::array();
+  for (const auto& c : s.candidates) {
+    cands.push_back({{"contact", fast::label(c.contact)},
+                     {"source", pt(c.source)},
+                     {"target", pt(c.target)},
+                     {"uncertain", c.uncertain}});
+  }
+  out["candidates"] = cands;
+  OJson vs = OJson::array();
+  for (const auto& v : s.vertices) {
+    vs.push_back({{"point", pt(v.p)}, {"err", num(v.err)}, {"contacts", labels(v.contacts)}});
+  }
+  out["vertices"] = vs;
+  OJson ps = OJson::array();
+  for (const auto& p : s.pieces) {
+    ps.push_back({{"source", p.source},
+                  {"target", p.target},
+                  {"contacts", {fast::label(p.contact)}},
+                  {"uncertain", p.uncertain}});
+  }
+  out["pieces"] = ps;
+  OJson ws = OJson::array();
+  for (const auto& w : s.walls) {
+    ws.push_back({{"x", num(w.x)}, {"err", num(w.err)}, {"vertices", w.vertices}});
+  }
+  out["walls"] = ws;
+  OJson cells = OJson::array();
+  for (const auto& c : s.cells) {
+    cells.push_back({{"x_left", c.left_unbounded ? OJson(nullptr) : num(c.x_left)},
+                     {"x_right", c.right_unbounded ? OJson(nullptr) : num(c.x_right)},
+                     {"x_err", num(c.x_err)},
+                     {"bottom", c.bottom},
+                     {"top", c.top},
+                     {"sample", pt(c.sample)},
+                     {"component", c.component}});
+  }
+  out["free_cells"] = cells;
+  OJson fa = OJson::array();
+  for (const auto& a : s.free_adjacency) fa.push_back({{"a", a.a}, {"b", a.b}, {"wall", a.wall}});
+  out["free_adjacency"] = fa;
+  OJson ca = OJson::array();
+  for (const auto& a : s.contact_adjacency) {
+    ca.push_back({{"a", a.a}, {"b", a.b}, {"vertex", a.vertex}});
+  }
+  out["contact_adjacency"] = ca;
+  out["free_components"] = s.free_components;
+  out["contact_components"] = s.contact_components;
+  return out;
+}
+
+namespace {
+
+const char* axis_name(fast::AxisAngle a) {
+  switch (a) {
+    case fast::AxisAngle::zero:
+      return "0";
+    case fast::AxisAngle::half_pi:
+      return "pi/2";
+    case fast::AxisAngle::minus_half_pi:
+      return "-pi/2";
+    case fast::AxisAngle::pi:
+      return "pi";
+    case fast::AxisAngle::none:
+      break;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+OJson float_partition_json(const fast::Partition& p) {
+  OJson out;
+  out["uncertain"] = p.uncertain;
+  out["uncertain_decisions"] = p.uncertain_decisions;
+  OJson bps = OJson::array();
+  for (const auto& b : p.breakpoints) {
+    OJson ev = OJson::array();
+    for (const auto e : b.events) ev.push_back(fast::name(e));
+    const char* ax = axis_name(b.exact);
+    bps.push_back({{"phi", b.phi},
+                   {"lo", b.lo},
+                   {"hi", b.hi},
+                   {"exact", ax ? OJson(ax) : OJson(nullptr)},
+                   {"events", ev},
+                   {"critical", b.critical},
+                   {"multiple", b.multiple},
+                   {"uncertain", b.uncertain}});
+  }
+  out["breakpoints"] = bps;
+  OJson samples = OJson::array();
+  for (std::size_t k = 0; k < p.samples.size(); ++k) {
+    samples.push_back(
+        {{"phi", p.samples[k]}, {"uncertain", static_cast<bool>(p.sample_uncertain[k])}});
+  }
+  out["samples"] = samples;
+  OJson items = OJson::array();
+  for (const auto& it : p.items) {
+    OJson j = {{"face", labels(it.face)},
+               {"edge_from", labels(it.edge_from)},
+               {"edge_to", labels(it.edge_to)},
+               {"full_circle", it.full_circle}};
+    if (!it.full_circle) {
+      j["from"] = it.from;
+      j["to"] = it.to;
+      j["phi_from"] = p.breakpoints[it.from].phi;
+      j["phi_to"] = p.breakpoints[it.to].phi;
+    }
+    j["sample_phi"] = it.sample_phi;
+    j["uncertain"] = it.uncertain;
+    items.push_back(std::move(j));
+  }
+  out["items"] = items;
+  out["stats"] = {{"potential_candidates", p.stats.potential_candidates},
+                  {"event_polynomials", p.stats.event_polynomials},
+                  {"roots", p.stats.roots},
+                  {"exact_tier_calls", p.stats.exact_tier_calls},
+                  {"slices", p.stats.slices},
+                  {"seconds", p.stats.seconds}};
+  return out;
+}
+
+void print_float_partition(std::ostream& os, const fast::Partition& p) {
+  const auto crit = p.critical();
+  os << "float partition: " << p.breakpoints.size() << " breakpoints, " << crit.size()
+     << " critical orientations, " << p.items.size() << " C-items of the generic orientations ("
+     << (p.uncertain ? strf("uncertain: %zu decisions", p.uncertain_decisions)
+                     : std::string("certified"))
+     << ", " << strf("%.2f ms", p.stats.seconds * 1e3) << ")\n";
+  os << "  critical orientations (phi, its enclosure, exact when proved, events):\n";
+  for (std::uint32_t k : crit) {
+    const auto& b = p.breakpoints[k];
+    std::string ev;
+    for (const auto e : b.events) ev += std::string(ev.empty() ? "" : ",") + fast::name(e);
+    const char* ax = axis_name(b.exact);
+    os << strf("    %-22.17g [%.17g, %.17g] %s %s%s\n", b.phi, b.lo, b.hi,
+               ax ? (std::string("= ") + ax).c_str() : "", ev.c_str(),
+               b.multiple ? " (may hold several)" : (b.uncertain ? " (uncertain)" : ""));
+  }
+  os << fast::citem_table(p);
+}
+
+}  // namespace gur::cli
