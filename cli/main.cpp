@@ -18,12 +18,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "gur 0.1.0");
 
   std::vector<gur::cli::Command> commands = {
-      gur::cli::add_validate(app),
-      gur::cli::add_describe(app),
-      gur::cli::add_eval(app),
-      gur::cli::add_estimate(app),
-      gur::cli::add_demo(app),
-      gur::cli::add_slice(app),
+      gur::cli::add_validate(app),  gur::cli::add_describe(app), gur::cli::add_eval(app),
+      gur::cli::add_estimate(app),  gur::cli::add_demo(app),     gur::cli::add_slice(app),
       gur::cli::add_partition(app),
 #ifdef GUR_HAVE_EXACT
       gur::cli::add_certify(app),
