@@ -28,6 +28,10 @@ function(gur_add_suite name dir)
     GUR_EXAMPLES_DIR="${GUR_EXAMPLES_DIR}")
   gur_target_defaults(${name})
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS ${dir})
+  add_test(NAME "${name} registers every test case"
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${name}> -DNAME=${name}
+                   -DBUILD_DIR=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_discovery.cmake)
+  set_tests_properties("${name} registers every test case" PROPERTIES LABELS ${dir})
 endfunction()
 
 gur_add_suite(gur_fast_tests float gur::fast)

@@ -228,7 +228,7 @@ TEST_CASE("contact edge: no bound from a pair when |r| <= eps_e + eps_v", "[edge
   CHECK(at_a.a.kind == PairKind::no_bound);
 }
 
-TEST_CASE("contact edge: several observations accumulate; an inconsistent one empties R_beta",
+TEST_CASE("contact edge: several observations accumulate, and an inconsistent one empties R_beta",
           "[edge]") {
   const BetaRange r0 = BetaRange::initial(beta_max(10.0, 0.05, 0.01));
   CHECK(r0.observations == 0);
