@@ -20,6 +20,7 @@
 #include "gur/compare/crosscheck.hpp"
 #include "gur/compare/generators.hpp"
 #include "gur/fast/estimator.hpp"
+#include "gur/fast/uncertainty.hpp"
 #include "gur/fast/validate.hpp"
 
 namespace cmp = gur::compare;
@@ -54,6 +55,36 @@ cmp::Case scaled(const cmp::Case& c, int k) {
   return s;
 }
 
+// Every non-zero magnitude of the case inside the range the float path's
+// bounds are derived for (a tiny observed coordinate of an unscaled case,
+// say 1e-112, leaves it when scaled by 2^-40: invalid_input, by contract).
+bool in_float_range(const cmp::Case& c) {
+  const auto ok = [](double x) {
+    const double m = std::fabs(x);
+    return m == 0.0 || (m >= fa::kObservationMinMagnitude && m <= fa::kObservationMaxMagnitude);
+  };
+  const auto polygon_ok = [&](const fa::Polygon& p) {
+    for (const fa::Vec2& v : p.vertices) {
+      if (!ok(v.x) || !ok(v.y)) return false;
+    }
+    for (double e : p.eps) {
+      if (!ok(e)) return false;
+    }
+    for (double e : p.eps_t) {
+      if (!ok(e)) return false;
+    }
+    return true;
+  };
+  if (!polygon_ok(c.task.moving)) return false;
+  for (const fa::Polygon& b : c.task.statics) {
+    if (!polygon_ok(b)) return false;
+  }
+  for (const fa::Config& o : c.observations) {
+    if (!ok(o.x) || !ok(o.y) || !ok(o.phi)) return false;
+  }
+  return true;
+}
+
 // Q on grid coordinates 5·n·2^e: (3x − 4y, 4x + 3y)/5, exact.
 fa::Vec2 rotate_grid(fa::Vec2 p) {
   return {(3.0 * p.x - 4.0 * p.y) / 5.0, (4.0 * p.x + 3.0 * p.y) / 5.0};
@@ -77,6 +108,7 @@ TEST_CASE("invariance: scaling a case by 2^k", "[crosscheck][invariance][propert
                                           *rc::gen::inRange<std::uint64_t>(0, 1u << 20));
         const int k = *rc::gen::inRange(-40, 41);
         const cmp::Case b = scaled(a, k);
+        RC_PRE(in_float_range(a) && in_float_range(b));
         RC_ASSERT(!fa::has_errors(fa::validate(b.task)));
         auto ea = *fa::ContactEstimator::create(a.task, a.contact).estimator;
         auto eb = *fa::ContactEstimator::create(b.task, b.contact).estimator;
