@@ -348,6 +348,30 @@ std::vector<BoundarySegment> canonical_boundary(const std::vector<BoundarySegmen
   return to_segments(canonical(segs));
 }
 
+struct MinkowskiSum::Impl {
+  std::vector<Polygon_2> b;
+  Polygon_2 minus_a;
+};
+
+MinkowskiSum::MinkowskiSum(const fast::Task& task, const HalfAngle& t)
+    : impl_(std::make_unique<Impl>()) {
+  const ExactTask et = exact_task(task);
+  const ExactRotation r = rotation(t);
+  std::vector<Point_2> neg;
+  for (const Point_2& v : et.a.v) neg.push_back(CGAL::ORIGIN - r.apply(v - CGAL::ORIGIN));
+  impl_->minus_a = Polygon_2(neg.begin(), neg.end());
+  for (const ExactPolygon& b : et.b) impl_->b.emplace_back(b.v.begin(), b.v.end());
+}
+MinkowskiSum::~MinkowskiSum() = default;
+MinkowskiSum::MinkowskiSum(MinkowskiSum&&) noexcept = default;
+MinkowskiSum& MinkowskiSum::operator=(MinkowskiSum&&) noexcept = default;
+
+std::size_t MinkowskiSum::run(MinkowskiStrategy s) const {
+  std::vector<Polygon_with_holes_2> sums;
+  for (const Polygon_2& b : impl_->b) sums.push_back(sum_by(s, b, impl_->minus_a));
+  return edges_of(union_of(sums)).size();
+}
+
 MinkowskiCheck check_minkowski(const fast::Task& task, const HalfAngle& t,
                                const MinkowskiOptions& options) {
   return check_minkowski(task, compute_slice(task, t), options);

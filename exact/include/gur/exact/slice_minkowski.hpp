@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -80,6 +81,31 @@ MinkowskiCheck check_minkowski(const fast::Task& task, const Slice& slice,
 /// As above, computing the slice at t first.
 MinkowskiCheck check_minkowski(const fast::Task& task, const HalfAngle& t,
                                const MinkowskiOptions& options = {});
+
+/// CGAL's Minkowski sums of the B_k and −R(φ)A by one strategy, united over
+/// k, on inputs converted once (exact rationals, CGAL polygons): what
+/// benchmarks/bench_slice.cpp times against the slices. Not isolated — a
+/// strategy that crashes on an input (CGAL 5.5.1's full convolution, §4)
+/// takes the caller down — and not compared with anything.
+class MinkowskiSum {
+ public:
+  /// Throws std::invalid_argument on an invalid task.
+  MinkowskiSum(const fast::Task& task, const HalfAngle& t);
+  ~MinkowskiSum();
+  MinkowskiSum(MinkowskiSum&&) noexcept;
+  MinkowskiSum& operator=(MinkowskiSum&&) noexcept;
+  MinkowskiSum(const MinkowskiSum&) = delete;
+  MinkowskiSum& operator=(const MinkowskiSum&) = delete;
+
+  /// Runs the strategy (convex_hull: the hull of the vertex differences,
+  /// meaningful only for convex inputs) and returns the number of edges of
+  /// the union's boundary.
+  std::size_t run(MinkowskiStrategy s) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// The canonical maximal segments of a set of segments (exact).
 std::vector<BoundarySegment> canonical_boundary(const std::vector<BoundarySegment>& segments);
