@@ -7,7 +7,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <tuple>
 
 #include "gur/fast/bounds.hpp"
@@ -136,12 +135,26 @@ Vec2 edge_normal(const std::vector<Vec2>& v, std::size_t i) {
 }
 
 // A candidate with its structural end identities: an end of a candidate is
-// the vertex–vertex contact (vertex i of A, object k, vertex j of B_k).
+// the vertex–vertex contact (vertex i of A, object k, vertex j of B_k), also
+// numbered by its slot i·Σ|B| + (|B_0| + … + |B_{k−1}|) + j, so that two ends
+// are the same contact iff their slots are equal.
 struct Cand {
   CFaceSegment seg;
   std::array<std::uint32_t, 3> end0, end1;
-  std::vector<std::pair<Crossing, std::uint32_t>> crossings;  // with candidate index
+  std::uint32_t slot0 = 0, slot1 = 0;
+  // Its crossings: [first, first + count) in the slice's crossing list, in
+  // the order of the other candidate's index.
+  std::uint32_t cross_first = 0, cross_count = 0;
   bool uncertain = false;
+};
+
+// A crossing as seen from one of the two candidates: its parameters along
+// that candidate and the other, the other candidate, and the crossing pair's
+// index (one per pair, shared by both views).
+struct CrossView {
+  Crossing x;
+  std::uint32_t other = 0;
+  std::uint32_t pair = 0;
 };
 
 }  // namespace
@@ -176,7 +189,19 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
     return orient2d(v[(i + n - 1) % n], v[i], v[(i + 1) % n]) != Sign::negative;
   };
 
+  // The end slots (Cand): object k's vertices start at b_offset[k].
+  std::vector<std::uint32_t> b_offset(task.statics.size());
+  std::uint32_t nb_total = 0;
+  for (std::size_t k = 0; k < task.statics.size(); ++k) {
+    b_offset[k] = nb_total;
+    nb_total += static_cast<std::uint32_t>(task.statics[k].vertices.size());
+  }
+  const auto slot = [&](const std::array<std::uint32_t, 3>& e) {
+    return e[0] * nb_total + b_offset[e[1]] + e[2];
+  };
+
   std::vector<Cand> cands;
+  cands.reserve(2 * na * nb_total);  // at most one type-A and one type-B per (i, j)
   const auto add = [&](Contact c, Tri ok, Vec2 s, Vec2 t, std::array<std::uint32_t, 3> e0,
                        std::array<std::uint32_t, 3> e1) {
     if (ok == Tri::no) return;
@@ -184,6 +209,8 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
     cd.seg = {c, s, t, ok == Tri::maybe};
     cd.end0 = e0;
     cd.end1 = e1;
+    cd.slot0 = slot(e0);
+    cd.slot1 = slot(e1);
     cd.uncertain = ok == Tri::maybe;
     cands.push_back(cd);
   };
@@ -270,20 +297,27 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
   };
 
   // Pairs: shared structural ends, crossings, and everything else uncertain.
+  // The crossings in pair order (i < j, lexicographic): pair_cross[n] is the
+  // n-th crossing pair, seen from i.
   const std::size_t nc = cands.size();
+  struct PairCross {
+    Crossing x;
+    std::uint32_t i = 0, j = 0;
+  };
+  std::vector<PairCross> pair_cross;
   for (std::size_t i = 0; i < nc; ++i) {
     for (std::size_t j = i + 1; j < nc; ++j) {
       Cand& p = cands[i];
       Cand& q = cands[j];
       const Vec2 p0 = p.seg.source, p1 = p.seg.target, q0 = q.seg.source, q1 = q.seg.target;
       const bool shared =
-          p.end0 == q.end0 || p.end0 == q.end1 || p.end1 == q.end0 || p.end1 == q.end1;
+          p.slot0 == q.slot0 || p.slot0 == q.slot1 || p.slot1 == q.slot0 || p.slot1 == q.slot1;
       if (shared) {
         // They meet at the shared end; anything more is a collinear overlap,
         // except where they continue each other along a straight vertex.
         if (straight_continuation(p.seg.contact, q.seg.contact)) continue;
-        const Vec2 other_q = (p.end0 == q.end0 || p.end1 == q.end0) ? q1 : q0;
-        const Vec2 other_p = (p.end0 == q.end0 || p.end0 == q.end1) ? p1 : p0;
+        const Vec2 other_q = (p.slot0 == q.slot0 || p.slot1 == q.slot0) ? q1 : q0;
+        const Vec2 other_p = (p.slot0 == q.slot0 || p.slot0 == q.slot1) ? p1 : p0;
         if (!orient(p0, p1, other_q, E).certain() || !orient(q0, q1, other_p, E).certain()) {
           p.uncertain = q.uncertain = true;
         }
@@ -296,52 +330,78 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
         p.uncertain = q.uncertain = true;
         continue;
       }
-      p.crossings.push_back({x, static_cast<std::uint32_t>(j)});
-      Crossing y{x.r, x.r_err, x.s, x.s_err};
-      q.crossings.push_back({y, static_cast<std::uint32_t>(i)});
+      pair_cross.push_back({x, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+      ++p.cross_count;
+      ++q.cross_count;
+    }
+  }
+  // Each candidate's crossings, contiguous, in pair order (so by the other
+  // candidate's index: the pairs (i, c) with i < c come before (c, j)).
+  std::vector<CrossView> views(2 * pair_cross.size());
+  {
+    std::uint32_t first = 0;
+    for (Cand& c : cands) {
+      c.cross_first = first;
+      first += c.cross_count;
+      c.cross_count = 0;
+    }
+    for (std::uint32_t n = 0; n < pair_cross.size(); ++n) {
+      const PairCross& pc = pair_cross[n];
+      Cand& p = cands[pc.i];
+      Cand& q = cands[pc.j];
+      views[p.cross_first + p.cross_count++] = {pc.x, pc.j, n};
+      const Crossing y{pc.x.r, pc.x.r_err, pc.x.s, pc.x.s_err};
+      views[q.cross_first + q.cross_count++] = {y, pc.i, n};
     }
   }
 
-  // Vertices: structural ends and crossings.
-  std::map<std::array<std::uint32_t, 3>, std::uint32_t> end_vertex;
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> cross_vertex;
+  // Vertices: structural ends and crossings, numbered in order of first use
+  // (kNone: not yet a vertex), by end slot and by crossing pair.
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> end_vertex(static_cast<std::size_t>(na) * nb_total, kNone);
+  std::vector<std::uint32_t> cross_vertex(pair_cross.size(), kNone);
+  out.vertices.reserve(2 * nc + pair_cross.size());
   // The abscissa keys of the vertices, for the vertical decomposition
   // (slice_internal.hpp): an end (i, k, j) is b_j − R a_i; a type-B candidate
   // of a vertical edge of B (b_j.x == b_{j+1}.x exactly) is exactly vertical,
   // at x = b_j.x − (R a_i).x.
   std::vector<XKey> keys;
+  keys.reserve(2 * nc + pair_cross.size());
   const auto vertical_b = [&](const Cand& c) {
     if (c.seg.contact.type != ContactType::B) return false;
     const std::vector<Vec2>& b = task.statics[c.seg.contact.object].vertices;
     return b[c.seg.contact.edge].x == b[(c.seg.contact.edge + 1) % b.size()].x;
   };
-  const auto end_index = [&](const std::array<std::uint32_t, 3>& id, Vec2 p) {
-    const auto [it, inserted] =
-        end_vertex.try_emplace(id, static_cast<std::uint32_t>(out.vertices.size()));
-    if (inserted) {
+  const auto end_index = [&](const std::array<std::uint32_t, 3>& id, std::uint32_t sl, Vec2 p) {
+    std::uint32_t& index = end_vertex[sl];
+    if (index == kNone) {
+      index = static_cast<std::uint32_t>(out.vertices.size());
       SliceVertex v;
       v.p = p;
       v.err = E;
+      std::size_t count = 0;
+      for (const Cand& c : cands) count += c.slot0 == sl || c.slot1 == sl;
+      v.contacts.reserve(count);
       for (const Cand& c : cands) {
-        if (c.end0 == id || c.end1 == id) v.contacts.push_back(c.seg.contact);
+        if (c.slot0 == sl || c.slot1 == sl) v.contacts.push_back(c.seg.contact);
       }
       std::sort(v.contacts.begin(), v.contacts.end(), contact_less);
-      keys.push_back({true, id[0], task.statics[id[1]].vertices[id[2]].x, it->second});
+      keys.push_back({true, id[0], task.statics[id[1]].vertices[id[2]].x, index});
       out.vertices.push_back(std::move(v));
     }
-    return it->second;
+    return index;
   };
-  const auto cross_index = [&](std::uint32_t i, std::uint32_t j, Vec2 p, double err) {
-    const auto key = std::minmax(i, j);
-    const auto [it, inserted] =
-        cross_vertex.try_emplace(key, static_cast<std::uint32_t>(out.vertices.size()));
-    if (inserted) {
+  const auto cross_index = [&](std::uint32_t i, std::uint32_t j, std::uint32_t pair, Vec2 p,
+                               double err) {
+    std::uint32_t& index = cross_vertex[pair];
+    if (index == kNone) {
+      index = static_cast<std::uint32_t>(out.vertices.size());
       SliceVertex v;
       v.p = p;
       v.err = err;
       v.contacts = {cands[i].seg.contact, cands[j].seg.contact};
       std::sort(v.contacts.begin(), v.contacts.end(), contact_less);
-      XKey xk{false, 0, 0.0, it->second};
+      XKey xk{false, 0, 0.0, index};
       for (const std::uint32_t c : {i, j}) {
         if (!vertical_b(cands[c])) continue;
         // On an exactly vertical candidate the exact crossing has that
@@ -350,47 +410,46 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
         v.err = std::max(v.err, E);
         xk = {true, cands[c].seg.contact.vertex,
               task.statics[cands[c].seg.contact.object].vertices[cands[c].seg.contact.edge].x,
-              it->second};
+              index};
         break;
       }
       keys.push_back(xk);
       out.vertices.push_back(std::move(v));
     }
-    return it->second;
+    return index;
   };
 
   double scale = la + lb;
   if (!(scale > 0)) scale = 1;
-  std::vector<std::vector<Vec2>> statics;
-  for (const Polygon& b : task.statics) statics.push_back(b.vertices);
   std::vector<Vec2> placed(na);
+  out.pieces.reserve(nc + views.size());  // at most one piece per breakpoint interval
+  // Breakpoints along the current face: (parameter, vertex).
+  std::vector<std::pair<double, std::uint32_t>> bps;
 
   for (std::uint32_t ci = 0; ci < nc; ++ci) {
     Cand& c = cands[ci];
-    auto& xs = c.crossings;
-    std::sort(xs.begin(), xs.end(),
-              [](const auto& x, const auto& y) { return x.first.s < y.first.s; });
+    CrossView* const xs = views.data() + c.cross_first;
+    const std::size_t nx = c.cross_count;
+    std::sort(xs, xs + nx, [](const CrossView& x, const CrossView& y) { return x.x.s < y.x.s; });
     // Order along the face, and distinct from the ends, must be certain.
-    for (std::size_t k = 0; k < xs.size(); ++k) {
-      const Crossing& x = xs[k].first;
+    for (std::size_t k = 0; k < nx; ++k) {
+      const Crossing& x = xs[k].x;
       if (x.s - x.s_err <= 0 || x.s + x.s_err >= 1) c.uncertain = true;
-      if (k + 1 < xs.size() && xs[k + 1].first.s - x.s <= x.s_err + xs[k + 1].first.s_err) {
-        c.uncertain = true;
-      }
+      if (k + 1 < nx && xs[k + 1].x.s - x.s <= x.s_err + xs[k + 1].x.s_err) c.uncertain = true;
     }
     const Vec2 p0 = c.seg.source, p1 = c.seg.target, d = p1 - p0;
     const double len = norm(d);
     const Vec2 nr = (1.0 / len) * perp_cw(d);  // unit normal towards the free side
-    // Breakpoints along the face: (parameter, vertex).
-    std::vector<std::pair<double, std::uint32_t>> bps;
-    bps.push_back({0.0, end_index(c.end0, p0)});
-    for (const auto& [x, other] : xs) {
+    bps.clear();
+    bps.push_back({0.0, end_index(c.end0, c.slot0, p0)});
+    for (std::size_t k = 0; k < nx; ++k) {
+      const Crossing& x = xs[k].x;
       const Vec2 at = p0 + x.s * d;
       const double err = kSafety * (E + x.s_err * (std::fabs(d.x) + std::fabs(d.y)) + 2 * E +
                                     2 * u * (std::fabs(at.x) + std::fabs(at.y)));
-      bps.push_back({x.s, cross_index(ci, other, at, err)});
+      bps.push_back({x.s, cross_index(ci, xs[k].other, xs[k].pair, at, err)});
     }
-    bps.push_back({1.0, end_index(c.end1, p1)});
+    bps.push_back({1.0, end_index(c.end1, c.slot1, p1)});
 
     // Whether the free side of the piece around parameter sm is free: a test
     // placement at `frac` of the way from the face to the nearest other
@@ -428,7 +487,9 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
       const double eq = kSafety * (u * (std::fabs(q.x) + std::fabs(q.y) + (1 + rho) * la) +
                                    (1 + u) * rot_rel * la);
       Tri any = Tri::no;
-      for (const auto& b : statics) any = tri_or(any, polygons_intersect(placed, b, eq));
+      for (const Polygon& b : task.statics) {
+        any = tri_or(any, polygons_intersect(placed, b.vertices, eq));
+      }
       return any == Tri::no ? Tri::yes : (any == Tri::yes ? Tri::no : Tri::maybe);
     };
 
@@ -455,6 +516,7 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
       out.pieces.push_back(piece);
     }
   }
+  out.candidates.reserve(nc);
   for (const Cand& c : cands) {
     out.candidates.push_back(c.seg);
     if (c.uncertain) ++out.uncertain_decisions;
