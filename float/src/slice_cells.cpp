@@ -61,7 +61,12 @@ class Decomposer {
   void run() {
     if (!build_walls()) return;
     build_pieces();
-    for (std::size_t w = 0; w < s_.walls.size(); ++w) order_wall(w);
+    const std::size_t nw = s_.walls.size();
+    order_size_.reserve(nw);
+    vertex_rank_.assign(nw * s_.vertices.size(), -1);
+    cross_rank_.assign(nw * pg_.size(), -1);
+    vertical_first_.reserve(nw + 1);
+    for (std::size_t w = 0; w < nw; ++w) order_wall(w);
     sweep();
     finish_cells();
   }
@@ -73,10 +78,17 @@ class Decomposer {
   const std::vector<XKey>& keys_;
   std::vector<std::int32_t> wall_of_;  // per vertex
   std::vector<PieceGeom> pg_;
-  std::vector<std::vector<Element>> order_;             // per wall
-  std::vector<std::vector<std::int32_t>> vertex_rank_;  // per wall: rank of each vertex (or −1)
-  std::vector<std::vector<std::int32_t>> cross_rank_;   // per wall: rank of each crossing piece
-  std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> verticals_;  // rank spans
+  // Per wall w, in flat arrays (one allocation each, not one per wall): the
+  // number of elements on it; the rank of each vertex (or −1) at
+  // vertex_rank_[w·|V| + v] and of each crossing piece (or −1) at
+  // cross_rank_[w·|P| + p]; the rank spans of its vertical pieces at
+  // verticals_[vertical_first_[w], vertical_first_[w + 1]).
+  std::vector<std::int32_t> order_size_;
+  std::vector<std::int32_t> vertex_rank_;
+  std::vector<std::int32_t> cross_rank_;
+  std::vector<std::pair<std::int32_t, std::int32_t>> verticals_;
+  std::vector<std::size_t> vertical_first_{0};
+  std::vector<Element> el_;  // order_wall's buffer
   std::vector<std::int32_t> cell_left_, cell_right_;
 
   const SliceVertex& vx(std::uint32_t v) const { return s_.vertices[v]; }
@@ -126,6 +138,7 @@ class Decomposer {
 
   // 2. Pieces: ends by wall, vertical or with their free side.
   void build_pieces() {
+    pg_.reserve(s_.pieces.size());
     for (const ContactPiece& p : s_.pieces) {
       PieceGeom g;
       const std::int32_t ws = wall_of_[p.source], wt = wall_of_[p.target];
@@ -191,7 +204,8 @@ class Decomposer {
   // 3. The elements of each wall, bottom to top (insertion sort: robust to
   // an uncertain, possibly inconsistent comparison).
   void order_wall(std::size_t w) {
-    std::vector<Element> el;
+    std::vector<Element>& el = el_;
+    el.clear();
     for (std::uint32_t v : s_.walls[w].vertices) el.push_back({true, v});
     for (std::uint32_t p = 0; p < pg_.size(); ++p) {
       if (!pg_[p].vertical && pg_[p].gl < static_cast<std::int32_t>(w) &&
@@ -204,30 +218,32 @@ class Decomposer {
         std::swap(el[j], el[j - 1]);
       }
     }
-    std::vector<std::int32_t> vr(s_.vertices.size(), -1), cr(pg_.size(), -1);
+    std::int32_t* const vr = vertex_rank_.data() + w * s_.vertices.size();
+    std::int32_t* const cr = cross_rank_.data() + w * pg_.size();
     for (std::size_t r = 0; r < el.size(); ++r) {
       (el[r].is_vertex ? vr : cr)[el[r].index] = static_cast<std::int32_t>(r);
     }
-    std::vector<std::pair<std::int32_t, std::int32_t>> vert;
     for (const PieceGeom& g : pg_) {
       if (g.vertical && g.gl == static_cast<std::int32_t>(w)) {
-        vert.push_back(std::minmax(vr[g.left], vr[g.right]));
+        verticals_.push_back(std::minmax(vr[g.left], vr[g.right]));
       }
     }
-    order_.push_back(std::move(el));
-    vertex_rank_.push_back(std::move(vr));
-    cross_rank_.push_back(std::move(cr));
-    verticals_.push_back(std::move(vert));
+    vertical_first_.push_back(verticals_.size());
+    order_size_.push_back(static_cast<std::int32_t>(el.size()));
+  }
+
+  std::int32_t vertex_rank(std::size_t w, std::uint32_t v) const {
+    return vertex_rank_[w * s_.vertices.size() + v];
   }
 
   // The rank of piece p at wall w (its end there, or its crossing); −1 /
   // size for the unbounded bottom / top.
   std::int32_t rank_at(std::int32_t p, std::size_t w, bool top) const {
-    if (p < 0) return top ? static_cast<std::int32_t>(order_[w].size()) : -1;
+    if (p < 0) return top ? order_size_[w] : -1;
     const PieceGeom& g = pg_[static_cast<std::size_t>(p)];
-    if (g.gl == static_cast<std::int32_t>(w)) return vertex_rank_[w][g.left];
-    if (g.gr == static_cast<std::int32_t>(w)) return vertex_rank_[w][g.right];
-    return cross_rank_[w][static_cast<std::size_t>(p)];
+    if (g.gl == static_cast<std::int32_t>(w)) return vertex_rank(w, g.left);
+    if (g.gr == static_cast<std::int32_t>(w)) return vertex_rank(w, g.right);
+    return cross_rank_[w * pg_.size() + static_cast<std::size_t>(p)];
   }
 
   double y_at(std::int32_t p, double x) const {
@@ -241,7 +257,13 @@ class Decomposer {
   // 4. The sweep over the slabs between consecutive walls.
   void sweep() {
     const std::size_t m = s_.walls.size();
-    std::vector<Gap> prev;
+    // Reused across slabs: the pieces crossing the slab, the free gaps
+    // between them, and the previous slab's gaps.
+    std::vector<std::uint32_t> active;
+    std::vector<Gap> gaps, prev;
+    active.reserve(pg_.size());
+    gaps.reserve(pg_.size() + 1);
+    prev.reserve(pg_.size() + 1);
     for (std::size_t sl = 0; sl <= m; ++sl) {
       const bool left_inf = sl == 0, right_inf = sl == m;
       double xm = 0.0;
@@ -254,7 +276,7 @@ class Decomposer {
       } else {
         xm = 0.5 * (s_.walls[sl - 1].x + s_.walls[sl].x);
       }
-      std::vector<std::uint32_t> active;
+      active.clear();
       if (!left_inf && !right_inf) {
         for (std::uint32_t p = 0; p < pg_.size(); ++p) {
           if (!pg_[p].vertical && pg_[p].gl <= static_cast<std::int32_t>(sl - 1) &&
@@ -281,7 +303,7 @@ class Decomposer {
           if (rp > rq || (same_left && rp == rq)) ++uncertain;
         }
       }
-      std::vector<Gap> gaps;
+      gaps.clear();
       for (std::size_t g = 0; g <= active.size(); ++g) {
         Gap gap;
         gap.bottom = g == 0 ? -1 : static_cast<std::int32_t>(active[g - 1]);
@@ -292,7 +314,6 @@ class Decomposer {
         if (free_b) gaps.push_back(gap);
       }
 
-      std::vector<bool> continued(prev.size(), false);
       for (Gap& gap : gaps) {
         bool merged = false;
         if (sl > 0) {
@@ -303,12 +324,11 @@ class Decomposer {
             const std::int32_t hi = rank_at(gap.top, w, true);
             bool blocked = false;
             for (std::uint32_t v : s_.walls[w].vertices) {
-              const std::int32_t r = vertex_rank_[w][v];
+              const std::int32_t r = vertex_rank(w, v);
               if (r > lo && r < hi) blocked = true;
             }
             if (!blocked) {
               gap.cell = prev[i].cell;
-              continued[i] = true;
               merged = true;
             }
             break;
@@ -342,7 +362,7 @@ class Decomposer {
       }
 
       if (sl > 0) adjacency(sl - 1, prev, gaps);
-      prev = std::move(gaps);
+      std::swap(prev, gaps);
     }
   }
 
@@ -358,7 +378,8 @@ class Decomposer {
         bool open = false;
         for (std::int32_t r = lo; r < hi && !open; ++r) {
           bool covered = false;
-          for (const auto& [y0, y1] : verticals_[w]) {
+          for (std::size_t k = vertical_first_[w]; k < vertical_first_[w + 1]; ++k) {
+            const auto [y0, y1] = verticals_[k];
             if (y0 <= r && y1 >= r + 1) covered = true;
           }
           if (!covered) open = true;
@@ -437,20 +458,26 @@ void decompose_free(Slice& s, const std::vector<XKey>& keys) {
   s.uncertain_cell_decisions += d.uncertain;
   s.uncertain_decisions += d.uncertain;
 
-  // G_contact: pieces meeting at a vertex.
-  std::vector<std::vector<std::uint32_t>> at(s.vertices.size());
-  for (std::uint32_t p = 0; p < s.pieces.size(); ++p) {
-    if (s.pieces[p].source < at.size()) at[s.pieces[p].source].push_back(p);
-    if (s.pieces[p].target < at.size()) at[s.pieces[p].target].push_back(p);
+  // G_contact: pieces meeting at a vertex. The pieces at vertex v are
+  // at[first[v], first[v + 1]), in increasing order (a piece with both ends
+  // at v listed once).
+  const std::size_t nv = s.vertices.size();
+  std::vector<std::uint32_t> first(nv + 1, 0);
+  for (const ContactPiece& p : s.pieces) {
+    if (p.source < nv) ++first[p.source + 1];
+    if (p.target < nv) ++first[p.target + 1];
   }
-  for (std::uint32_t v = 0; v < at.size(); ++v) {
-    auto& list = at[v];
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      for (std::size_t j = i + 1; j < list.size(); ++j) {
-        s.contact_adjacency.push_back({list[i], list[j], v});
-      }
+  for (std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
+  std::vector<std::uint32_t> at(first[nv]), fill(first.begin(), first.end() - 1);
+  for (std::uint32_t p = 0; p < s.pieces.size(); ++p) {
+    if (s.pieces[p].source < nv) at[fill[s.pieces[p].source]++] = p;
+    if (s.pieces[p].target < nv) at[fill[s.pieces[p].target]++] = p;
+  }
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    const auto begin = at.begin() + first[v];
+    const auto end = std::unique(begin, at.begin() + first[v + 1]);  // already increasing
+    for (auto i = begin; i != end; ++i) {
+      for (auto j = i + 1; j != end; ++j) s.contact_adjacency.push_back({*i, *j, v});
     }
   }
   std::size_t nfree = 0, ncontact = 0;
