@@ -108,11 +108,32 @@ Tri inside(Vec2 p, const std::vector<Vec2>& poly, double E) {
 // Whether closed polygons a (vertices within E) and b (exact) intersect, for
 // a placement off every candidate (so the exact answer is overlap or a
 // positive distance).
+//   The answer depends only on the set of edge-pair relations (a crossing
+// decides, else an uncertain pair, else the point-in-polygon tests), so the
+// pairs may be visited in any order, and an edge of b whose bounding box is
+// apart from a's by more than 2E is skipped: relate() would find every pair
+// with it disjoint by the same comparison (a's extremes bound each of its
+// edges', and the rounding of + 2E is monotone). Not when a has a
+// non-finite coordinate (min/max would skip a NaN).
 Tri polygons_intersect(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double E) {
+  double ax0 = a.front().x, ax1 = ax0, ay0 = a.front().y, ay1 = ay0;
+  bool finite = true;
+  for (const Vec2& v : a) {
+    ax0 = std::min(ax0, v.x);
+    ax1 = std::max(ax1, v.x);
+    ay0 = std::min(ay0, v.y);
+    ay1 = std::max(ay1, v.y);
+    finite = finite && std::isfinite(v.x) && std::isfinite(v.y);
+  }
   bool all_disjoint = true;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    for (std::size_t j = 0; j < b.size(); ++j) {
-      const Rel r = relate(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()], E, nullptr);
+  for (std::size_t j = 0; j < b.size(); ++j) {
+    const Vec2 q0 = b[j], q1 = b[(j + 1) % b.size()];
+    if (finite && (ax1 + 2 * E < std::min(q0.x, q1.x) || std::max(q0.x, q1.x) + 2 * E < ax0 ||
+                   ay1 + 2 * E < std::min(q0.y, q1.y) || std::max(q0.y, q1.y) + 2 * E < ay0)) {
+      continue;
+    }
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const Rel r = relate(a[i], a[(i + 1) % a.size()], q0, q1, E, nullptr);
       if (r == Rel::cross) return Tri::yes;
       if (r == Rel::uncertain) all_disjoint = false;
     }
@@ -200,6 +221,13 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
     return e[0] * nb_total + b_offset[e[1]] + e[2];
   };
 
+  // Which vertices of the B_k are convex (by end slot offset), decided once.
+  std::vector<char> b_convex(nb_total);
+  for (std::size_t k = 0; k < task.statics.size(); ++k) {
+    const std::vector<Vec2>& b = task.statics[k].vertices;
+    for (std::size_t j = 0; j < b.size(); ++j) b_convex[b_offset[k] + j] = convex(b, j);
+  }
+
   std::vector<Cand> cands;
   cands.reserve(2 * na * nb_total);  // at most one type-A and one type-B per (i, j)
   const auto add = [&](Contact c, Tri ok, Vec2 s, Vec2 t, std::array<std::uint32_t, 3> e0,
@@ -226,7 +254,7 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
       const std::vector<Vec2>& b = task.statics[k].vertices;
       const std::uint32_t nb = static_cast<std::uint32_t>(b.size());
       for (std::uint32_t j = 0; j < nb; ++j) {
-        if (!convex(b, j)) continue;
+        if (!b_convex[b_offset[k] + j]) continue;
         const Vec2 n1 = edge_normal(b, (j + nb - 1) % nb), n2 = edge_normal(b, j);
         const auto bound = [&](Vec2 n) {
           return kSafety * (gamma(2) * (std::fabs(n.x * uu.y) + std::fabs(n.y * uu.x) +
