@@ -101,6 +101,7 @@ class Decomposer {
       used[p.source] = used[p.target] = 1;
     }
     std::vector<std::uint32_t> ids;
+    ids.reserve(s_.vertices.size());
     for (std::uint32_t v = 0; v < used.size(); ++v) {
       if (!used[v]) continue;
       if (!std::isfinite(vx(v).p.x) || !std::isfinite(vx(v).p.y) || !std::isfinite(vx(v).err)) {
@@ -117,15 +118,21 @@ class Decomposer {
     std::sort(ids.begin(), ids.end(),
               [&](std::uint32_t a, std::uint32_t b) { return key_tuple(a) < key_tuple(b); });
     wall_of_.assign(s_.vertices.size(), -1);
-    for (std::uint32_t v : ids) {
-      if (!s_.walls.empty() && keys_[s_.walls.back().vertices.front()] == keys_[v]) {
-        Wall& w = s_.walls.back();
-        w.vertices.push_back(v);
+    // A wall per run of vertices whose keys equal the run's first, its
+    // vertex list allocated once.
+    s_.walls.reserve(ids.size());
+    for (std::size_t n = 0; n < ids.size();) {
+      std::size_t end = n + 1;
+      while (end < ids.size() && keys_[ids[n]] == keys_[ids[end]]) ++end;
+      Wall w{vx(ids[n]).p.x, vx(ids[n]).err,
+             std::vector<std::uint32_t>(ids.begin() + static_cast<std::ptrdiff_t>(n),
+                                        ids.begin() + static_cast<std::ptrdiff_t>(end))};
+      for (const std::uint32_t v : w.vertices) {
         w.err = std::max(w.err, vx(v).err);
-      } else {
-        s_.walls.push_back({vx(v).p.x, vx(v).err, {v}});
+        wall_of_[v] = static_cast<std::int32_t>(s_.walls.size());
       }
-      wall_of_[v] = static_cast<std::int32_t>(s_.walls.size() - 1);
+      s_.walls.push_back(std::move(w));
+      n = end;
     }
     // Consecutive walls must be certainly apart.
     for (std::size_t w = 1; w < s_.walls.size(); ++w) {
@@ -264,6 +271,12 @@ class Decomposer {
     active.reserve(pg_.size());
     gaps.reserve(pg_.size() + 1);
     prev.reserve(pg_.size() + 1);
+    // A capacity guess only (the counts are known after the sweep): as many
+    // cells as pieces plus one, twice as many G_free arcs.
+    s_.cells.reserve(pg_.size() + 1);
+    cell_left_.reserve(pg_.size() + 1);
+    cell_right_.reserve(pg_.size() + 1);
+    s_.free_adjacency.reserve(2 * pg_.size() + 2);
     for (std::size_t sl = 0; sl <= m; ++sl) {
       const bool left_inf = sl == 0, right_inf = sl == m;
       double xm = 0.0;
@@ -425,11 +438,15 @@ class Decomposer {
   }
 };
 
-// Connected components of n nodes joined by arcs (union–find).
-template <class Arcs, class Ends>
-std::vector<std::uint32_t> components(std::size_t n, const Arcs& arcs, Ends ends,
-                                      std::size_t& count) {
-  std::vector<std::uint32_t> parent(n);
+// Connected components of n nodes joined by arcs (union–find), numbered in
+// order of their smallest node; returns their count and calls
+// number(x, component of x) for every node x in increasing order. A root is
+// always the smallest node of its set (a union links the larger root to the
+// smaller), so a node is its set's first iff it is its own root.
+template <class Arcs, class Ends, class Number>
+std::size_t components(std::size_t n, const Arcs& arcs, Ends ends, Number number,
+                       std::vector<std::uint32_t>& parent) {
+  parent.resize(n);
   std::iota(parent.begin(), parent.end(), 0u);
   const auto find = [&](std::uint32_t x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -440,14 +457,12 @@ std::vector<std::uint32_t> components(std::size_t n, const Arcs& arcs, Ends ends
     const std::uint32_t ra = find(a), rb = find(b);
     if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
   }
-  std::vector<std::uint32_t> comp(n), id(n, UINT32_MAX);
-  count = 0;
+  std::size_t count = 0;
   for (std::uint32_t x = 0; x < n; ++x) {
     const std::uint32_t r = find(x);
-    if (id[r] == UINT32_MAX) id[r] = static_cast<std::uint32_t>(count++);
-    comp[x] = id[r];
+    number(x, r, r == x ? static_cast<std::uint32_t>(count++) : UINT32_MAX);
   }
-  return comp;
+  return count;
 }
 
 }  // namespace
@@ -480,16 +495,18 @@ void decompose_free(Slice& s, const std::vector<XKey>& keys) {
       for (auto j = i + 1; j != end; ++j) s.contact_adjacency.push_back({*i, *j, v});
     }
   }
-  std::size_t nfree = 0, ncontact = 0;
-  const auto comp = components(
+  // number(x, root, new id or UINT32_MAX): a root r < x is numbered already.
+  std::vector<std::uint32_t>& parent = first;  // reused
+  s.free_components = components(
       s.cells.size(), s.free_adjacency, [](const FreeAdjacency& a) { return std::pair(a.a, a.b); },
-      nfree);
-  for (std::size_t c = 0; c < s.cells.size(); ++c) s.cells[c].component = comp[c];
-  s.free_components = nfree;
-  components(
+      [&](std::uint32_t x, std::uint32_t r, std::uint32_t id) {
+        s.cells[x].component = r == x ? id : s.cells[r].component;
+      },
+      parent);
+  s.contact_components = components(
       s.pieces.size(), s.contact_adjacency,
-      [](const ContactAdjacency& a) { return std::pair(a.a, a.b); }, ncontact);
-  s.contact_components = ncontact;
+      [](const ContactAdjacency& a) { return std::pair(a.a, a.b); },
+      [](std::uint32_t, std::uint32_t, std::uint32_t) {}, parent);
 }
 
 }  // namespace gur::fast::slice_detail
