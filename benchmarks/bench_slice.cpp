@@ -10,6 +10,10 @@
 // rotation the exact slice and CGAL use (its rounded cosine and sine).
 // Issue 6's target: BM_FloatSlice_* at least 100 times faster than
 // BM_CgalMinkowski_ReducedConvolution_* (CGAL's default minkowski_sum_2).
+// minkowski_sum_2 computes the boundary only; BM_FloatSliceBoundary_* is the
+// like-for-like figure: the float slice's C_contact (candidates, crossings,
+// pieces with their contacts, G_contact) without the vertical decomposition
+// of C_free (SliceOptions::decompose_free = false).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -89,6 +93,14 @@ void float_slice(benchmark::State& state, const SliceInput& in) {
   }
 }
 
+void float_slice_boundary(benchmark::State& state, const SliceInput& in) {
+  const fast::SliceOptions boundary_only{.decompose_free = false};
+  for (auto _ : state) {
+    fast::Slice s = fast::compute_slice(in.task, in.rotation.r, in.rotation.err, boundary_only);
+    benchmark::DoNotOptimize(s);
+  }
+}
+
 void float_slice_libm(benchmark::State& state, const SliceInput& in) {
   const double phi = in.t.phi();
   for (auto _ : state) {
@@ -132,6 +144,7 @@ const SliceInput& star03() {
 // --- the peg-in-hole at φ = 0.05 (t = 23999/959760): generic, certified.
 void BM_FloatSlice_Peg_Phi005(benchmark::State& st) { float_slice(st, peg005()); }
 void BM_FloatSlice_Peg_Phi005_Libm(benchmark::State& st) { float_slice_libm(st, peg005()); }
+void BM_FloatSliceBoundary_Peg_Phi005(benchmark::State& st) { float_slice_boundary(st, peg005()); }
 void BM_ExactSlice_Peg_Phi005(benchmark::State& st) { exact_slice(st, peg005()); }
 void BM_CgalMinkowski_ReducedConvolution_Peg_Phi005(benchmark::State& st) {
   cgal_minkowski(st, peg005(), exact::MinkowskiStrategy::reduced_convolution);
@@ -147,17 +160,22 @@ void BM_CgalMinkowski_SmallSideAngleBisector_Peg_Phi005(benchmark::State& st) {
 }
 // --- the peg-in-hole at φ = 0: edges along edges, the float slice says uncertain.
 void BM_FloatSlice_Peg_Phi0(benchmark::State& st) { float_slice(st, peg0()); }
+void BM_FloatSliceBoundary_Peg_Phi0(benchmark::State& st) { float_slice_boundary(st, peg0()); }
 void BM_ExactSlice_Peg_Phi0(benchmark::State& st) { exact_slice(st, peg0()); }
 void BM_CgalMinkowski_ReducedConvolution_Peg_Phi0(benchmark::State& st) {
   cgal_minkowski(st, peg0(), exact::MinkowskiStrategy::reduced_convolution);
 }
 // --- a convex pair and a non-convex pair.
 void BM_FloatSlice_Convex_Phi03(benchmark::State& st) { float_slice(st, convex03()); }
+void BM_FloatSliceBoundary_Convex_Phi03(benchmark::State& st) {
+  float_slice_boundary(st, convex03());
+}
 void BM_ExactSlice_Convex_Phi03(benchmark::State& st) { exact_slice(st, convex03()); }
 void BM_CgalMinkowski_ReducedConvolution_Convex_Phi03(benchmark::State& st) {
   cgal_minkowski(st, convex03(), exact::MinkowskiStrategy::reduced_convolution);
 }
 void BM_FloatSlice_Star8_Phi03(benchmark::State& st) { float_slice(st, star03()); }
+void BM_FloatSliceBoundary_Star8_Phi03(benchmark::State& st) { float_slice_boundary(st, star03()); }
 void BM_ExactSlice_Star8_Phi03(benchmark::State& st) { exact_slice(st, star03()); }
 void BM_CgalMinkowski_ReducedConvolution_Star8_Phi03(benchmark::State& st) {
   cgal_minkowski(st, star03(), exact::MinkowskiStrategy::reduced_convolution);
@@ -182,18 +200,22 @@ void BM_ExactPartition_Peg(benchmark::State& st) {
 
 BENCHMARK(BM_FloatSlice_Peg_Phi005)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FloatSlice_Peg_Phi005_Libm)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FloatSliceBoundary_Peg_Phi005)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ExactSlice_Peg_Phi005)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CgalMinkowski_ReducedConvolution_Peg_Phi005)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CgalMinkowski_FullConvolution_Peg_Phi005)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CgalMinkowski_VerticalDecomposition_Peg_Phi005)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CgalMinkowski_SmallSideAngleBisector_Peg_Phi005)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FloatSlice_Peg_Phi0)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FloatSliceBoundary_Peg_Phi0)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ExactSlice_Peg_Phi0)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CgalMinkowski_ReducedConvolution_Peg_Phi0)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FloatSlice_Convex_Phi03)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FloatSliceBoundary_Convex_Phi03)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ExactSlice_Convex_Phi03)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CgalMinkowski_ReducedConvolution_Convex_Phi03)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FloatSlice_Star8_Phi03)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FloatSliceBoundary_Star8_Phi03)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ExactSlice_Star8_Phi03)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CgalMinkowski_ReducedConvolution_Star8_Phi03)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FloatPartition_Peg)->Unit(benchmark::kMillisecond);

@@ -180,11 +180,11 @@ struct CrossView {
 
 }  // namespace
 
-Slice compute_slice(const Task& task, double phi) {
-  return compute_slice(task, Rotation::of(phi), kLibmRelative);
+Slice compute_slice(const Task& task, double phi, const SliceOptions& options) {
+  return compute_slice(task, Rotation::of(phi), kLibmRelative, options);
 }
 
-Slice compute_slice(const Task& task, Rotation r, double rho) {
+Slice compute_slice(const Task& task, Rotation r, double rho, const SliceOptions& options) {
   Slice out;
   out.rotation = r;
   out.rotation_err = rho;
@@ -549,7 +549,7 @@ Slice compute_slice(const Task& task, Rotation r, double rho) {
     out.candidates.push_back(c.seg);
     if (c.uncertain) ++out.uncertain_decisions;
   }
-  decompose_free(out, keys);
+  decompose_free(out, keys, options.decompose_free);
   out.uncertain = out.uncertain_decisions > 0;
   return out;
 }

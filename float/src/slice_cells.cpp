@@ -467,11 +467,13 @@ std::size_t components(std::size_t n, const Arcs& arcs, Ends ends, Number number
 
 }  // namespace
 
-void decompose_free(Slice& s, const std::vector<XKey>& keys) {
-  Decomposer d(s, keys);
-  d.run();
-  s.uncertain_cell_decisions += d.uncertain;
-  s.uncertain_decisions += d.uncertain;
+void decompose_free(Slice& s, const std::vector<XKey>& keys, bool cells) {
+  if (cells) {
+    Decomposer d(s, keys);
+    d.run();
+    s.uncertain_cell_decisions += d.uncertain;
+    s.uncertain_decisions += d.uncertain;
+  }
 
   // G_contact: pieces meeting at a vertex. The pieces at vertex v are
   // at[first[v], first[v + 1]), in increasing order (a piece with both ends

@@ -72,7 +72,8 @@ struct XKey {
 // The vertical decomposition of the free interior from the slice's pieces
 // and vertices (float/src/slice_cells.cpp): fills walls, cells,
 // free_adjacency, contact_adjacency and the component counts, and adds its
-// uncertain decisions to the slice's counters.
-void decompose_free(Slice& s, const std::vector<XKey>& keys);
+// uncertain decisions to the slice's counters. With `cells` false, only
+// G_contact (contact_adjacency, contact_components).
+void decompose_free(Slice& s, const std::vector<XKey>& keys, bool cells);
 
 }  // namespace gur::fast::slice_detail

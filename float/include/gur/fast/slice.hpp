@@ -129,12 +129,25 @@ struct Slice {
   std::size_t uncertain_cell_decisions = 0;
 };
 
+/// What compute_slice computes beyond C_contact (candidates, vertices,
+/// pieces, G_contact: always).
+struct SliceOptions {
+  /// The vertical decomposition of C_free: walls, cells, free_adjacency
+  /// (G_free) and free_components. When false these stay empty (0), no
+  /// decision of the decomposition is taken, and uncertain_cell_decisions is
+  /// 0; everything else is exactly what the full slice has, except that
+  /// `uncertain` and uncertain_decisions then count the boundary's decisions
+  /// only (the full slice's uncertain_decisions − uncertain_cell_decisions).
+  bool decompose_free = true;
+};
+
 /// The slice at orientation φ (cos and sin from libm, within kLibmRelative).
 /// Precondition: a valid task (fast::validate without errors).
-Slice compute_slice(const Task& task, double phi);
+Slice compute_slice(const Task& task, double phi, const SliceOptions& options = {});
 /// The slice at the rotation (c, s), where |c − cos φ|, |s − sin φ| ≤
 /// rotation_err for the intended φ (e.g. the rounded exact cosine and sine of
 /// a rational t = tan(φ/2)).
-Slice compute_slice(const Task& task, Rotation r, double rotation_err);
+Slice compute_slice(const Task& task, Rotation r, double rotation_err,
+                    const SliceOptions& options = {});
 
 }  // namespace gur::fast
