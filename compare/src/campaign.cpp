@@ -67,7 +67,57 @@ bool Report::failed_any() const noexcept {
   for (const Tally& t : quantities) {
     if (t.violations > 0 || t.soundness_failures > 0) return true;
   }
-  return failed_cases > 0;
+  return failed_cases > 0 || slices.failed_any();
+}
+
+void SliceFamilyTally::merge(const SliceFamilyTally& o) noexcept {
+  cases += o.cases;
+  uncertain_cases += o.uncertain_cases;
+  failed_cases += o.failed_cases;
+  checks += o.checks;
+  uncertain_checks += o.uncertain_checks;
+}
+
+namespace {
+
+bool slice_case_before(const FailedSliceCase& a, const FailedSliceCase& b) {
+  return a.kind != b.kind ? a.kind < b.kind : a.index < b.index;
+}
+
+}  // namespace
+
+void SliceCampaignPart::add(const SliceCampaignCase& c, const SliceReport& r) {
+  (c.kind == SliceCaseKind::slice ? slice_cases_run : partition_cases_run) += 1;
+  for (std::size_t q = 0; q < kSliceQuantityCount; ++q) quantities[q].merge(r.counts[q]);
+  const SliceCount t = r.total();
+  SliceFamilyTally& f = families[static_cast<std::size_t>(c.family)];
+  ++f.cases;
+  f.checks += t.checks;
+  f.uncertain_checks += t.uncertain;
+  f.uncertain_cases += t.uncertain > 0 ? 1 : 0;
+  if (!r.ok()) {
+    ++f.failed_cases;
+    ++failed_cases;
+    FailedSliceCase fc{c.kind, c.index, c.family,
+                       c.kind == SliceCaseKind::slice ? c.t.str() : std::string(), r.violations};
+    if (r.violation_count > r.violations.size()) {
+      fc.findings.push_back(strf(
+          "(%llu more)", static_cast<unsigned long long>(r.violation_count - r.violations.size())));
+    }
+    failed.insert(std::upper_bound(failed.begin(), failed.end(), fc, slice_case_before),
+                  std::move(fc));
+    if (failed.size() > kMaxReportedFailures) failed.resize(kMaxReportedFailures);
+  }
+}
+
+SliceCount SliceCampaignPart::total() const noexcept {
+  SliceCount t;
+  for (const SliceCount& c : quantities) t.merge(c);
+  return t;
+}
+
+bool SliceCampaignPart::failed_any() const noexcept {
+  return failed_cases > 0 || total().violations > 0;
 }
 
 Tally Report::total() const noexcept {
@@ -79,6 +129,16 @@ Tally Report::total() const noexcept {
 bool Report::complete() const noexcept { return shards.size() == shard_count; }
 
 std::optional<std::string> Report::merge(const Report& o) {
+  if (o.slices.slice_cases != slices.slice_cases ||
+      o.slices.partition_cases != slices.partition_cases) {
+    return strf(
+        "the reports are of different campaigns (%llu slice and %llu partition cases against %llu "
+        "and %llu)",
+        static_cast<unsigned long long>(slices.slice_cases),
+        static_cast<unsigned long long>(slices.partition_cases),
+        static_cast<unsigned long long>(o.slices.slice_cases),
+        static_cast<unsigned long long>(o.slices.partition_cases));
+  }
   if (o.seed != seed || o.cases != cases || o.shard_count != shard_count) {
     return strf(
         "the reports are of different campaigns (seed %llu, %llu cases, %u shards against seed "
@@ -110,6 +170,19 @@ std::optional<std::string> Report::merge(const Report& o) {
   wall_seconds += o.wall_seconds;
   cpu_seconds += o.cpu_seconds;
   max_wall_seconds = std::max(max_wall_seconds, o.max_wall_seconds);
+  SliceCampaignPart& sp = slices;
+  const SliceCampaignPart& so = o.slices;
+  sp.slice_cases_run += so.slice_cases_run;
+  sp.partition_cases_run += so.partition_cases_run;
+  for (std::size_t q = 0; q < kSliceQuantityCount; ++q) sp.quantities[q].merge(so.quantities[q]);
+  for (std::size_t f = 0; f < kSliceFamilyCount; ++f) sp.families[f].merge(so.families[f]);
+  sp.failed.insert(sp.failed.end(), so.failed.begin(), so.failed.end());
+  std::sort(sp.failed.begin(), sp.failed.end(), slice_case_before);
+  if (sp.failed.size() > kMaxReportedFailures) sp.failed.resize(kMaxReportedFailures);
+  sp.failed_cases += so.failed_cases;
+  sp.wall_seconds += so.wall_seconds;
+  sp.cpu_seconds += so.cpu_seconds;
+  sp.max_wall_seconds = std::max(sp.max_wall_seconds, so.max_wall_seconds);
   return std::nullopt;
 }
 
@@ -120,7 +193,21 @@ double process_cpu_seconds() noexcept {
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-Report run_campaign(const CampaignOptions& opt, const CaseObserver& observer) {
+namespace {
+
+// CPU seconds of this process and of its waited-for children (the
+// Minkowski checks run CGAL in forked children).
+double cpu_with_children() noexcept {
+  rusage u{};
+  if (getrusage(RUSAGE_CHILDREN, &u) != 0) return process_cpu_seconds();
+  return process_cpu_seconds() + static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+}  // namespace
+
+Report run_campaign(const CampaignOptions& opt, const CaseObserver& observer,
+                    const SliceCaseObserver& slice_observer) {
   Report r;
   r.seed = opt.seed;
   r.cases = opt.cases;
@@ -139,6 +226,31 @@ Report run_campaign(const CampaignOptions& opt, const CaseObserver& observer) {
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.cpu_seconds = process_cpu_seconds() - c0;
   r.max_wall_seconds = r.wall_seconds;
+
+  SliceCampaignPart& sp = r.slices;
+  sp.slice_cases = opt.slices;
+  sp.partition_cases = opt.partitions;
+  const auto s0 = std::chrono::steady_clock::now();
+  const double sc0 = cpu_with_children();
+  for (const SliceCaseKind kind : {SliceCaseKind::slice, SliceCaseKind::partition}) {
+    const std::uint64_t n = kind == SliceCaseKind::slice ? opt.slices : opt.partitions;
+    for (std::uint64_t i = opt.shard; i < n; i += r.shard_count) {
+      const SliceCampaignCase c = generate_slice_case(opt.seed, kind, i);
+      const SliceReport res = check_slice_case(c);
+      sp.add(c, res);
+      sp.wall_seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+      sp.cpu_seconds = cpu_with_children() - sc0;
+      if (slice_observer) slice_observer(c, res, r);
+    }
+  }
+  // A shard without slice or partition cases reports no time for them
+  // (its report's content stays what it was before they existed).
+  if (sp.slice_cases_run + sp.partition_cases_run > 0) {
+    sp.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+    sp.cpu_seconds = cpu_with_children() - sc0;
+    sp.max_wall_seconds = sp.wall_seconds;
+  }
   return r;
 }
 
@@ -147,6 +259,55 @@ namespace {
 std::string ratio_text(const Tally& t) {
   if (t.certified + t.violations == 0) return "-";
   return strf("%.3g", t.worst_ratio);
+}
+
+}  // namespace
+
+namespace {
+
+std::string format_slice_part(const Report& r) {
+  const SliceCampaignPart& sp = r.slices;
+  if (sp.slice_cases == 0 && sp.partition_cases == 0) return {};
+  const auto ull = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+  std::string s = strf(
+      "\nslice and partition cross-check (float against exact): %llu slice cases, %llu partition "
+      "cases, %llu and %llu run\n\n",
+      ull(sp.slice_cases), ull(sp.partition_cases), ull(sp.slice_cases_run),
+      ull(sp.partition_cases_run));
+  s += strf("%-20s %12s %12s %10s %10s\n", "quantity", "checks", "certified", "uncertain",
+            "violations");
+  const auto row = [&](const std::string& name, const SliceCount& c) {
+    s += strf("%-20s %12llu %12llu %10llu %10llu\n", name.c_str(), ull(c.checks), ull(c.certified),
+              ull(c.uncertain), ull(c.violations));
+  };
+  for (std::size_t q = 0; q < kSliceQuantityCount; ++q) {
+    row(std::string(slice_quantity_name(static_cast<SliceQuantity>(q))), sp.quantities[q]);
+  }
+  row("total", sp.total());
+  s += strf("\n%-16s %10s %12s %10s %12s %12s\n", "family", "cases", "uncertain", "failed",
+            "checks", "uncertain");
+  for (std::size_t f = 0; f < kSliceFamilyCount; ++f) {
+    const SliceFamilyTally& t = sp.families[f];
+    s += strf("%-16s %10llu %12llu %10llu %12llu %12llu\n",
+              std::string(slice_family_name(static_cast<SliceFamily>(f))).c_str(), ull(t.cases),
+              ull(t.uncertain_cases), ull(t.failed_cases), ull(t.checks), ull(t.uncertain_checks));
+  }
+  if (!sp.failed.empty()) {
+    s += strf(
+        "\nfailed slice and partition cases: %llu (first %zu below; each written as a gur "
+        "eval query)\n",
+        ull(sp.failed_cases), sp.failed.size());
+    for (const FailedSliceCase& f : sp.failed) {
+      s += strf("  %s case %llu (%s%s%s)\n", std::string(slice_case_kind_name(f.kind)).c_str(),
+                ull(f.index), std::string(slice_family_name(f.family)).c_str(),
+                f.t.empty() ? "" : ", t = ", f.t.c_str());
+      for (const std::string& x : f.findings) s += "    " + x + "\n";
+    }
+  }
+  const std::uint64_t run = sp.slice_cases_run + sp.partition_cases_run;
+  s += strf("\nslice time: %.1f s wall, %.1f s CPU: %.1f ms CPU per case\n", sp.max_wall_seconds,
+            sp.cpu_seconds, run > 0 ? 1e3 * sp.cpu_seconds / static_cast<double>(run) : 0.0);
+  return s;
 }
 
 }  // namespace
@@ -213,6 +374,7 @@ std::string format_report(const Report& r) {
   const double rate = r.cpu_seconds > 0 ? static_cast<double>(r.cases_run) / r.cpu_seconds : 0.0;
   s += strf("\ntime: %.1f s wall, %.1f s CPU: %.1f cases per CPU-second\n", r.max_wall_seconds,
             r.cpu_seconds, rate);
+  s += format_slice_part(r);
   s += r.failed_any() ? "result: FAILED (violations or soundness failures)\n"
                       : "result: no violation, no soundness failure\n";
   return s;

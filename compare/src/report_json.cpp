@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <exception>
 
+#include "gur/io/json.hpp"
 #include "gur/io/query.hpp"
 #include "gur/io/task_io.hpp"
 
@@ -43,6 +44,56 @@ OJ generator_json(const GeneratorTally& g) {
             {"steps_compared", g.steps_compared},
             {"steps_skipped", g.steps_skipped},
             {"retried_cases", g.retried_cases}};
+}
+
+OJ slice_count_json(const SliceCount& c) {
+  return OJ{{"checks", c.checks},
+            {"certified", c.certified},
+            {"uncertain", c.uncertain},
+            {"violations", c.violations}};
+}
+
+OJ slices_json(const SliceCampaignPart& sp) {
+  OJ q = OJ::object();
+  for (std::size_t i = 0; i < kSliceQuantityCount; ++i) {
+    q[std::string(slice_quantity_name(static_cast<SliceQuantity>(i)))] =
+        slice_count_json(sp.quantities[i]);
+  }
+  OJ f = OJ::object();
+  for (std::size_t i = 0; i < kSliceFamilyCount; ++i) {
+    const SliceFamilyTally& t = sp.families[i];
+    f[std::string(slice_family_name(static_cast<SliceFamily>(i)))] = {
+        {"cases", t.cases},
+        {"uncertain_cases", t.uncertain_cases},
+        {"failed_cases", t.failed_cases},
+        {"checks", t.checks},
+        {"uncertain_checks", t.uncertain_checks}};
+  }
+  OJ failed = OJ::array();
+  for (const FailedSliceCase& c : sp.failed) {
+    failed.push_back({{"kind", slice_case_kind_name(c.kind)},
+                      {"index", c.index},
+                      {"family", slice_family_name(c.family)},
+                      {"t", c.t},
+                      {"findings", c.findings}});
+  }
+  const std::uint64_t run = sp.slice_cases_run + sp.partition_cases_run;
+  return OJ{
+      {"slice_cases", sp.slice_cases},
+      {"partition_cases", sp.partition_cases},
+      {"slice_cases_run", sp.slice_cases_run},
+      {"partition_cases_run", sp.partition_cases_run},
+      {"result", sp.failed_any() ? "failed" : "ok"},
+      {"total", slice_count_json(sp.total())},
+      {"quantities", q},
+      {"families", f},
+      {"failed_cases", sp.failed_cases},
+      {"failed", failed},
+      {"timing",
+       {{"wall_seconds", sp.wall_seconds},
+        {"max_wall_seconds", sp.max_wall_seconds},
+        {"cpu_seconds", sp.cpu_seconds},
+        {"cpu_seconds_per_case", run > 0 ? sp.cpu_seconds / static_cast<double>(run) : 0.0}}}};
 }
 
 // Reading: every key is required, with the type written.
@@ -92,6 +143,89 @@ struct Reader {
   }
 };
 
+void read_slices(Reader& rd, const J& j, SliceCampaignPart& sp) {
+  const std::string p = "slices";
+  sp.slice_cases = rd.count(j, "slice_cases", p);
+  sp.partition_cases = rd.count(j, "partition_cases", p);
+  sp.slice_cases_run = rd.count(j, "slice_cases_run", p);
+  sp.partition_cases_run = rd.count(j, "partition_cases_run", p);
+  const auto read_count = [&](const J& t, const std::string& path, SliceCount& c) {
+    c.checks = rd.count(t, "checks", path);
+    c.certified = rd.count(t, "certified", path);
+    c.uncertain = rd.count(t, "uncertain", path);
+    c.violations = rd.count(t, "violations", path);
+  };
+  if (const J* q = rd.member(j, "quantities", p); q != nullptr) {
+    for (std::size_t i = 0; i < kSliceQuantityCount && rd.ok; ++i) {
+      const std::string name(slice_quantity_name(static_cast<SliceQuantity>(i)));
+      const J* t = rd.member(*q, name.c_str(), p + ".quantities");
+      if (t == nullptr) break;
+      read_count(*t, p + ".quantities." + name, sp.quantities[i]);
+    }
+  }
+  if (const J* f = rd.member(j, "families", p); f != nullptr) {
+    for (std::size_t i = 0; i < kSliceFamilyCount && rd.ok; ++i) {
+      const std::string name(slice_family_name(static_cast<SliceFamily>(i)));
+      const J* t = rd.member(*f, name.c_str(), p + ".families");
+      if (t == nullptr) break;
+      const std::string fp = p + ".families." + name;
+      SliceFamilyTally& x = sp.families[i];
+      x.cases = rd.count(*t, "cases", fp);
+      x.uncertain_cases = rd.count(*t, "uncertain_cases", fp);
+      x.failed_cases = rd.count(*t, "failed_cases", fp);
+      x.checks = rd.count(*t, "checks", fp);
+      x.uncertain_checks = rd.count(*t, "uncertain_checks", fp);
+    }
+  }
+  sp.failed_cases = rd.count(j, "failed_cases", p);
+  if (const J* fs = rd.member(j, "failed", p); fs != nullptr) {
+    if (!fs->is_array()) {
+      rd.fail(p + ".failed: expected an array");
+      return;
+    }
+    const std::string fp = p + ".failed[]";
+    for (const J& f : *fs) {
+      FailedSliceCase c;
+      const std::string kind = rd.text(f, "kind", fp);
+      if (kind == "slice") {
+        c.kind = SliceCaseKind::slice;
+      } else if (kind == "partition") {
+        c.kind = SliceCaseKind::partition;
+      } else if (rd.ok) {
+        rd.fail(fp + ".kind: expected \"slice\" or \"partition\"");
+      }
+      c.index = rd.count(f, "index", fp);
+      const std::string family = rd.text(f, "family", fp);
+      bool known = false;
+      for (std::size_t i = 0; i < kSliceFamilyCount; ++i) {
+        if (slice_family_name(static_cast<SliceFamily>(i)) == family) {
+          c.family = static_cast<SliceFamily>(i);
+          known = true;
+        }
+      }
+      if (!known && rd.ok) rd.fail(fp + ".family: unknown family");
+      c.t = rd.text(f, "t", fp);
+      if (const J* xs = rd.member(f, "findings", fp); xs != nullptr) {
+        if (!xs->is_array()) rd.fail(fp + ".findings: expected an array");
+        for (const J& x : *xs) {
+          if (!x.is_string()) {
+            rd.fail(fp + ".findings[]: expected a string");
+            break;
+          }
+          c.findings.push_back(x.get<std::string>());
+        }
+      }
+      if (!rd.ok) return;
+      sp.failed.push_back(std::move(c));
+    }
+  }
+  if (const J* t = rd.member(j, "timing", p); t != nullptr) {
+    sp.wall_seconds = rd.real(*t, "wall_seconds", p + ".timing");
+    sp.max_wall_seconds = rd.real(*t, "max_wall_seconds", p + ".timing");
+    sp.cpu_seconds = rd.real(*t, "cpu_seconds", p + ".timing");
+  }
+}
+
 }  // namespace
 
 std::string report_to_json(const Report& r, int indent) {
@@ -130,6 +264,7 @@ std::string report_to_json(const Report& r, int indent) {
                   {"failed", cases_json(r.failed)},
                   {"unresolved_cases", r.unresolved_cases},
                   {"unresolved", cases_json(r.unresolved)},
+                  {"slices", slices_json(r.slices)},
                   {"timing",
                    {{"wall_seconds", r.wall_seconds},
                     {"max_wall_seconds", r.max_wall_seconds},
@@ -239,6 +374,9 @@ std::optional<Report> report_from_json(std::string_view text, std::string& error
     r.max_wall_seconds = rd.real(*t, "max_wall_seconds", "timing");
     r.cpu_seconds = rd.real(*t, "cpu_seconds", "timing");
   }
+  // "slices" (the slice and partition cross-check) is absent from the
+  // reports of campaigns that predate it: then no such case was run.
+  if (rd.ok && doc.contains("slices")) read_slices(rd, doc.at("slices"), r.slices);
   if (!rd.ok) return std::nullopt;
   if (r.shard_count == 0) {
     error = "shard_count: must be at least 1";
@@ -249,6 +387,79 @@ std::optional<Report> report_from_json(std::string_view text, std::string& error
 
 std::string case_to_query(const Case& c, int indent) {
   return gur::io::estimate_query_to_json(c.task, {c.contact, c.observations}).dump(indent);
+}
+
+std::string slice_case_to_query(const SliceCampaignCase& c, int indent) {
+  OJ body = OJ::object();
+  if (c.kind == SliceCaseKind::slice) body["t"] = c.t.str();
+  return OJ{{"task", OJ::parse(gur::io::task_to_json(c.task).dump())},
+            {std::string(slice_case_kind_name(c.kind)), body}}
+      .dump(indent);
+}
+
+std::optional<SliceCampaignCase> slice_case_from_query(std::string_view text, std::string& error) {
+  std::vector<fast::Diagnostic> ds;
+  const auto env = gur::io::parse_query(text, ds);
+  if (!env || fast::has_errors(ds)) {
+    error = "the query was refused";
+    for (const fast::Diagnostic& d : ds) {
+      if (d.severity == fast::Severity::error) {
+        error = d.path + ": " + d.message;
+        break;
+      }
+    }
+    return std::nullopt;
+  }
+  SliceCampaignCase c;
+  c.task = env->task;
+  if (env->kind == gur::io::QueryKind::partition) {
+    c.kind = SliceCaseKind::partition;
+    if (!env->body.is_object() || !env->body.empty()) {
+      error = env->body_path + ": a partition query is {\"partition\": {}}";
+      return std::nullopt;
+    }
+    return c;
+  }
+  if (env->kind != gur::io::QueryKind::slice) {
+    error = "not a slice or partition query";
+    return std::nullopt;
+  }
+  c.kind = SliceCaseKind::slice;
+  c.minkowski = true;
+  const J& b = env->body;
+  const std::string& p = env->body_path;
+  if (!b.is_object() || b.contains("phi") == b.contains("t")) {
+    error = p + ": expected {\"t\": \"p/q\"} or {\"phi\": radians}";
+    return std::nullopt;
+  }
+  for (auto it = b.begin(); it != b.end(); ++it) {
+    if (it.key() != "phi" && it.key() != "t" && it.key() != "tolerance") {
+      error = p + "." + it.key() + ": unknown key (expected one of phi, t, tolerance)";
+      return std::nullopt;
+    }
+  }
+  try {
+    if (b.contains("t")) {
+      if (!b.at("t").is_string()) {
+        error = p + ".t: expected a string \"p/q\", a decimal or \"inf\"";
+        return std::nullopt;
+      }
+      c.t = exact::HalfAngle::parse(b.at("t").get<std::string>());
+    } else {
+      const J& phi = b.at("phi");
+      const J tol = b.value("tolerance", J(1e-12));
+      if (!phi.is_number() || !std::isfinite(phi.get<double>()) || !tol.is_number() ||
+          !(tol.get<double>() > 0) || !std::isfinite(tol.get<double>())) {
+        error = p + ": expected a finite phi and a positive finite tolerance";
+        return std::nullopt;
+      }
+      c.t = exact::HalfAngle::near(phi.get<double>(), tol.get<double>());
+    }
+  } catch (const std::exception& e) {
+    error = p + ": " + e.what();
+    return std::nullopt;
+  }
+  return c;
 }
 
 std::optional<Case> case_from_query(std::string_view text, std::string& error) {

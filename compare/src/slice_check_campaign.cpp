@@ -262,6 +262,53 @@ SliceCampaignReport slice_campaign(const SliceCampaignOptions& options) {
   return out;
 }
 
+std::string_view slice_case_kind_name(SliceCaseKind k) noexcept {
+  return k == SliceCaseKind::slice ? "slice" : "partition";
+}
+
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+SliceCampaignCase generate_slice_case(std::uint64_t seed, SliceCaseKind kind, std::uint64_t index) {
+  SliceCampaignCase c;
+  c.kind = kind;
+  c.seed = seed;
+  c.index = index;
+  c.family = static_cast<SliceFamily>(index % kSliceFamilyCount);
+  const std::uint64_t k = index / kSliceFamilyCount;
+  // The engine of (seed, kind, index) alone: a shard regenerates its cases
+  // without the others'.
+  Rng rng(splitmix64(splitmix64(seed) ^ (2 * index + static_cast<std::uint64_t>(kind))));
+  if (kind == SliceCaseKind::slice) {
+    SliceCase sc = slice_case(c.family, rng, k);
+    c.task = std::move(sc.task);
+    c.t = sc.t;
+    c.minkowski = k % kSliceMinkowskiEvery == 0;
+  } else {
+    c.task = partition_case(c.family, rng, k);
+  }
+  return c;
+}
+
+std::string slice_case_context(const SliceCampaignCase& c) {
+  return std::string(slice_case_kind_name(c.kind)) + " case " + std::to_string(c.index) + " (" +
+         std::string(slice_family_name(c.family)) + ", seed " + std::to_string(c.seed) + ")";
+}
+
+SliceReport check_slice_case(const SliceCampaignCase& c) {
+  const std::string ctx = slice_case_context(c);
+  if (c.kind == SliceCaseKind::partition) return check_partition(c.task, ctx);
+  return check_slice(c.task, c.t, c.minkowski, ctx);
+}
+
 std::string format_slice_report(const SliceCampaignReport& r) {
   std::ostringstream os;
   const auto row = [&](std::string_view name, const SliceCount& c) {

@@ -15,6 +15,7 @@
 
 #include "gur/compare/crosscheck.hpp"
 #include "gur/compare/generators.hpp"
+#include "gur/compare/slice_check.hpp"
 
 namespace gur::compare {
 
@@ -46,6 +47,57 @@ struct FailedCase {
 
 inline constexpr std::size_t kMaxReportedFailures = 100;
 
+/// Per family of the slice and partition cases: how many, how many had an
+/// uncertain check, how many failed, and their checks.
+struct SliceFamilyTally {
+  std::uint64_t cases = 0;
+  std::uint64_t uncertain_cases = 0;
+  std::uint64_t failed_cases = 0;
+  std::uint64_t checks = 0;
+  std::uint64_t uncertain_checks = 0;
+
+  void merge(const SliceFamilyTally& o) noexcept;
+};
+
+/// A failed slice or partition case: its messages ("slice.pieces: …").
+struct FailedSliceCase {
+  SliceCaseKind kind = SliceCaseKind::slice;
+  std::uint64_t index = 0;
+  SliceFamily family = SliceFamily::peg_in_hole;
+  /// The slice's orientation t = tan(φ/2) ("120/4799", "inf"); empty for a
+  /// partition case.
+  std::string t;
+  std::vector<std::string> findings;
+};
+
+/// The slice and partition cross-check of a campaign (issue 5;
+/// slice_check.hpp): slice cases 0 … slice_cases − 1 and partition cases
+/// 0 … partition_cases − 1 of the seed, sharded like the on-line cases.
+struct SliceCampaignPart {
+  /// The numbers of slice and partition cases of the whole campaign.
+  std::uint64_t slice_cases = 0;
+  std::uint64_t partition_cases = 0;
+  /// Cases actually run.
+  std::uint64_t slice_cases_run = 0;
+  std::uint64_t partition_cases_run = 0;
+  std::array<SliceCount, kSliceQuantityCount> quantities{};
+  std::array<SliceFamilyTally, kSliceFamilyCount> families{};
+  /// The first kMaxReportedFailures failed cases, by kind then index.
+  std::vector<FailedSliceCase> failed;
+  std::uint64_t failed_cases = 0;
+  /// Timing (not deterministic): summed over merged shards, and the
+  /// largest wall time; CPU time includes the forked children that run
+  /// CGAL's Minkowski sums.
+  double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;
+  double max_wall_seconds = 0.0;
+
+  /// Adds one case.
+  void add(const SliceCampaignCase& c, const SliceReport& r);
+  SliceCount total() const noexcept;
+  bool failed_any() const noexcept;
+};
+
 /// The report of a campaign or of shards of one.
 struct Report {
   std::uint64_t seed = 0;
@@ -73,17 +125,22 @@ struct Report {
   double wall_seconds = 0.0;
   double cpu_seconds = 0.0;
   double max_wall_seconds = 0.0;
+  /// The slice and partition cross-check (empty when the campaign ran no
+  /// slice or partition case).
+  SliceCampaignPart slices;
 
   /// Adds one case.
   void add(const Case& c, const CaseResult& r);
-  /// Whether any violation or soundness failure.
+  /// Whether any violation or soundness failure (of the slice and partition
+  /// cases too).
   bool failed_any() const noexcept;
   /// Totals over every quantity.
   Tally total() const noexcept;
   /// Whether every shard of the campaign is in.
   bool complete() const noexcept;
   /// The counts and findings of `o`, a report of other shards of the same
-  /// campaign (same seed, N, M; disjoint shards). Returns an error message
+  /// campaign (same seed, N, M, numbers of slice and partition cases;
+  /// disjoint shards). Returns an error message
   /// (and changes nothing) when they do not belong together.
   std::optional<std::string> merge(const Report& o);
 };
@@ -95,14 +152,24 @@ struct CampaignOptions {
   std::uint32_t shard = 0;
   std::uint32_t shard_count = 1;
   CrossCheckOptions check{};
+  /// Slice and partition cases (generate_slice_case), run after the on-line
+  /// cases; this shard's are those with index ≡ shard (mod shard_count).
+  std::uint64_t slices = 0;
+  std::uint64_t partitions = 0;
 };
 
 /// Called after every case (the CLI draws its progress and writes the
 /// reproducer of each failed case from it).
 using CaseObserver = std::function<void(const Case&, const CaseResult&, const Report&)>;
 
-/// Runs the campaign's shard. Precondition: shard < shard_count.
-Report run_campaign(const CampaignOptions& opt, const CaseObserver& observer = {});
+/// Called after every slice or partition case.
+using SliceCaseObserver =
+    std::function<void(const SliceCampaignCase&, const SliceReport&, const Report&)>;
+
+/// Runs the campaign's shard: its on-line cases, then its slice and
+/// partition cases. Precondition: shard < shard_count.
+Report run_campaign(const CampaignOptions& opt, const CaseObserver& observer = {},
+                    const SliceCaseObserver& slice_observer = {});
 
 /// The report as a readable table (the `gur certify` text output).
 std::string format_report(const Report& r);

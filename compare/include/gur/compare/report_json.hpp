@@ -34,4 +34,15 @@ std::string case_to_query(const Case& c, int indent = 2);
 /// nullopt with the first error as "path: message" in `error`.
 std::optional<Case> case_from_query(std::string_view text, std::string& error);
 
+/// The `gur eval` query of a slice or partition case: {"task": …, "slice":
+/// {"t": "p/q"}} (the exact orientation) or {"task": …, "partition": {}}.
+/// `gur eval` answers it with the exact and float results and their check;
+/// `gur certify --replay` runs the case's whole check again.
+std::string slice_case_to_query(const SliceCampaignCase& c, int indent = 2);
+
+/// A slice or partition case from such a query ("phi" with an optional
+/// "tolerance" is accepted as gur eval does; Minkowski sums are checked);
+/// nullopt with "path: message" in `error` for anything else.
+std::optional<SliceCampaignCase> slice_case_from_query(std::string_view text, std::string& error);
+
 }  // namespace gur::compare

@@ -136,6 +136,39 @@ struct SliceCampaignReport {
 /// Runs every family: deterministic for a seed.
 SliceCampaignReport slice_campaign(const SliceCampaignOptions& options);
 
+/// The slice and partition cases of a certification campaign (`gur certify
+/// --slices N --partitions P`, docs/certification.md §7): each a pure
+/// function of (seed, kind, index), so that a campaign can be sharded by
+/// index and any case regenerated alone. Slice case i is of family
+/// i mod kSliceFamilyCount (its i / kSliceFamilyCount-th case: the peg's
+/// first seven are the fixed orientations 0, 120/4799, ±1, inf, ±1/40);
+/// partition case j likewise (partition 0 is the default peg-in-hole).
+enum class SliceCaseKind : std::uint8_t { slice, partition };
+std::string_view slice_case_kind_name(SliceCaseKind k) noexcept;
+
+struct SliceCampaignCase {
+  SliceCaseKind kind = SliceCaseKind::slice;
+  std::uint64_t seed = 0;
+  std::uint64_t index = 0;
+  SliceFamily family = SliceFamily::peg_in_hole;
+  fast::Task task;
+  /// The orientation of a slice case (unused by a partition case).
+  exact::HalfAngle t;
+  /// Whether a slice case also checks the exact boundary against CGAL's
+  /// Minkowski sums (every kSliceMinkowskiEvery-th case of each family).
+  bool minkowski = false;
+};
+inline constexpr std::uint64_t kSliceMinkowskiEvery = 2;
+
+SliceCampaignCase generate_slice_case(std::uint64_t seed, SliceCaseKind kind, std::uint64_t index);
+
+/// "slice case 7 (holes, seed 1)": the context of the case's messages.
+std::string slice_case_context(const SliceCampaignCase& c);
+
+/// Cross-checks the case: check_slice (with CGAL's Minkowski sums when
+/// c.minkowski) or check_partition.
+SliceReport check_slice_case(const SliceCampaignCase& c);
+
 /// A readable table: one row per quantity (checks, certified, uncertain,
 /// violations), then one per family, then the first violations.
 std::string format_slice_report(const SliceCampaignReport& r);
