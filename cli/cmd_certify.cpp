@@ -3,9 +3,10 @@
 // generated cases; a failed case is written as a `gur eval` query that
 // reproduces it.
 //
-//   gur certify --cases N --seed S [--shard K/M] [--out DIR] [--json] [--report FILE]
+//   gur certify --cases N --seed S [--slices N] [--partitions P] [--shard K/M] [--out DIR]
+//               [--json] [--report FILE]
 //   gur certify --seed S --case I [--out DIR]        one case, regenerated alone
-//   gur certify --replay FILE...                     gur eval estimate queries
+//   gur certify --replay FILE...                     gur eval estimate, slice or partition queries
 //   gur certify --merge FILE...                      the reports of the shards, as one
 // Built only with the exact reference (GUR_HAVE_EXACT).
 #ifdef GUR_HAVE_EXACT
@@ -30,6 +31,9 @@
 #include "gur/compare/crosscheck.hpp"
 #include "gur/compare/generators.hpp"
 #include "gur/compare/report_json.hpp"
+#include "gur/compare/slice_check.hpp"
+#include "gur/io/query.hpp"
+#include "gur/io/task_io.hpp"
 
 namespace gur::cli {
 
@@ -40,6 +44,8 @@ namespace cmp = gur::compare;
 struct CertifyOptions {
   std::uint64_t cases = 1000;
   std::uint64_t seed = 1;
+  std::uint64_t slices = 48;
+  std::uint64_t partitions = 2;
   std::string shard = "0/1";
   std::string out = "certify-failures";
   std::string report;
@@ -98,6 +104,50 @@ std::string write_reproducer(const std::string& out, const cmp::Case& c, const c
     n << ": " << f.detail << '\n';
   }
   return base + ".json";
+}
+
+// The reproducer of a failed slice or partition case: the gur eval query
+// (its answer holds the exact and float results and their check) and a
+// note with the commands that replay it.
+std::string write_slice_reproducer(const std::string& out, const cmp::SliceCampaignCase& c,
+                                   const cmp::SliceReport& r) {
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  const std::string kind(cmp::slice_case_kind_name(c.kind));
+  const std::string base = out + "/" + kind + "-" + std::to_string(c.index);
+  {
+    std::ofstream q(base + ".json");
+    q << cmp::slice_case_to_query(c) << '\n';
+    if (!q) return {};
+  }
+  {
+    std::ofstream t(base + ".task.json");
+    t << gur::io::serialize_task(c.task) << '\n';
+  }
+  std::ofstream n(base + ".txt");
+  n << "gur certify: " << cmp::slice_case_context(c);
+  if (c.kind == cmp::SliceCaseKind::slice) n << ", t = " << c.t.str();
+  n << "\nreplay the whole check:  gur certify --replay " << base << ".json\n"
+    << "the answer with its check: gur eval --input " << base << ".json\n"
+    << "                           gur " << kind << ' ' << base << ".task.json"
+    << (c.kind == cmp::SliceCaseKind::slice ? " --t " + c.t.str() : std::string()) << "\n\n";
+  for (const std::string& v : r.violations) n << v << '\n';
+  return base + ".json";
+}
+
+int replay_slice_case(const std::string& path, const cmp::SliceCampaignCase& c) {
+  const cmp::SliceReport r = cmp::check_slice_case(c);
+  const cmp::SliceCount t = r.total();
+  std::cout << strf(
+      "%s: %s%s%s: %llu checks, %llu certified, %llu uncertain, %llu violations: %s\n",
+      path.c_str(), std::string(cmp::slice_case_kind_name(c.kind)).c_str(),
+      c.kind == cmp::SliceCaseKind::slice ? " at t = " : "",
+      c.kind == cmp::SliceCaseKind::slice ? c.t.str().c_str() : "",
+      static_cast<unsigned long long>(t.checks), static_cast<unsigned long long>(t.certified),
+      static_cast<unsigned long long>(t.uncertain), static_cast<unsigned long long>(t.violations),
+      r.ok() ? "ok" : "FAILED");
+  for (const std::string& v : r.violations) std::cout << "  " << v << '\n';
+  return r.ok() ? kExitOk : kExitFailed;
 }
 
 void print_failures(std::ostream& os, const cmp::Case& c, const cmp::CaseResult& r) {
@@ -164,6 +214,20 @@ int run_replay(const CertifyOptions& o) {
       std::cerr << "gur certify: " << error << '\n';
       return kExitBadInput;
     }
+    // Slice and partition queries replay the slice and partition check.
+    {
+      std::vector<gur::fast::Diagnostic> ds;
+      const auto env = gur::io::parse_query(text, ds);
+      if (env && env->kind != gur::io::QueryKind::estimate) {
+        const auto sc = cmp::slice_case_from_query(text, error);
+        if (!sc) {
+          std::cerr << "gur certify: " << path << ": " << error << '\n';
+          return kExitBadInput;
+        }
+        failed = replay_slice_case(path, *sc) != kExitOk || failed;
+        continue;
+      }
+    }
     const auto c = cmp::case_from_query(text, error);
     if (!c) {
       std::cerr << "gur certify: " << path << ": " << error << '\n';
@@ -221,6 +285,8 @@ int run_campaign(const CertifyOptions& o) {
   c.cases = o.cases;
   c.seed = o.seed;
   c.check = {o.bits, o.max_bits};
+  c.slices = o.slices;
+  c.partitions = o.partitions;
   if (!parse_shard(o.shard, c.shard, c.shard_count)) {
     std::cerr << "gur certify: --shard expects K/M with 0 <= K < M (e.g. 0/2 and 1/2), got \""
               << o.shard << "\"\n";
@@ -260,12 +326,41 @@ int run_campaign(const CertifyOptions& o) {
                 << std::flush;
     }
   };
-  const cmp::Report r = cmp::run_campaign(c, observer);
+  std::size_t slices_written = 0;
+  const std::uint64_t my_slices =
+      (c.slices > c.shard ? (c.slices - c.shard + c.shard_count - 1) / c.shard_count : 0) +
+      (c.partitions > c.shard ? (c.partitions - c.shard + c.shard_count - 1) / c.shard_count : 0);
+  const cmp::SliceCaseObserver slice_observer =
+      [&](const cmp::SliceCampaignCase& k, const cmp::SliceReport& r, const cmp::Report& rep) {
+        const cmp::SliceCampaignPart& sp = rep.slices;
+        if (!r.ok() && slices_written < cmp::kMaxReportedFailures) {
+          const std::string file = write_slice_reproducer(o.out, k, r);
+          if (!file.empty()) ++slices_written;
+          if (tty) std::cerr << '\n';
+          std::cerr << "gur certify: " << cmp::slice_case_context(k) << " failed; reproducer "
+                    << file << '\n';
+        }
+        const std::uint64_t done = sp.slice_cases_run + sp.partition_cases_run;
+        const auto now = std::chrono::steady_clock::now();
+        if (tty && (now - last > std::chrono::milliseconds(250) || done == my_slices)) {
+          last = now;
+          std::cerr << strf("\rcertify: %llu/%llu slice and partition cases, %llu violations   ",
+                            static_cast<unsigned long long>(done),
+                            static_cast<unsigned long long>(my_slices),
+                            static_cast<unsigned long long>(sp.total().violations))
+                    << std::flush;
+        }
+      };
+  const cmp::Report r = cmp::run_campaign(c, observer, slice_observer);
   if (tty) std::cerr << '\n';
   if (!o.quiet) {
-    std::cerr << strf("certify: %llu cases in %.1f s (%.1f CPU s), %s\n",
-                      static_cast<unsigned long long>(r.cases_run), r.wall_seconds, r.cpu_seconds,
-                      r.failed_any() ? "FAILED" : "no violation, no soundness failure");
+    std::cerr << strf(
+        "certify: %llu cases in %.1f s (%.1f CPU s), %llu slice and partition cases in %.1f s "
+        "(%.1f CPU s), %s\n",
+        static_cast<unsigned long long>(r.cases_run), r.wall_seconds, r.cpu_seconds,
+        static_cast<unsigned long long>(r.slices.slice_cases_run + r.slices.partition_cases_run),
+        r.slices.wall_seconds, r.slices.cpu_seconds,
+        r.failed_any() ? "FAILED" : "no violation, no soundness failure");
   }
   return emit(r, o);
 }
@@ -289,22 +384,33 @@ Command add_certify(CLI::App& parent) {
       "certify",
       "Cross-check every float result of the on-line path against the exact reference over "
       "generated cases (docs/certification.md): per quantity, the checks certified, uncertain "
-      "and in violation, the worst error/bound ratio and the soundness failures. Exit 1 on any "
-      "violation or soundness failure, each written as a gur eval query in --out.");
+      "and in violation, the worst error/bound ratio and the soundness failures; then the slice "
+      "and partition cross-check (the float C-slice and C-item list against the exact ones, "
+      "--slices, --partitions). Exit 1 on any violation or soundness failure, each written as a "
+      "gur eval query in --out.");
   cmd->add_option("--cases", o->cases, "Number of cases of the campaign (N)")
+      ->capture_default_str();
+  cmd->add_option("--slices", o->slices,
+                  "Number of slice cases: float C-slices against exact ones, over the families of "
+                  "docs/cell-partition.md section 9.3 (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--partitions", o->partitions,
+                  "Number of partition cases: float C-item lists against exact partitions, "
+                  "0.1-2 s each (0: none)")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of the campaign (S): a case is a function of (S, index)")
       ->capture_default_str();
   cmd->add_option("--shard", o->shard,
-                  "Run only the cases with index = K (mod M), K in [0, M); the reports of all M "
-                  "shards merge with --merge")
+                  "Run only the cases (and the slice and partition cases) with index = K (mod M), "
+                  "K in [0, M); the reports of all M shards merge with --merge")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Directory for the reproducers of failed cases")
       ->capture_default_str();
   cmd->add_option("--report", o->report, "Also write the report as JSON to this file");
   cmd->add_option("--case", o->one_case, "Regenerate and cross-check case I of --seed alone");
   cmd->add_option("--replay", o->replay,
-                  "Cross-check gur eval estimate queries (reproducers) instead of a campaign");
+                  "Cross-check gur eval estimate, slice or partition queries (reproducers) "
+                  "instead of a campaign");
   cmd->add_option("--merge", o->merge,
                   "Merge the JSON reports of the shards of one campaign into one report");
   cmd->add_option("--bits", o->bits, "Precision of the exact reference's first attempt")

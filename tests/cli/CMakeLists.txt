@@ -154,3 +154,37 @@ else()
   gur_cli_test("slice --t needs the exact reference in a float-only build" EXIT 2
     STDERR "needs the exact reference" ARGS slice --t 1/40)
 endif()
+
+# certify: the slice and partition cross-check (docs/certification.md §7)
+if(TARGET gur_exact)
+  set(certify_out ${CMAKE_CURRENT_BINARY_DIR}/certify)
+  gur_cli_test("certify --help lists --slices and --partitions" EXIT 0
+    STDOUT "--slices.*--partitions" ARGS certify --help)
+  gur_cli_test("certify runs the slice and partition cross-check after the on-line rows" EXIT 0
+    STDOUT "beta_max\\.case.*slice and partition cross-check .float against exact.: 12 slice cases, 1 partition cases, 12 and 1 run.*slice\\.pieces.*slice\\.minkowski.*partition\\.items.*peg_in_hole.*degenerate.*slice time.*result: no violation"
+    ARGS certify --cases 20 --slices 12 --partitions 1 --quiet --out ${certify_out})
+  gur_cli_test("certify --slices 0 --partitions 0 leaves the slice part out" EXIT 0
+    STDOUT_NOT "slice and partition cross-check"
+    ARGS certify --cases 10 --slices 0 --partitions 0 --quiet --out ${certify_out})
+  gur_cli_test("certify --json has the slices object" EXIT 0
+    STDOUT ".slices.: [{].*.slice_cases.: 6,.*.partition_cases.: 0,.*.result.: .ok.*.slice\\.pieces.: [{].*.families.*.timing.*.cpu_seconds_per_case"
+    ARGS certify --cases 4 --slices 6 --partitions 0 --json --quiet --out ${certify_out})
+  foreach(k 0 1)
+    gur_cli_test("certify shard ${k}/2 with slices writes its report" EXIT 0
+      ARGS certify --cases 8 --slices 9 --partitions 0 --shard ${k}/2 --quiet
+           --report ${certify_out}-shard${k}.json --out ${certify_out})
+    set_tests_properties("gur_cli: certify shard ${k}/2 with slices writes its report"
+      PROPERTIES FIXTURES_SETUP certify_slice_shards)
+  endforeach()
+  gur_cli_test("certify --merge adds up the slice cases of the shards" EXIT 0
+    STDOUT "seed 1, 8 cases, shards 0,1 of 2, 8 run.*9 slice cases, 0 partition cases, 9 and 0 run.*result: no violation"
+    ARGS certify --merge ${certify_out}-shard0.json ${certify_out}-shard1.json)
+  set_tests_properties("gur_cli: certify --merge adds up the slice cases of the shards"
+    PROPERTIES FIXTURES_REQUIRED certify_slice_shards)
+  gur_cli_test("certify --replay checks a slice query again, Minkowski sums included" EXIT 0
+    STDOUT "slice-query\\.json: slice at t = 23999/959760: .* 0 violations: ok"
+    ARGS certify --replay ${data}/slice-query.json)
+  gur_cli_test("certify --replay checks a partition query again" EXIT 0
+    STDOUT "partition-query\\.json: partition: .* 0 violations: ok"
+    ARGS certify --replay ${data}/partition-query.json)
+endif()
