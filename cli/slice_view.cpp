@@ -199,6 +199,45 @@ fast::Vec2 default_at(const SliceView& v, bool& found) {
   return best;
 }
 
+// The status line shortened for the subtitle: its head and first clause
+// ("float slice: certified against the exact one").
+std::string short_status(const std::string& status) {
+  const std::size_t colon = status.find(':');
+  if (colon == std::string::npos) return status;
+  std::size_t end = std::min(status.find('(', colon + 1), status.find(':', colon + 1));
+  if (end == std::string::npos) end = status.size();
+  while (end > 0 && status[end - 1] == ' ') --end;
+  return status.substr(0, end);
+}
+
+bool inside(const std::vector<fast::Vec2>& poly, fast::Vec2 p) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const fast::Vec2 a = poly[i], b = poly[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) {
+      in = !in;
+    }
+  }
+  return in;
+}
+
+// Where to write B_k's name: its vertex mean when inside it and away from
+// A, else the first point inside it and away from A among the points
+// between that mean and its vertices.
+fast::Vec2 name_point(const std::vector<fast::Vec2>& b, const std::vector<fast::Vec2>& a) {
+  fast::Vec2 c{0, 0};
+  for (const auto& p : b) c = c + p;
+  c = (1.0 / static_cast<double>(b.size())) * c;
+  std::vector<fast::Vec2> tries = {c};
+  for (const double f : {0.5, 0.7, 0.85}) {
+    for (const auto& p : b) tries.push_back(c + f * (p - c));
+  }
+  for (const auto& p : tries) {
+    if (inside(b, p) && (a.empty() || !inside(a, p))) return p;
+  }
+  return c;
+}
+
 }  // namespace
 
 std::string slice_svg(const fast::Task& task, const SliceView& v, const DrawOptions& d) {
@@ -240,7 +279,24 @@ std::string slice_svg(const fast::Task& task, const SliceView& v, const DrawOpti
   const double draw_h = (y1 - y0) * s;
   const double top = 70.0, left = 10.0, legend_w = 330.0;
   const double W = left + draw_w + legend_w + 10.0;
-  const double H = std::max(top + draw_h + 40.0, 640.0);
+  // A piece whose label does not fit along it (≈ 6.6 px per character at
+  // 11 px) is marked by its number only, and its label listed under the
+  // legend.
+  const auto X0 = [&](double x) { return left + (x - x0) * s; };
+  const auto Y0 = [&](double y) { return top + (y1 - y) * s; };
+  std::vector<bool> short_label(v.pieces.size(), false);
+  std::size_t n_short = 0;
+  for (std::size_t i = 0; i < v.pieces.size(); ++i) {
+    const auto& p = v.pieces[i];
+    const fast::Vec2 a = v.vertices[p.source].p, b = v.vertices[p.target].p;
+    const double len = std::hypot(X0(b.x) - X0(a.x), Y0(b.y) - Y0(a.y));
+    const std::string text = strf("p%zu ", i) + join(p.contacts, " + ");
+    short_label[i] = 6.6 * static_cast<double>(text.size()) > len - 8.0;
+    n_short += short_label[i] ? 1 : 0;
+  }
+  const double legend_end = top + 10 + 22 + 11 * 24 + 8 + 7 * 17;
+  const double H = std::max(
+      {top + draw_h + 40.0, 640.0, n_short > 0 ? legend_end + 30.0 + 16.0 * n_short : 0.0});
   const auto X = [&](double x) { return left + (x - x0) * s; };
   const auto Y = [&](double y) { return top + (y1 - y) * s; };
   const auto P = [&](fast::Vec2 p) { return strf("%.2f,%.2f", X(p.x), Y(p.y)); };
@@ -262,8 +318,7 @@ std::string slice_svg(const fast::Task& task, const SliceView& v, const DrawOpti
       "<text x=\"%.0f\" y=\"52\" font-size=\"14\" fill=\"#333\">%s path: %zu pieces of C_contact, "
       "%zu free cells, %zu component%s of C_free. %s</text>\n",
       left, v.path.c_str(), v.pieces.size(), v.cells.size(), v.free_components,
-      v.free_components == 1 ? "" : "s",
-      xml_escape(v.status.substr(0, v.status.find(':'))).c_str());
+      v.free_components == 1 ? "" : "s", xml_escape(short_status(v.status)).c_str());
 
   if (have_at) {
     o << strf(
@@ -350,10 +405,18 @@ std::string slice_svg(const fast::Task& task, const SliceView& v, const DrawOpti
     if (ang > 90) ang -= 180;
     if (ang < -90) ang += 180;
     // Staggered along the piece so that labels of nearby pieces (the two
-    // walls of a slot) do not overlap.
-    const double f = 0.3 + 0.4 * std::fmod(0.6180339887498949 * static_cast<double>(i), 1.0);
-    const double mx = ax + f * dx + 11 * nx, my = ay + f * dy + 11 * ny;
-    const std::string text = strf("p%zu ", i) + join(p.contacts, " + ");
+    // walls of a slot) do not overlap; a number alone is written level.
+    const double golden = std::fmod(0.6180339887498949 * static_cast<double>(i), 1.0);
+    double f = short_label[i] ? 0.2 + 0.6 * golden : 0.3 + 0.4 * golden;
+    const double off = short_label[i] ? 9.0 : 11.0;
+    if (short_label[i]) ang = 0;
+    const std::string text =
+        short_label[i] ? strf("p%zu", i) : strf("p%zu ", i) + join(p.contacts, " + ");
+    // A full label stays within its piece (the next piece's label starts
+    // where this one ends).
+    const double half = 3.3 * static_cast<double>(text.size()) + 2.0;
+    if (!short_label[i] && len > 2 * half) f = std::clamp(f, half / len, 1.0 - half / len);
+    const double mx = ax + f * dx + off * nx, my = ay + f * dy + off * ny;
     o << strf(
         "<text x=\"%.2f\" y=\"%.2f\" font-size=\"11\" text-anchor=\"middle\" "
         "dominant-baseline=\"middle\" transform=\"rotate(%.1f %.2f %.2f)\" fill=\"%s\" "
@@ -362,9 +425,8 @@ std::string slice_svg(const fast::Task& task, const SliceView& v, const DrawOpti
   }
   // B's names.
   for (std::size_t k = 0; k < task.statics.size(); ++k) {
-    fast::Vec2 c{0, 0};
-    for (const auto& p : task.statics[k].vertices) c = c + p;
-    c = (1.0 / static_cast<double>(task.statics[k].vertices.size())) * c;
+    const fast::Vec2 c =
+        name_point(task.statics[k].vertices, have_at ? placed : std::vector<fast::Vec2>{});
     o << strf(
         "<text x=\"%.2f\" y=\"%.2f\" font-size=\"13\" fill=\"#202020\" "
         "text-anchor=\"middle\">B%zu</text>\n",
@@ -435,6 +497,21 @@ std::string slice_svg(const fast::Task& task, const SliceView& v, const DrawOpti
     o << strf("<text x=\"%.0f\" y=\"%.0f\" font-size=\"12\" fill=\"#333\">%s</text>\n", lx, ly,
               xml_escape(n).c_str());
     ly += 17;
+  }
+  if (n_short > 0) {
+    ly += 13;
+    o << strf(
+        "<text x=\"%.0f\" y=\"%.0f\" font-size=\"13\" font-weight=\"bold\">Pieces marked by "
+        "number</text>\n",
+        lx, ly);
+    ly += 17;
+    for (std::size_t i = 0; i < v.pieces.size(); ++i) {
+      if (!short_label[i]) continue;
+      o << strf("<text x=\"%.0f\" y=\"%.0f\" font-size=\"11\" fill=\"%s\">%s</text>\n", lx, ly,
+                type_of(v.pieces[i]).c_str(),
+                xml_escape(strf("p%zu ", i) + join(v.pieces[i].contacts, " + ")).c_str());
+      ly += 16;
+    }
   }
   o << "</svg>\n";
   return o.str();
