@@ -1,5 +1,6 @@
-// A fixed, repeatable workload of the on-line hot path for instruction
-// counting under valgrind --tool=callgrind (benchmarks/callgrind.py).
+// A fixed, repeatable workload of the on-line hot path (and of the float
+// C-slice of the default task) for instruction counting under
+// valgrind --tool=callgrind (benchmarks/callgrind.py).
 //
 //   callgrind_driver <operation>      runs one operation's workload
 //   callgrind_driver --list           the operations
@@ -25,6 +26,7 @@
 #include "gur/fast/cspace.hpp"
 #include "gur/fast/estimator.hpp"
 #include "gur/fast/identify.hpp"
+#include "gur/fast/slice.hpp"
 #include "online_inputs.hpp"
 
 using namespace gur::fast;
@@ -85,6 +87,19 @@ __attribute__((noipa)) std::uint64_t gur_cg_identify(const ContactIdentifier& id
   for (std::size_t i = 0; i < n; ++i) {
     const IdentifySummary s = id.identify(cs[i], std::span<ContactVerdict>(out, m));
     acc += s.compatible + 3 * s.uncertain;
+  }
+  return acc;
+}
+
+// One compute_slice per call, its result destroyed inside the loop (as in
+// bench_slice's timed loop).
+__attribute__((noipa)) std::uint64_t gur_cg_slice(const Task& task, const double* phis,
+                                                  std::size_t n, bool decompose_free) {
+  std::uint64_t acc = 0;
+  const SliceOptions options{.decompose_free = decompose_free};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Slice s = compute_slice(task, phis[i], options);
+    acc += s.pieces.size() + 7 * s.cells.size() + 31 * s.uncertain_decisions;
   }
   return acc;
 }
@@ -165,6 +180,17 @@ Run identify() {
   return r;
 }
 
+// The float C-slice of the default task at φ (libm's cos and sin, as
+// bench_slice's BM_FloatSlice_Peg_Phi005_Libm): 16 calls.
+Run slice(double phi, bool decompose_free) {
+  const std::vector<double> phis(16, phi);
+  Run r;
+  r.check =
+      static_cast<double>(gur_cg_slice(inputs().task, phis.data(), phis.size(), decompose_free));
+  r.calls = phis.size();
+  return r;
+}
+
 struct Operation {
   const char* name;
   const char* counted;  // the function callgrind collects in
@@ -186,6 +212,13 @@ const Operation kOperations[] = {
     {"cedge", "gur_cg_cedge", "modified C-edge alone, per call", [] { return cedge_vt(false); }},
     {"identify", "gur_cg_identify", "identification over the 64 contacts, per call",
      [] { return identify(); }},
+    {"slice_peg005", "gur_cg_slice", "float C-slice of the default task at phi = 0.05, per call",
+     [] { return slice(0.05, true); }},
+    {"slice_boundary", "gur_cg_slice",
+     "float C-slice at phi = 0.05 without the decomposition of C_free, per call",
+     [] { return slice(0.05, false); }},
+    {"slice_peg0", "gur_cg_slice", "float C-slice of the default task at phi = 0 (ties), per call",
+     [] { return slice(0.0, true); }},
 };
 
 }  // namespace
