@@ -12,7 +12,12 @@ its repetitions). `float/exact` divides the float operation's median by its
 exact twin's from the same run: a twin is named BM_exact_<x> (or
 BM_cgal_<x>) for the float BM_<x> (or BM_float_<x>). Throughputs
 (items_per_second, e.g. certified cases per second) are listed after the
-table, and the issue's speed targets are checked at the end.
+table, and the issue's speed targets are checked at the end. Last, the
+float C-slice against CGAL's minkowski_sum_2 (bench_slice): per input,
+how many times faster BM_FloatSlice_<x> (the full slice) and
+BM_FloatSliceBoundary_<x> (C_contact alone, as CGAL computes only the
+boundary) are than BM_CgalMinkowski_ReducedConvolution_<x>, and issue 6's
+100x target on the default task at phi = 0.05.
 
   report.py --build build/release            runs bench_online, bench_exact_online
                                              and bench_slice (those built), pinned
@@ -166,6 +171,43 @@ def table(ops, context):
                   f"max {fmt(c.get('max_ns'))}")
 
 
+SLICE_REF = "BM_CgalMinkowski_ReducedConvolution_"
+SLICE_TARGET = ("Peg_Phi005", 100.0)  # issue 6: the default task's slice, >= 100x CGAL
+
+
+def slice_ratios(ops):
+    """CGAL's minkowski_sum_2 (reduced convolution) over the float slice on the
+    same input, for the full slice (BM_FloatSlice_*) and for its boundary
+    alone (BM_FloatSliceBoundary_*, the like-for-like figure: CGAL computes
+    the boundary only). Returns the number of missed targets."""
+    cases = sorted(n[len(SLICE_REF):] for n in ops if n.startswith(SLICE_REF))
+    if not cases:
+        return 0
+    print()
+    print("float C-slice against CGAL's minkowski_sum_2 (reduced convolution), medians:")
+    w = max(len(c) for c in cases)
+    missed = 0
+    for case in cases:
+        ref = ops[SLICE_REF + case]["median"]
+        parts = []
+        for label, name in (("full", "BM_FloatSlice_" + case),
+                            ("boundary", "BM_FloatSliceBoundary_" + case)):
+            e = ops.get(name)
+            if e and e.get("median"):
+                parts.append(f"{label} {fmt(e['median'])} ({ref / e['median']:.1f}x faster)")
+        print(f"  {case:<{w}}  CGAL {fmt(ref):>10}  " + "; ".join(parts))
+        if case == SLICE_TARGET[0]:
+            e = ops.get("BM_FloatSlice_" + case)
+            if e and e.get("median"):
+                speedup = ref / e["median"]
+                ok = speedup >= SLICE_TARGET[1]
+                missed += not ok
+                verdict = "met" if ok else f"missed by {SLICE_TARGET[1] / speedup:.1f}x"
+                print(f"  target: the full slice >= {SLICE_TARGET[1]:.0f}x faster than CGAL "
+                      f"(issue 6): {speedup:.1f}x, {verdict}")
+    return missed
+
+
 def targets(ops):
     print()
     print("targets (median; worst within 3x the median):")
@@ -228,6 +270,7 @@ def main():
         return 2
     table(ops, context)
     targets(ops)
+    slice_ratios(ops)
     return 0
 
 
