@@ -229,7 +229,10 @@ Slice compute_slice(const Task& task, Rotation r, double rho, const SliceOptions
   }
 
   std::vector<Cand> cands;
-  cands.reserve(2 * na * nb_total);  // at most one type-A and one type-B per (i, j)
+  // A capacity guess: a convex pair has |A| + Σ|B| candidates; the bound
+  // 2|A|·Σ|B| (one type-A and one type-B per (i, j)) would be far too much
+  // memory for large tasks.
+  cands.reserve(2 * (na + nb_total));
   const auto add = [&](Contact c, Tri ok, Vec2 s, Vec2 t, std::array<std::uint32_t, 3> e0,
                        std::array<std::uint32_t, 3> e1) {
     if (ok == Tri::no) return;
