@@ -245,6 +245,15 @@ Slice compute_slice(const Task& task, Rotation r, double rho, const SliceOptions
     cd.uncertain = ok == Tri::maybe;
     cands.push_back(cd);
   };
+  // The closed-cone test tri_and(tri_and(x1, x2), tri_or(y1, y2)), its
+  // four pure tests evaluated lazily (a `no` from x1 or x2 decides alone).
+  const auto cone = [](auto x1, auto x2, auto y1, auto y2) {
+    const Tri a1 = x1();
+    if (a1 == Tri::no) return Tri::no;
+    const Tri a2 = x2();
+    if (a2 == Tri::no) return Tri::no;
+    return tri_and(tri_and(a1, a2), tri_or(y1(), y2()));
+  };
   // Type-A: edge i of A against convex vertex j of B_k; −R m_i in the closed
   // cone (n_{j−1}, n_j). cross(n, u) and dot(n, u) with u = −R m (error
   // rot_rel·|m|₁ per coordinate) and exact n: γ₂ on the float products plus
@@ -264,9 +273,11 @@ Slice compute_slice(const Task& task, Rotation r, double rho, const SliceOptions
                                         std::fabs(n.x * uu.x) + std::fabs(n.y * uu.y)) +
                             em * (std::fabs(n.x) + std::fabs(n.y)));
         };
-        const Tri ok = tri_and(
-            tri_and(non_negative(cross(n1, uu), bound(n1)), non_negative(cross(uu, n2), bound(n2))),
-            tri_or(positive(dot(n1, uu), bound(n1)), positive(dot(n2, uu), bound(n2))));
+        const Tri ok = cone([&] { return non_negative(cross(n1, uu), bound(n1)); },
+                            [&] { return non_negative(cross(uu, n2), bound(n2)); },
+                            [&] { return positive(dot(n1, uu), bound(n1)); },
+                            [&] { return positive(dot(n2, uu), bound(n2)); });
+        if (ok == Tri::no) continue;
         add({ContactType::A, j, i, k}, ok, b[j] - rot(a[i]), b[j] - rot(a[(i + 1) % na]), {i, k, j},
             {static_cast<std::uint32_t>((i + 1) % na), k, j});
       }
@@ -290,10 +301,11 @@ Slice compute_slice(const Task& task, Rotation r, double rho, const SliceOptions
                                         std::fabs(m.x * uu.x) + std::fabs(m.y * uu.y)) +
                             em * (std::fabs(uu.x) + std::fabs(uu.y)));
         };
-        const Tri ok = tri_and(
-            tri_and(non_negative(cross(m1, uu), bound(m1, e1)),
-                    non_negative(cross(uu, m2), bound(m2, e2))),
-            tri_or(positive(dot(m1, uu), bound(m1, e1)), positive(dot(m2, uu), bound(m2, e2))));
+        const Tri ok = cone([&] { return non_negative(cross(m1, uu), bound(m1, e1)); },
+                            [&] { return non_negative(cross(uu, m2), bound(m2, e2)); },
+                            [&] { return positive(dot(m1, uu), bound(m1, e1)); },
+                            [&] { return positive(dot(m2, uu), bound(m2, e2)); });
+        if (ok == Tri::no) continue;
         add({ContactType::B, i, j, k}, ok, b[j] - rot(a[i]), b[(j + 1) % nb] - rot(a[i]), {i, k, j},
             {i, k, (j + 1) % nb});
       }
