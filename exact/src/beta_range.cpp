@@ -52,6 +52,23 @@ int sign_sqrt_times(const QS& z, const Q& B, const QS& T) {
 
 CORE::Expr expr(const Q& q) { return CORE::Expr(CORE::BigRat(q.mpq())); }
 
+// ⌊log₂|q|⌋ within one, for q ≠ 0 (bit lengths of numerator and denominator).
+long log2_of(const Q& q) {
+  return static_cast<long>(mpz_sizeinbase(mpq_numref(q.mpq()), 2)) -
+         static_cast<long>(mpz_sizeinbase(mpq_denref(q.mpq()), 2));
+}
+
+// 2^k exactly.
+Q pow2(long k) {
+  Q r(1);
+  Q f(k >= 0 ? Q(2) : Q(1, 2));
+  for (unsigned long n = static_cast<unsigned long>(k >= 0 ? k : -k); n != 0; n >>= 1) {
+    if ((n & 1U) != 0) r = r * f;
+    f = f * f;
+  }
+  return r;
+}
+
 // The free compare of Q(√k) numbers (RangeState::compare hides the name).
 int qs_compare(const QS& x, const QS& y) { return compare(x, y); }
 
@@ -263,20 +280,35 @@ Q2 RangeState::sample_between(const Breakpoint& x, const Breakpoint& y, int towa
   }
 }
 
-bool RangeState::feasible_direction(const Q2& v) const {
+bool RangeState::feasible_direction(const Q2& v_in) const {
   // A segment with endpoints in D(V_a, ε_e), D(V_b, ε_e) and length in
   // [L, L₂] has the difference vector λv (λ > 0) iff λv ∈ D(e, 2ε_e) and
   // L ≤ λ|v| ≤ L₂: N λ² − 2(v·e)λ + m − 4ε_e² ≤ 0 with λ in range.
+  //
+  // CORE decides signs with a floating-point filter first, which underflows
+  // on tasks at tiny or huge scales (a task at 1e-112 mm has m ≈ 1e-224 and
+  // products of 1e-448: CORE's BigFloat asserted that a sign was taken of
+  // an approximation containing 0). The decision does not change when v is
+  // multiplied by 2^a (the same direction) or every length by 2^b (the
+  // conditions are homogeneous), and both scalings are exact, so |v| and
+  // the edge's length are brought near 1 first.
+  const Q sv = pow2(-log2_of(norm2(v_in)) / 2);
+  const Q sl = pow2(-log2_of(m_) / 2);
+  const Q2 v = sv * v_in;
+  const Q2 e = sl * e_;
+  const Q m = (sl * sl) * m_;
+  const Q eps_e = sl * eps_e_;
+  const Q eps_te = sl * eps_te_;
   const Q N = norm2(v);
-  const Q d0 = dot(v, e_);
-  const Q c0 = m_ - Q(4) * eps_e_ * eps_e_;
+  const Q d0 = dot(v, e);
+  const Q c0 = m - Q(4) * eps_e * eps_e;
   const Q disc = d0 * d0 - N * c0;
   if (sign(disc) < 0) return false;
   const CORE::Expr sd = CORE::sqrt(expr(disc));
-  const CORE::Expr l = CORE::sqrt(expr(m_));
+  const CORE::Expr l = CORE::sqrt(expr(m));
   const CORE::Expr sn = CORE::sqrt(expr(N));
-  const CORE::Expr L = l - expr(Q(2) * eps_te_);
-  const CORE::Expr L2 = l + expr(Q(2) * eps_te_);
+  const CORE::Expr L = l - expr(Q(2) * eps_te);
+  const CORE::Expr L2 = l + expr(Q(2) * eps_te);
   const CORE::Expr lp = (expr(d0) + sd) / expr(N);
   const CORE::Expr lm = (expr(d0) - sd) / expr(N);
   return lp.sign() > 0 && (lp * sn).cmp(L) >= 0 && (lm * sn).cmp(L2) <= 0;

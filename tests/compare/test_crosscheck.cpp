@@ -130,6 +130,26 @@ TEST_CASE("cross-check: the reproducer of the beta_max hull that misses pi",
   CHECK(tally(r, Quantity::beta_max_value).violations == 0);
 }
 
+TEST_CASE("cross-check: a task at 1e-112 mm, where CORE's sign filter underflowed, certifies",
+          "[crosscheck]") {
+  // Case 1079 of seed 1 (the scaled generator). The reference's feasible
+  // direction test took CORE::Expr signs of products near 1e-448; with
+  // CGAL's assertions on (the asan-ubsan build) CORE's BigFloat asserted a
+  // sign taken of an approximation containing 0, and without them that
+  // sign was unchecked. The test now scales |v| and the edge length near 1
+  // first (exact; the decision is scale-invariant).
+  std::string error;
+  const auto c = cmp::case_from_query(
+      read_file(GUR_TEST_DATA_DIR "/certify/core-filter-tiny-scale.json"), error);
+  REQUIRE(c.has_value());
+  const cmp::CaseResult r = cmp::cross_check(*c);
+  INFO(compare_test::describe(*c, r));
+  CHECK(tally(r, Quantity::reference).violations == 0);
+  CHECK(tally(r, Quantity::range_outer).checks > 0);
+  for (const cmp::Failure& f : r.failures) CHECK(!is_failure(f));
+  CHECK(unsound(r) == 0u);
+}
+
 TEST_CASE("cross-check property over random valid tasks", "[crosscheck][property]") {
   rc::prop("every float result on a random valid task is certified or uncertain, never a violation",
            [] {
