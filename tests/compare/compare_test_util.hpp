@@ -15,15 +15,11 @@ namespace compare_test {
 /// counted, and printed, but do not fail the campaign tests; remove the
 /// entry once the fix lands (the reproducer's test then passes and stays).
 ///
-///   beta_max.value, exact β_max = π (unbounded possible) and the float
-///   kind `uncertain`: float/src/beta_max.cpp clamps the hull to
-///   fl(π_d + 1.3e-16) = π_d < π, so value + err misses π by ~1.2e-16
-///   (tests/data/certify/beta-max-hull-misses-pi.json).
-inline bool known_issue(const gur::compare::Failure& f) {
-  return f.quantity == gur::compare::Quantity::beta_max_value &&
-         f.detail.find("exact pi (unbounded)") != std::string::npos &&
-         f.detail.rfind("violation", 0) == 0;
-}
+/// None at present. The last one, β_max's uncertain hull clamped to
+/// fl(π_d + 1.3e-16) = π_d < π (tests/data/certify/beta-max-hull-misses-pi.json),
+/// was fixed in float/src/beta_max.cpp (the hull now reaches next_up(π_d));
+/// its reproducer's test is a plain test.
+inline bool known_issue(const gur::compare::Failure& /*f*/) { return false; }
 
 /// Whether every failure of a case is a known issue or an unresolved
 /// comparison (listed, not a failure), and there is one known issue.

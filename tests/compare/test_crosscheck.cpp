@@ -115,11 +115,11 @@ TEST_CASE("cross-check: the peg-in-hole at phi = 0, every check certified", "[cr
   CHECK(tally(r, Quantity::reference).violations == 0);
 }
 
-TEST_CASE("cross-check: the reproducer of the beta_max hull that misses pi",
-          "[crosscheck][!mayfail]") {
-  // Known float issue (compare_test_util.hpp, docs/certification.md): l0 = 1
-  // = eps_e + eps_te exactly, so beta_max = pi (unbounded) in the reference;
-  // the float case is uncertain and its hull must hold the real pi.
+TEST_CASE("cross-check: the reproducer of the beta_max hull that missed pi", "[crosscheck]") {
+  // A float bug the cross-check found, fixed in float/src/beta_max.cpp
+  // (docs/certification.md §9): l0 = 1 = eps_e + eps_te exactly, so
+  // beta_max = pi (unbounded) in the reference; the float case is uncertain
+  // and its hull must hold the real pi.
   std::string error;
   const auto c = cmp::case_from_query(
       read_file(GUR_TEST_DATA_DIR "/certify/beta-max-hull-misses-pi.json"), error);
