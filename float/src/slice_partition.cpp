@@ -710,8 +710,10 @@ void Solver::candidacy_cells() {
       const Cell& cell = cells_[c];
       bool ok = false;
       if (cell.open) {
-        const auto [chart, x] =
-            chart_of(cell.sample < 3 * kPi / 2 ? cell.sample : cell.sample - 2 * kPi);
+        // Not a structured binding: clang 14 cannot capture one in a lambda.
+        const auto cx = chart_of(cell.sample < 3 * kPi / 2 ? cell.sample : cell.sample - 2 * kPi);
+        const auto chart = cx.first;
+        const auto x = cx.second;
         const Cone<BRing>& cn = chart == 0 ? cones_[p] : cones2_[p];
         const auto iv = [&](const BPoly& q) {
           const Bounded v = eval(q, x);
@@ -1103,7 +1105,11 @@ Partition Solver::run() {
   }
 
   // C-items: maximal cyclic runs of intervals showing a signature.
-  for (const auto& [sig, si] : info) {
+  for (const auto& entry : info) {
+    // Not a structured binding: clang 14 (the fuzz preset) cannot capture
+    // one in a lambda.
+    const auto& sig = entry.first;
+    const auto& si = entry.second;
     int levels = 0;
     for (const auto& c : counts) {
       const auto it = c.find(sig);
