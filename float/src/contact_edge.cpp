@@ -452,6 +452,27 @@ Bounded line_distance(const Bounded& psi, const BoundedPoint& v, detail::AngleTr
   const double g5 = 5.0 * u / (1.0 - 5.0 * u);
   return {d, eup(psi.err * (nv + v.err) + v.err + g5 * nv + u * std::fabs(d))};
 }
+// The input checks and the angles ψ_W, ψ_T = ψ + β_e that both variants of
+// estimated_edge() share: false, with `out` refused (zero values, +∞
+// bounds), when o or the estimates are not accepted.
+inline bool edge_angles(const ObservedContact& o, const Bounded& beta_e,
+                        const BoundedPoint& vertex_estimate_W, EstimatedEdge& out) noexcept {
+  InputStatus status = o.input;
+  if (status == InputStatus::ok &&
+      (!finite_all({beta_e.value, vertex_estimate_W.p.x, vertex_estimate_W.p.y}) ||
+       std::isnan(beta_e.err) || std::isnan(vertex_estimate_W.err))) {
+    status = InputStatus::not_finite;
+  }
+  if (status != InputStatus::ok) {
+    out = EstimatedEdge{};
+    out.input = status;
+    out.psi_W.err = out.d_W.err = out.psi_T.err = out.d_T.err = kInfinity;
+    return false;
+  }
+  out.psi_W = unc::reduce_angle(unc::add(o.psi_W, beta_e));
+  out.psi_T = unc::reduce_angle(unc::add(o.psi_T, beta_e));
+  return true;
+}
 }  // namespace
 
 namespace detail {
@@ -461,19 +482,7 @@ EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
                              const BoundedPoint& vertex_estimate_T, AngleTrig& trig_W,
                              AngleTrig& trig_T) noexcept {
   EstimatedEdge out;
-  auto refuse = [&out](InputStatus s) noexcept {
-    out = EstimatedEdge{};
-    out.input = s;
-    out.psi_W.err = out.d_W.err = out.psi_T.err = out.d_T.err = kInfinity;
-    return out;
-  };
-  if (o.input != InputStatus::ok) return refuse(o.input);
-  if (!finite_all({beta_e.value, vertex_estimate_W.p.x, vertex_estimate_W.p.y}) ||
-      std::isnan(beta_e.err) || std::isnan(vertex_estimate_W.err)) {
-    return refuse(InputStatus::not_finite);
-  }
-  out.psi_W = unc::reduce_angle(unc::add(o.psi_W, beta_e));
-  out.psi_T = unc::reduce_angle(unc::add(o.psi_T, beta_e));
+  if (!edge_angles(o, beta_e, vertex_estimate_W, out)) return out;
   out.d_W = line_distance(out.psi_W, vertex_estimate_W, trig_W);
   out.d_T = line_distance(out.psi_T, vertex_estimate_T, trig_T);
   return out;
@@ -508,19 +517,7 @@ EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
                              const BoundedPoint& vertex_estimate_T, const Rotation& rot,
                              AngleTrig& trig_own) noexcept {
   EstimatedEdge out;
-  auto refuse = [&out](InputStatus s) noexcept {
-    out = EstimatedEdge{};
-    out.input = s;
-    out.psi_W.err = out.d_W.err = out.psi_T.err = out.d_T.err = kInfinity;
-    return out;
-  };
-  if (o.input != InputStatus::ok) return refuse(o.input);
-  if (!finite_all({beta_e.value, vertex_estimate_W.p.x, vertex_estimate_W.p.y}) ||
-      std::isnan(beta_e.err) || std::isnan(vertex_estimate_W.err)) {
-    return refuse(InputStatus::not_finite);
-  }
-  out.psi_W = unc::reduce_angle(unc::add(o.psi_W, beta_e));
-  out.psi_T = unc::reduce_angle(unc::add(o.psi_T, beta_e));
+  if (!edge_angles(o, beta_e, vertex_estimate_W, out)) return out;
   constexpr double kG2u = 2.0 * u / (1.0 - 2.0 * u);
   const Vec2 v = vertex_estimate_W.p;
   const double e_v = vertex_estimate_W.err;
