@@ -35,11 +35,6 @@ BetaMax refused(InputStatus s) noexcept {
   return r;
 }
 
-bool in_range(double x) noexcept {
-  const double m = std::fabs(x);
-  return m == 0.0 || (m >= kObservationMinMagnitude && m <= kObservationMaxMagnitude);
-}
-
 }  // namespace
 
 // Bounds. Every quantity is composed from the midpoint-radius rules of
@@ -67,7 +62,8 @@ BetaMax beta_max(double l0, double eps_e, double eps_te, double l0_err) noexcept
     return refused(InputStatus::negative_radius);
   }
   if (eps_te > eps_e) return refused(InputStatus::tolerance_exceeds_radius);
-  if (!in_range(l0) || !in_range(eps_e) || !in_range(eps_te) || l0_err > kObservationMaxMagnitude) {
+  if (!in_observation_range(l0) || !in_observation_range(eps_e) || !in_observation_range(eps_te) ||
+      l0_err > kObservationMaxMagnitude) {
     return refused(InputStatus::out_of_range);
   }
 

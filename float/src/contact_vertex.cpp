@@ -131,18 +131,13 @@ bool finite_region(const VertexRegion& r) noexcept {
          std::isfinite(r.eps_e);
 }
 
-bool in_range(double x) noexcept {
-  const double m = std::fabs(x);
-  return m == 0.0 || (m >= kObservationMinMagnitude && m <= kObservationMaxMagnitude);
-}
-
 InputStatus check(const VertexRegion& r) noexcept {
   if (!finite_region(r)) return InputStatus::not_finite;
   if (r.eps_v < 0.0 || r.eps_e < 0.0 || r.vertex_err < 0.0 || r.edge_err < 0.0) {
     return InputStatus::negative_radius;
   }
   for (double x : {r.vertex.x, r.vertex.y, r.a.x, r.a.y, r.b.x, r.b.y, r.eps_v, r.eps_e}) {
-    if (!in_range(x)) return InputStatus::out_of_range;
+    if (!in_observation_range(x)) return InputStatus::out_of_range;
   }
   if (r.vertex_err > kObservationMaxMagnitude || r.edge_err > kObservationMaxMagnitude) {
     return InputStatus::out_of_range;

@@ -111,15 +111,10 @@ bool finite_all(const ContactFeatures& f, const Config& c) noexcept {
          std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.phi);
 }
 
-bool in_range(double x) noexcept {
-  const double m = std::fabs(x);
-  return m == 0.0 || (m >= kObservationMinMagnitude && m <= kObservationMaxMagnitude);
-}
-
 bool in_range_all(const ContactFeatures& f, const Config& c) noexcept {
   for (double x : {f.vertex.p.x, f.vertex.p.y, f.edge.a.x, f.edge.a.y, f.edge.b.x, f.edge.b.y,
                    f.vertex.eps, f.edge.eps, f.edge.eps_t, c.x, c.y, c.phi}) {
-    if (!in_range(x)) return false;
+    if (!in_observation_range(x)) return false;
   }
   return true;
 }
@@ -137,7 +132,7 @@ Bounded own_normal_angle(Vec2 a, Vec2 b) noexcept {
 }
 
 bool in_range_all(const Config& c) noexcept {
-  return in_range(c.x) && in_range(c.y) && in_range(c.phi);
+  return in_observation_range(c.x) && in_observation_range(c.y) && in_observation_range(c.phi);
 }
 
 }  // namespace

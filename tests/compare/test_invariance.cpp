@@ -59,10 +59,7 @@ cmp::Case scaled(const cmp::Case& c, int k) {
 // bounds are derived for (a tiny observed coordinate of an unscaled case,
 // say 1e-112, leaves it when scaled by 2^-40: invalid_input, by contract).
 bool in_float_range(const cmp::Case& c) {
-  const auto ok = [](double x) {
-    const double m = std::fabs(x);
-    return m == 0.0 || (m >= fa::kObservationMinMagnitude && m <= fa::kObservationMaxMagnitude);
-  };
+  const auto ok = [](double x) { return fa::in_observation_range(x); };
   const auto polygon_ok = [&](const fa::Polygon& p) {
     for (const fa::Vec2& v : p.vertices) {
       if (!ok(v.x) || !ok(v.y)) return false;

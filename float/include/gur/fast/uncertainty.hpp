@@ -20,6 +20,7 @@
 // gur/fast/bounds.hpp (u = 2⁻⁵³, libm within 2 ulps).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "gur/fast/bounds.hpp"
@@ -51,6 +52,15 @@ const char* to_string(InputStatus s) noexcept;
 /// two such doubles is 0 or at least 2⁻⁴⁵², a product of two at least 2⁻⁹⁰⁴).
 inline constexpr double kObservationMinMagnitude = 0x1p-400;
 inline constexpr double kObservationMaxMagnitude = 0x1p+500;
+
+/// Whether x is 0 or its magnitude lies in [kObservationMinMagnitude,
+/// kObservationMaxMagnitude] (false for NaN and ±∞): the test every input
+/// of prepare_contact() and observe_contact() passes, or is refused as
+/// out_of_range.
+inline bool in_observation_range(double x) noexcept {
+  const double m = std::fabs(x);
+  return m == 0.0 || (m >= kObservationMinMagnitude && m <= kObservationMaxMagnitude);
+}
 
 /// Placement error constants (derivation in placed_point()'s comment and in
 /// docs/float-uncertainty.md). kPlaceRotation ≥ √2·γ₇, kRotateInverse ≥ √2·γ₆.
