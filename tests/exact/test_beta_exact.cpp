@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "features.hpp"
 #include "gur/exact/beta_max.hpp"
 #include "gur/exact/contact_edge.hpp"
 #include "gur/exact/contact_vertex.hpp"
@@ -15,25 +16,10 @@
 namespace ex = gur::exact;
 namespace fast = gur::fast;
 
+using gur::testing::features;
+using gur::testing::peg_bottom;
+
 namespace {
-
-fast::ContactFeatures features(fast::ContactType t, fast::Vec2 v, double eps_v, fast::Vec2 a,
-                               fast::Vec2 b, double eps_e, double eps_te) {
-  fast::ContactFeatures f;
-  f.type = t;
-  f.vertex.p = v;
-  f.vertex.eps = eps_v;
-  f.edge.a = a;
-  f.edge.b = b;
-  f.edge.eps = eps_e;
-  f.edge.eps_t = eps_te;
-  return f;
-}
-
-fast::ContactFeatures peg_bottom() {
-  const fast::Task t = fast::default_task();
-  return fast::contact_features(t, {fast::ContactType::B, 1, 4, 0});
-}
 
 // The B edge (1, 0) → (−1, 0) (free side y > 0) against A's vertex at the
 // reference point, ε_v = ε_e = 1/16, ε_te = 0.

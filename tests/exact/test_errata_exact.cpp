@@ -14,6 +14,7 @@
 #include <numbers>
 #include <vector>
 
+#include "features.hpp"
 #include "gur/exact/contact_edge.hpp"
 #include "gur/exact/contact_vertex.hpp"
 #include "gur/exact/cspace.hpp"
@@ -23,20 +24,9 @@
 namespace ex = gur::exact;
 namespace fast = gur::fast;
 
-namespace {
+using gur::testing::features;
 
-fast::ContactFeatures features(fast::ContactType t, fast::Vec2 v, double eps_v, fast::Vec2 a,
-                               fast::Vec2 b, double eps_e, double eps_te) {
-  fast::ContactFeatures f;
-  f.type = t;
-  f.vertex.p = v;
-  f.vertex.eps = eps_v;
-  f.edge.a = a;
-  f.edge.b = b;
-  f.edge.eps = eps_e;
-  f.edge.eps_t = eps_te;
-  return f;
-}
+namespace {
 
 fast::ContactFeatures peg(fast::ContactType t, std::uint32_t vertex, std::uint32_t edge) {
   return fast::contact_features(fast::default_task(), {t, vertex, edge, 0});

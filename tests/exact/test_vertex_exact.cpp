@@ -3,33 +3,17 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "features.hpp"
 #include "gur/exact/contact_vertex.hpp"
 #include "gur/fast/task.hpp"
 
 namespace ex = gur::exact;
 namespace fast = gur::fast;
 
+using gur::testing::features;
+using gur::testing::peg_bottom;
+
 namespace {
-
-fast::ContactFeatures features(fast::ContactType t, fast::Vec2 v, double eps_v, fast::Vec2 a,
-                               fast::Vec2 b, double eps_e, double eps_te) {
-  fast::ContactFeatures f;
-  f.type = t;
-  f.vertex.p = v;
-  f.vertex.eps = eps_v;
-  f.edge.a = a;
-  f.edge.b = b;
-  f.edge.eps = eps_e;
-  f.edge.eps_t = eps_te;
-  return f;
-}
-
-// The peg-in-hole's corner v1 = (5, 0) of A against the hole's bottom
-// e4 = (5.2, −15) → (−5.2, −15).
-fast::ContactFeatures peg_bottom() {
-  const fast::Task t = fast::default_task();
-  return fast::contact_features(t, {fast::ContactType::B, 1, 4, 0});
-}
 
 // A unit test edge (1, 0) → (−1, 0) of B (outward normal (0, 1): the free
 // side is y > 0) against A's vertex at the reference point, radii 1/16.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "features.hpp"
 #include "gur/fast/beta_max.hpp"
 #include "gur/fast/contact_edge.hpp"
 #include "gur/fast/contact_vertex.hpp"
@@ -13,21 +14,9 @@
 #include "gur/fast/uncertainty.hpp"
 
 using namespace gur::fast;
+using gur::testing::features_b;
 
 namespace {
-
-ContactFeatures features_b(Vec2 vT, double eps_v, Vec2 a, Vec2 b, double eps_e,
-                           double eps_te = 0.0) {
-  ContactFeatures f;
-  f.type = ContactType::B;
-  f.vertex.p = vT;
-  f.vertex.eps = eps_v;
-  f.edge.a = a;
-  f.edge.b = b;
-  f.edge.eps = eps_e;
-  f.edge.eps_t = eps_te;
-  return f;
-}
 
 void check_value(const Bounded& b, double expected, double max_err = 1e-13) {
   INFO(b.value << " ± " << b.err << ", expected " << expected);

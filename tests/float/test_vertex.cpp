@@ -6,27 +6,15 @@
 #include <cmath>
 #include <limits>
 
+#include "features.hpp"
 #include "gur/fast/contact_vertex.hpp"
 #include "gur/fast/task.hpp"
 #include "gur/fast/uncertainty.hpp"
 
 using namespace gur::fast;
+using gur::testing::features_b;
 
 namespace {
-
-// A type-B contact: A's vertex vT (in {T}) against B's edge a → b (in {W}).
-ContactFeatures features_b(Vec2 vT, double eps_v, Vec2 a, Vec2 b, double eps_e,
-                           double eps_te = 0.0) {
-  ContactFeatures f;
-  f.type = ContactType::B;
-  f.vertex.p = vT;
-  f.vertex.eps = eps_v;
-  f.edge.a = a;
-  f.edge.b = b;
-  f.edge.eps = eps_e;
-  f.edge.eps_t = eps_te;
-  return f;
-}
 
 // At c_o = identity the placed vertex is vT itself.
 ContactVertex at_identity(Vec2 v, double eps_v, double eps_e) {
