@@ -9,9 +9,8 @@ namespace gur::testing {
 
 /// The features of a basic contact of type t: vertex v with radius eps_v,
 /// edge a → b with radius eps_e and orientation tolerance eps_te.
-inline fast::ContactFeatures features(fast::ContactType t, fast::Vec2 v, double eps_v,
-                                      fast::Vec2 a, fast::Vec2 b, double eps_e,
-                                      double eps_te) {
+inline fast::ContactFeatures features(fast::ContactType t, fast::Vec2 v, double eps_v, fast::Vec2 a,
+                                      fast::Vec2 b, double eps_e, double eps_te) {
   fast::ContactFeatures f;
   f.type = t;
   f.vertex.p = v;
