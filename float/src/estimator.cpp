@@ -114,11 +114,7 @@ ContactVertex unobserved_vertex() noexcept {
   return v;
 }
 
-PointInT unobserved_point_in_T() noexcept {
-  PointInT p;
-  p.p.err = p.h.err = p.gamma.err = kInfinity;
-  return p;
-}
+BoundedPoint unobserved_point_in_T() noexcept { return {Vec2{}, kInfinity}; }
 
 EstimatedEdge unobserved_edge() noexcept {
   EstimatedEdge e;
@@ -293,14 +289,17 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, 
   }
   n.observations = state_.observations + 1;
 
-  // (16) for type-B, and the estimated edge (29)–(30). V_e in {T} is
-  // vertex_estimate_in_T(n.vertex, c): to_frame_T(c, V_e) when the vertex
-  // stage accepted its input, else refused (zero, +∞ bounds).
+  // (16) for type-B, and the estimated edge (29)–(30). V_e in {T} is the
+  // point of vertex_estimate_in_T(n.vertex, c): to_frame_T(c, V_e).p when
+  // the vertex stage accepted its input, else refused (zero, +∞ bound). Its
+  // polar form (h, γ: a hypot, an atan2 and their bounds, ≈ 10 % of a
+  // type-B observation) is only read through vertex_estimate_T(), which
+  // computes it from the point: polar_form() gives the same bits.
   const bool type_b = prepared_.type == ContactType::B;
   BoundedPoint vt;
   if (type_b && n.vertex.input == InputStatus::ok) {
-    n.vertex_T = detail::to_frame_T(c, rot, n.vertex.estimate);
-    vt = n.vertex_T.p;
+    n.vertex_T = detail::to_frame_T_point(c, rot, n.vertex.estimate);
+    vt = n.vertex_T;
   } else {
     n.vertex_T = unobserved_point_in_T();
     vt = detail::to_frame_T_point(c, rot, n.vertex.estimate);
@@ -316,8 +315,8 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, 
   memo.w_s = trig.s;
 
   // The estimated geometry and the modified C-face (31)–(33).
-  const Vec2 gv = type_b ? n.vertex_T.p.p : n.vertex.estimate.p;
-  const double gv_err = type_b ? n.vertex_T.p.err : n.vertex.estimate.err;
+  const Vec2 gv = type_b ? n.vertex_T.p : n.vertex.estimate.p;
+  const double gv_err = type_b ? n.vertex_T.err : n.vertex.estimate.err;
   const Bounded gd = type_b ? n.edge.d_W : n.edge.d_T;
   // estimated_geometry(initial_.geometry, gv, β_e, d), whose normal
   // depends on β_e alone (estimated_normal()).
@@ -496,6 +495,10 @@ void ContactEstimator::reset() noexcept {
   memo_ = Memo{};
 }
 
+PointInT ContactEstimator::vertex_estimate_T() const noexcept {
+  return detail::polar_form(state_.vertex_T);
+}
+
 Bounded ContactEstimator::edge_psi() const noexcept {
   return type() == ContactType::B ? state_.edge.psi_W : state_.edge.psi_T;
 }
@@ -547,9 +550,6 @@ bool eq(const ContactVertex& a, const ContactVertex& b) noexcept {
          eq(a.distance, b.distance) && eq(a.offset, b.offset) &&
          a.estimate_case == b.estimate_case && eq(a.estimate, b.estimate) &&
          eq(a.radius, b.radius) && eq(a.normal_width, b.normal_width);
-}
-bool eq(const PointInT& a, const PointInT& b) noexcept {
-  return eq(a.p, b.p) && eq(a.h, b.h) && eq(a.gamma, b.gamma);
 }
 bool eq(const EstimatedEdge& a, const EstimatedEdge& b) noexcept {
   return a.input == b.input && eq(a.psi_W, b.psi_W) && eq(a.d_W, b.d_W) && eq(a.psi_T, b.psi_T) &&

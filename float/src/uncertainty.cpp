@@ -73,14 +73,14 @@ BoundedPoint to_frame_T_point(const Config& c, const Rotation& rot,
   return {pt, eup(p_W.err + u * nd + kRotateInverse * nd)};
 }
 
-PointInT to_frame_T(const Config& c, const Rotation& rot, const BoundedPoint& p_W) noexcept {
+// The polar form of p̃_T: h̃ = hypot(p̃_T) within err(p_T) + λh̃ of |p_T|
+// (norm_of); γ̃ = atan2 within the angle the error disk subtends seen from
+// the origin (angle_perturbation) plus libm's λ|γ̃|. A refused p̃_T (0 with
+// a +∞ bound) gives hypot = atan2 = +0 with +∞ bounds, which is what a
+// refused to_frame_T() returns.
+PointInT polar_form(const BoundedPoint& p_T) noexcept {
   PointInT out;
-  if (!unc::finite(p_W.p) || !std::isfinite(p_W.err) || !std::isfinite(c.x) ||
-      !std::isfinite(c.y) || !std::isfinite(c.phi)) {
-    out.p.err = out.h.err = out.gamma.err = kInfinity;
-    return out;
-  }
-  out.p = to_frame_T_point(c, rot, p_W);
+  out.p = p_T;
   const Vec2 pt = out.p.p;
   out.h = unc::norm_of(pt, out.p.err);
   const double g = unc::angle_of(pt.y, pt.x);
@@ -89,6 +89,10 @@ PointInT to_frame_T(const Config& c, const Rotation& rot, const BoundedPoint& p_
                       ? eup(pert + kLibmRelative * std::fabs(g) / (1.0 - kLibmRelative))
                       : kInfinity};
   return out;
+}
+
+PointInT to_frame_T(const Config& c, const Rotation& rot, const BoundedPoint& p_W) noexcept {
+  return polar_form(to_frame_T_point(c, rot, p_W));
 }
 
 }  // namespace detail

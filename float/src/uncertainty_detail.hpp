@@ -26,4 +26,10 @@ PointInT to_frame_T(const Config& c, const Rotation& rot, const BoundedPoint& p_
 BoundedPoint to_frame_T_point(const Config& c, const Rotation& rot,
                               const BoundedPoint& p_W) noexcept;
 
+/// The polar form (h, γ) of a point p_T = to_frame_T_point(c, rot, p_W)
+/// with its bounds: polar_form(to_frame_T_point(c, rot, p_W)) is bit for bit
+/// to_frame_T(c, rot, p_W), refused inputs included (p_T = 0 with a +∞
+/// bound gives h = γ = 0 with +∞ bounds).
+PointInT polar_form(const BoundedPoint& p_T) noexcept;
+
 }  // namespace gur::fast::detail

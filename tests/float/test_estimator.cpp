@@ -6,9 +6,12 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include "gur/fast/estimator.hpp"
 #include "gur/fast/task.hpp"
@@ -284,6 +287,42 @@ TEST_CASE("estimator: rejected and accepted steps hold no NaN, before and after 
     CHECK_FALSE(has_nan(s.state));
     e.observe(c);
     CHECK_FALSE(has_nan(e.state()));
+  }
+}
+
+// V_e in {T} is stored as a point; its polar form (h, γ) is computed by the
+// accessor. It must be what to_frame_T() gives for the committed c_o and V_e
+// (type-B), and the refused value (zeros, +∞ bounds) for type-A and before
+// any observation, bit for bit.
+TEST_CASE("estimator: vertex_estimate_T() equals to_frame_T(c_o, V_e) bit for bit", "[estimator]") {
+  const auto bits = [](const PointInT& p) {
+    std::vector<std::uint64_t> b;
+    for (double x : {p.p.p.x, p.p.p.y, p.p.err, p.h.value, p.h.err, p.gamma.value, p.gamma.err}) {
+      b.push_back(std::bit_cast<std::uint64_t>(x));
+    }
+    return b;
+  };
+  PointInT refused;
+  refused.p.err = refused.h.err = refused.gamma.err = std::numeric_limits<double>::infinity();
+  for (const Contact& k : {kLeftWall, kRightWall, kBottomV1, kRightSide}) {
+    ContactEstimator e = make(k);
+    CHECK(bits(e.vertex_estimate_T()) == bits(refused));
+    int accepted = 0;
+    for (const Config& c :
+         {Config{-0.17, -10.0, 0.0}, Config{-0.11, -1.0, 0.0}, Config{-0.11, -1.0, 0.003},
+          Config{0.17, -10.0, -0.002}, Config{0.0, -14.9, 0.001}, Config{0.1, -14.95, 0.0},
+          Config{1e9, -1e9, 1e100}}) {
+      if (e.observe(c) != EstimatorStatus::ok) continue;
+      ++accepted;
+      const PointInT expected = k.type == ContactType::B
+                                    ? to_frame_T(e.last_observation(), e.vertex_estimate())
+                                    : refused;
+      CHECK(bits(e.vertex_estimate_T()) == bits(expected));
+      CHECK(bits(e.vertex_estimate_T()) ==
+            bits(k.type == ContactType::B ? vertex_estimate_in_T(e.vertex(), e.last_observation())
+                                          : refused));
+    }
+    CHECK(accepted > 0);
   }
 }
 

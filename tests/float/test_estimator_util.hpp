@@ -56,9 +56,7 @@ inline std::vector<double> doubles_of(const EstimatorState& s) {
   push(v, cv.estimate);
   push(v, cv.radius);
   push(v, cv.normal_width);
-  push(v, s.vertex_T.p);
-  push(v, s.vertex_T.h);
-  push(v, s.vertex_T.gamma);
+  push(v, s.vertex_T);
   push(v, s.edge.psi_W);
   push(v, s.edge.d_W);
   push(v, s.edge.psi_T);

@@ -113,9 +113,11 @@ struct EstimatorState {
   /// V_v ∩ E(0) (12) at c_o: the region, its kind, the vertex estimate V_e in
   /// {W} (15) with its bound, the inscribed radius, D, the normal width.
   ContactVertex vertex;
-  /// (16), type-B only: V_e expressed in {T} at c_o, as a point and as
-  /// (h, γ). For type-A (the vertex is B's, in {W}) every bound is +∞.
-  PointInT vertex_T;
+  /// (16), type-B only: V_e expressed in {T} at c_o, with its Euclidean
+  /// bound (zero with a +∞ bound for type-A). Its polar form (h, γ) is
+  /// computed when asked for (ContactEstimator::vertex_estimate_T()), not on
+  /// every observation.
+  BoundedPoint vertex_T;
   /// (29)–(30): the line through V_e with normal ψ + β_e, in {W} and {T}.
   EstimatedEdge edge;
 
@@ -225,8 +227,9 @@ class ContactEstimator {
   const VertexRegion& region() const noexcept { return state_.vertex.region; }
   /// V_e in {W} (15), with its Euclidean bound.
   const BoundedPoint& vertex_estimate() const noexcept { return state_.vertex.estimate; }
-  /// V_e in {T} (16), type-B only (+∞ bounds for type-A).
-  const PointInT& vertex_estimate_T() const noexcept { return state_.vertex_T; }
+  /// V_e in {T} (16), type-B only (+∞ bounds for type-A): the point, and
+  /// (h, γ) computed from it on each call (to_frame_T(c_o, V_e) bit for bit).
+  PointInT vertex_estimate_T() const noexcept;
   /// The inscribed radius r* of V_v ∩ E(0).
   Bounded vertex_radius() const noexcept { return state_.vertex.radius; }
   /// (29)–(30), in both frames.
