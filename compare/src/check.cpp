@@ -84,27 +84,43 @@ class Rational {
   mpq_t q_;
 };
 
-// (a − b)², exactly, into out.
-void square_of_difference(double a, double b, Rational& out) {
-  Rational qa(a), qb(b);
-  mpq_sub(out.get(), qa.get(), qb.get());
+// The refined ends lo + lo_tail and hi + hi_tail of an enclosure
+// (exact::Enclosure), exactly.
+void refined_ends(const exact::Enclosure& x, Rational& lo, Rational& hi) {
+  Rational lt(x.lo_tail), ht(x.hi_tail);
+  mpq_set_d(lo.get(), x.lo);
+  mpq_add(lo.get(), lo.get(), lt.get());
+  mpq_set_d(hi.get(), x.hi);
+  mpq_add(hi.get(), hi.get(), ht.get());
+}
+
+bool has_tails(const exact::Enclosure& x) noexcept { return x.lo_tail != 0.0 || x.hi_tail != 0.0; }
+
+// (a − p)², exactly, into out.
+void square_of_difference(mpq_srcptr a, double p, Rational& out) {
+  Rational qp(p);
+  mpq_sub(out.get(), a, qp.get());
   mpq_mul(out.get(), out.get(), out.get());
 }
 
-// The larger of (hi − p)², (p − lo)², exactly: the farthest point of [lo, hi].
+// The larger of (hi − p)², (p − lo)², exactly: the farthest point of the
+// enclosure (refined ends).
 void farthest_square(double p, const exact::Enclosure& x, Rational& out) {
-  Rational s1, s2;
-  square_of_difference(x.hi, p, s1);
-  square_of_difference(x.lo, p, s2);
+  Rational lo, hi, s1, s2;
+  refined_ends(x, lo, hi);
+  square_of_difference(hi.get(), p, s1);
+  square_of_difference(lo.get(), p, s2);
   mpq_set(out.get(), mpq_cmp(s1.get(), s2.get()) >= 0 ? s1.get() : s2.get());
 }
 
-// The square of the distance from p to [lo, hi], exactly.
+// The square of the distance from p to the enclosure (refined ends), exactly.
 void nearest_square(double p, const exact::Enclosure& x, Rational& out) {
-  if (p < x.lo) {
-    square_of_difference(x.lo, p, out);
-  } else if (p > x.hi) {
-    square_of_difference(p, x.hi, out);
+  Rational lo, hi, qp(p);
+  refined_ends(x, lo, hi);
+  if (mpq_cmp(qp.get(), lo.get()) < 0) {
+    square_of_difference(lo.get(), p, out);
+  } else if (mpq_cmp(qp.get(), hi.get()) > 0) {
+    square_of_difference(hi.get(), p, out);
   } else {
     mpq_set_ui(out.get(), 0, 1);
   }
@@ -156,7 +172,8 @@ Outcome rational_outcome(double v, double err, mpq_srcptr lo, mpq_srcptr hi) {
   return above || below ? Outcome::violation : Outcome::undecided;
 }
 
-// x + k·P (P the period), as rational bounds.
+// x + k·P (P the period; k = 0: x itself), as rational bounds from x's
+// refined ends.
 void shifted_rational(const exact::Enclosure& x, int k, Period p, Rational& lo, Rational& hi) {
   Rational plo, phi, kq;
   period_bounds(p, plo, phi);
@@ -164,7 +181,8 @@ void shifted_rational(const exact::Enclosure& x, int k, Period p, Rational& lo, 
   Rational mlo, mhi;
   mpq_mul(mlo.get(), kq.get(), k >= 0 ? plo.get() : phi.get());
   mpq_mul(mhi.get(), kq.get(), k >= 0 ? phi.get() : plo.get());
-  Rational xlo(x.lo), xhi(x.hi);
+  Rational xlo, xhi;
+  refined_ends(x, xlo, xhi);
   mpq_add(lo.get(), xlo.get(), mlo.get());
   mpq_add(hi.get(), xhi.get(), mhi.get());
 }
@@ -228,9 +246,10 @@ Check check_value(double v, double err, const exact::Enclosure& x0, Period perio
   if (!difference_at_most(x.lo, v, err) || !difference_at_most(v, x.hi, err)) {
     return {Outcome::violation, std::max(ratio, up(1.0))};
   }
-  if (k != 0) {
-    // The shift by k periods widened the enclosure by rounding: redo it
-    // with rational bounds on the period.
+  if (k != 0 || has_tails(x0)) {
+    // The shift by k periods widened the enclosure by rounding, or the
+    // enclosure is finer than its double ends: redo it with rational bounds
+    // on the period and the refined ends.
     Rational lo, hi;
     shifted_rational(x0, k, period, lo, hi);
     const Outcome o = rational_outcome(v, err, lo.get(), hi.get());

@@ -526,6 +526,18 @@ Enclosure to_enclosure(const Ival& a) {
   } else {
     e.lo = mpfr_get_d(l, MPFR_RNDD);
     e.hi = mpfr_get_d(h, MPFR_RNDU);
+    // The tails, each rounded toward the inside of the real ends' side:
+    // lo + lo_tail ≤ l and hi + hi_tail ≥ h (l − lo ≥ 0 rounded down twice,
+    // h − hi ≤ 0 rounded up twice).
+    if (std::isfinite(e.lo) && std::isfinite(e.hi)) {
+      mpfr_t r;
+      mpfr_init2(r, std::max(mpfr_get_prec(l), mpfr_get_prec(h)));
+      mpfr_sub_d(r, l, e.lo, MPFR_RNDD);
+      e.lo_tail = std::max(0.0, mpfr_get_d(r, MPFR_RNDD));
+      mpfr_sub_d(r, h, e.hi, MPFR_RNDU);
+      e.hi_tail = std::min(0.0, mpfr_get_d(r, MPFR_RNDU));
+      mpfr_clear(r);
+    }
   }
   mpfr_clear(l);
   mpfr_clear(h);
@@ -534,7 +546,21 @@ Enclosure to_enclosure(const Ival& a) {
 
 Ival of_enclosure(const Enclosure& e, mpfr_prec_t prec) {
   Ival r(std::max<mpfr_prec_t>(prec, 53));
-  mpfi_interv_d(r.get(), e.lo, e.hi);
+  if (e.lo_tail == 0.0 && e.hi_tail == 0.0) {
+    mpfi_interv_d(r.get(), e.lo, e.hi);
+    return r;
+  }
+  // [lo + lo_tail, hi + hi_tail], each sum rounded outward.
+  mpfr_t l, h;
+  mpfr_init2(l, mpfi_get_prec(r.get()));
+  mpfr_init2(h, mpfi_get_prec(r.get()));
+  mpfr_set_d(l, e.lo, MPFR_RNDD);
+  mpfr_add_d(l, l, e.lo_tail, MPFR_RNDD);
+  mpfr_set_d(h, e.hi, MPFR_RNDU);
+  mpfr_add_d(h, h, e.hi_tail, MPFR_RNDU);
+  mpfi_interv_fr(r.get(), l, h);
+  mpfr_clear(l);
+  mpfr_clear(h);
   return r;
 }
 

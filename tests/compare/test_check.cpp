@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "gur/compare/check.hpp"
+#include "gur/exact/numbers.hpp"
 
 using gur::compare::Check;
 using gur::compare::check_components;
@@ -48,6 +49,50 @@ TEST_CASE("check_value: inside, outside and straddling the bound", "[check]") {
   CHECK(c.outcome == Outcome::certified);
   CHECK(c.ratio == 0.0);
   CHECK(check_value(0.25, 0.0, {0.25, next_up(0.25)}).outcome == Outcome::undecided);
+}
+
+TEST_CASE(
+    "check_value and check_point decide with the enclosure's tails a bound that ends inside one "
+    "ulp",
+    "[check]") {
+  // x = [1, 1 + 2⁻⁵²] refined by tails ±2⁻⁶⁰ to [1 + 2⁻⁶⁰, 1 + 2⁻⁵² − 2⁻⁶⁰].
+  const Enclosure x{1.0, 1.0 + 0x1p-52, 0x1p-60, -0x1p-60};
+  const Enclosure coarse{x.lo, x.hi};
+  // 1 ± (2⁻⁵² − 2⁻⁶¹): the refined hi − 1 = 2⁻⁵² − 2⁻⁶⁰ is within the bound,
+  // the coarse hi − 1 = 2⁻⁵² is not, and the coarse lo is the value itself.
+  const double err_in = 0x1p-52 - 0x1p-61;
+  CHECK(check_value(1.0, err_in, x).outcome == Outcome::certified);
+  CHECK(check_value(1.0, err_in, coarse).outcome == Outcome::undecided);
+  // 1 ± 2⁻⁶¹: the refined lo − 1 = 2⁻⁶⁰ exceeds the bound (no point of x is
+  // within it); the coarse lo = 1 is.
+  CHECK(check_value(1.0, 0x1p-61, x).outcome == Outcome::violation);
+  CHECK(check_value(1.0, 0x1p-61, coarse).outcome == Outcome::undecided);
+  // The same in a box (y exact): the farthest corner is 2⁻⁵² − 2⁻⁶⁰ away.
+  CHECK(check_point({1.0, 0.0}, err_in, {x, {0.0, 0.0}}).outcome == Outcome::certified);
+  CHECK(check_point({1.0, 0.0}, err_in, {coarse, {0.0, 0.0}}).outcome == Outcome::undecided);
+  CHECK(check_point({1.0, 0.0}, 0x1p-61, {x, {0.0, 0.0}}).outcome == Outcome::violation);
+  // Modulo 2π (one turn away: the rational path with bounds on 2π and the
+  // refined ends): fl(1 + fl(2π)) is within 10⁻¹⁵ of every point of x + 2π.
+  CHECK(check_value(1.0 + 2.0 * kPiD, 1e-15, x, Period::two_pi).outcome == Outcome::certified);
+}
+
+TEST_CASE("the reference's enclosures carry tails: 1/3 decides a float claim within an ulp",
+          "[check]") {
+  // enclose("1/3") at 256 bits: [fl↓(1/3), fl↑(1/3)] one ulp wide, with
+  // tails that put its refined ends within 2⁻²⁵⁰ of 1/3.
+  const Enclosure third = gur::exact::enclose("1/3", 256);
+  CHECK(third.lo < third.hi);
+  CHECK(third.lo_tail > 0.0);
+  CHECK(third.hi_tail < 0.0);
+  CHECK(third.lo_tail < 0x1p-54);
+  CHECK(third.hi_tail > -0x1p-54);
+  // v = fl(1/3) = (2⁵⁴ − 1)/(3·2⁵⁴) is 1/(3·2⁵⁴) ≈ 1.8504e-17 below 1/3.
+  const double v = 1.0 / 3.0;
+  CHECK(check_value(v, 1.8505e-17, third).outcome == Outcome::certified);
+  CHECK(check_value(v, 1.8503e-17, third).outcome == Outcome::violation);
+  // Without the tails, one ulp (5.55e-17) cannot decide either claim.
+  CHECK(check_value(v, 1.8505e-17, {third.lo, third.hi}).outcome == Outcome::undecided);
+  CHECK(check_value(v, 1.8503e-17, {third.lo, third.hi}).outcome == Outcome::undecided);
 }
 
 TEST_CASE("check_value: differences are compared exactly, not rounded", "[check]") {

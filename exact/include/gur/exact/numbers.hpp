@@ -46,9 +46,19 @@ inline constexpr unsigned kMinBits = 64;
 /// A certified enclosure of a real number: lo ≤ value ≤ hi, both finite or
 /// infinite, lo ≤ hi. A point enclosure (lo == hi) means the value is that
 /// double exactly.
+///
+/// The tails refine the ends below a double's resolution: the value lies in
+/// [lo + lo_tail, hi + hi_tail] (real sums), with 0 ≤ lo_tail and
+/// hi_tail ≤ 0, both finite. Computed enclosures (of an MPFI interval at
+/// the reference's precision) carry them, so an enclosure narrower than an
+/// ulp keeps its precision when it is compared (gur::compare) or fed back
+/// into the reference; an enclosure built from two doubles has zero tails,
+/// and [lo, hi] alone is always a valid, coarser enclosure.
 struct Enclosure {
   double lo = 0.0;
   double hi = 0.0;
+  double lo_tail = 0.0;
+  double hi_tail = 0.0;
 
   constexpr bool contains(double v) const noexcept { return lo <= v && v <= hi; }
   constexpr double width() const noexcept { return hi - lo; }
