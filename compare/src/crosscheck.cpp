@@ -21,14 +21,12 @@
 #include "gur/fast/cspace.hpp"
 #include "gur/fast/estimator.hpp"
 #include "gur/fast/uncertainty.hpp"
-#include "interval.hpp"
 #include "rotation.hpp"
 
 namespace gur::compare {
 
 namespace ex = gur::exact;
 namespace fa = gur::fast;
-using detail::Iv;
 using detail::strf;
 
 namespace {
@@ -733,54 +731,35 @@ class Run {
     const double length = std::max(fa::characteristic_length(task.moving), 1e-300);
     for (const double phi : cs.arc_phis) {
       const fa::CArcPoint fp = fa::carc_point_at_phi(arc.arc, phi);
-      const ex::CArcPoint xp = ex::carc_point_at_phi(xitem, cs.n_i, cs.n_g, phi, bits_);
+      const ex::CArcPoint xp = ex::carc_point_at_phi(xitem, cs.n_i, cs.n_g, phi, bits_, length);
       if (fp.status != fa::CStatus::ok) {
         uncertain(Quantity::carc_point);
         continue;
       }
       if (xp.degenerate || xp.input != ex::InputStatus::ok) continue;
       components(Quantity::carc_point, {fp.c.x, fp.c.y}, fp.err_xy, xp.position);
-      tangent(arc.arc, fp.c, length, f, f2, f3, *alpha_x[0], *alpha_x[1], phi);
+      tangent(arc.arc, fp.c, length, xp);
     }
   }
 
-  // v_t at orientation φ against an enclosure carried from the reference's
-  // C-edges (points and derivatives) and α's by interval arithmetic:
-  //   α' = (α_g − α_i)/(φ_g − φ_i), α = α_i + α'(φ − φ_i),
-  //   dc = e₁' + α'(e₂ − e₁) + α(e₂' − e₁'),
-  //   v_t = sign(φ_g − φ_i)·(dc_x, dc_y, 1)/√(dc_x² + dc_y² + L²).
-  void tangent(const fa::CArc& arc, const fa::Config& at, double length,
-               const fa::ContactFeatures& f, const fa::ContactFeatures& f2,
-               const fa::ContactFeatures& f3, const ex::Enclosure& ai, const ex::Enclosure& ag,
-               double phi) {
+  // v_t at orientation φ against the reference's (carc_point_at_phi with
+  // the same length scale: MPFI at the reference's precision from its
+  // C-edges, their derivatives and the α's, each component an enclosure
+  // with tails).
+  void tangent(const fa::CArc& arc, const fa::Config& at, double length, const ex::CArcPoint& xp) {
     const fa::Tangent ft = fa::carc_tangent(arc, at, length);
     if (ft.status != fa::CStatus::ok) {
       uncertain(Quantity::carc_tangent);
       return;
     }
-    const ex::CEdge x1 = ex::cedge(f, f2, phi, bits_);
-    const ex::CEdge x2 = ex::cedge(f, f3, phi, bits_);
-    if (x1.kind != ex::CEdgeKind::point || x2.kind != ex::CEdgeKind::point) return;
-    const Iv dphi = Iv::point(arc.goal.phi) - Iv::point(arc.start.phi);
-    if (dphi.contains_zero()) return;
-    const Iv a_d = (Iv::of(ag) - Iv::of(ai)) / dphi;
-    const Iv a = Iv::of(ai) + a_d * (Iv::point(phi) - Iv::point(arc.start.phi));
-    const Iv dx = Iv::of(x1.dpoint_dphi.x) + a_d * (Iv::of(x2.point.x) - Iv::of(x1.point.x)) +
-                  a * (Iv::of(x2.dpoint_dphi.x) - Iv::of(x1.dpoint_dphi.x));
-    const Iv dy = Iv::of(x1.dpoint_dphi.y) + a_d * (Iv::of(x2.point.y) - Iv::of(x1.point.y)) +
-                  a * (Iv::of(x2.dpoint_dphi.y) - Iv::of(x1.dpoint_dphi.y));
-    const Iv norm =
-        detail::sqrt(detail::sqr(dx) + detail::sqr(dy) + detail::sqr(Iv::point(length)));
-    const Iv s = Iv::point(arc.goal.phi > arc.start.phi ? 1.0 : -1.0);
-    const Iv tx = s * dx / norm, ty = s * dy / norm, tp = s / norm;
-    if (!tx.finite() || !ty.finite() || !tp.finite()) return;
-    const Check ch = worse(worse(check_value(ft.x, ft.err_xy, tx.enclosure()),
-                                 check_value(ft.y, ft.err_xy, ty.enclosure())),
-                           check_value(ft.phi, ft.err_phi, tp.enclosure()));
+    if (!xp.has_tangent) return;
+    const Check ch = worse(worse(check_value(ft.x, ft.err_xy, xp.tangent_x),
+                                 check_value(ft.y, ft.err_xy, xp.tangent_y)),
+                           check_value(ft.phi, ft.err_phi, xp.tangent_phi));
     rec(Quantity::carc_tangent, ch, [&] {
       return strf("float (%.17g, %.17g, %.17g) ± (%.3g, %.3g), reference ", ft.x, ft.y, ft.phi,
                   ft.err_xy, ft.err_phi) +
-             enc(tx.enclosure()) + " " + enc(ty.enclosure()) + " " + enc(tp.enclosure());
+             enc(xp.tangent_x) + " " + enc(xp.tangent_y) + " " + enc(xp.tangent_phi);
     });
   }
 };

@@ -340,8 +340,10 @@ struct AlphaIv {
   bool degenerate = false;
   Q exact;
   Ival alpha;
-  Ival e1x, e1y, dx, dy;
-  explicit AlphaIv(mpfr_prec_t p) : alpha(p), e1x(p), e1y(p), dx(p), dy(p) {}
+  Ival e1x, e1y, dx, dy;      // e₁ and e₂ − e₁
+  Ival e1dx, e1dy, ddx, ddy;  // their derivatives in φ
+  explicit AlphaIv(mpfr_prec_t p)
+      : alpha(p), e1x(p), e1y(p), dx(p), dy(p), e1dx(p), e1dy(p), ddx(p), ddy(p) {}
 };
 
 AlphaIv alpha_at(const Feat& face, const Feat& first, const Feat& second, const Q2& c, double phi,
@@ -368,6 +370,10 @@ AlphaIv alpha_at(const Feat& face, const Feat& first, const Feat& second, const 
   out.e1y = a.y;
   out.dx = b.x - a.x;
   out.dy = b.y - a.y;
+  out.e1dx = a.dx;
+  out.e1dy = a.dy;
+  out.ddx = b.dx - a.dx;
+  out.ddy = b.dy - a.dy;
   const Ival n2 = sqr(out.dx) + sqr(out.dy);
   if (n2.has_zero()) {
     out.degenerate = true;
@@ -408,7 +414,7 @@ CAlpha citem_alpha(const CItem& item, const fast::Config& c, unsigned bits) {
 }
 
 CArcPoint carc_point_at_phi(const CItem& item, const fast::Config& n_i, const fast::Config& n_g,
-                            double phi, unsigned bits) {
+                            double phi, unsigned bits, double length) {
   CArcPoint out;
   const Feat face = feat(item.face), first = feat(item.first), second = feat(item.second);
   for (const Feat* g : {&face, &first, &second}) {
@@ -436,9 +442,21 @@ CArcPoint carc_point_at_phi(const CItem& item, const fast::Config& n_i, const fa
   const Ival fi = Ival::of_double(n_i.phi, p);
   const Ival fg = Ival::of_double(n_g.phi, p);
   const Ival f = Ival::of_double(phi, p);
-  const Ival alpha = ai.alpha + (ag.alpha - ai.alpha) * (f - fi) / (fg - fi);
+  const Ival alpha_d = (ag.alpha - ai.alpha) / (fg - fi);
+  const Ival alpha = ai.alpha + alpha_d * (f - fi);
   out.alpha = to_enclosure(alpha);
   out.position = {to_enclosure(at.e1x + alpha * at.dx), to_enclosure(at.e1y + alpha * at.dy)};
+  if (std::isfinite(length) && length > 0.0) {
+    // c' = e₁' + α'(e₂ − e₁) + α(e₂' − e₁'), v_t = s·(c'_x, c'_y, 1)/√(|c'|² + L²).
+    const Ival cx = at.e1dx + alpha_d * at.dx + alpha * at.ddx;
+    const Ival cy = at.e1dy + alpha_d * at.dy + alpha * at.ddy;
+    const Ival norm = sqrt(sqr(cx) + sqr(cy) + sqr(Ival::of_double(length, p)));
+    const Ival s = Ival::of_double(n_g.phi > n_i.phi ? 1.0 : -1.0, p);
+    out.tangent_x = to_enclosure(s * cx / norm);
+    out.tangent_y = to_enclosure(s * cy / norm);
+    out.tangent_phi = to_enclosure(s / norm);
+    out.has_tangent = true;
+  }
   return out;
 }
 

@@ -152,6 +152,26 @@ TEST_CASE("exact citem: alpha 0 and 1 at the C-edges, and the C-arc ends at n_i 
   const ex::CArcPoint goal = ex::carc_point_at_phi(item, n_i, n_g, -0.08);
   CHECK(std::fabs(goal.position.x.lo - n_g.x) < 1e-12);
   CHECK(std::fabs(goal.alpha.lo - 0.75) < 1e-12);
+  CHECK_FALSE(goal.has_tangent);  // no length scale given
+
+  // v_t with L = 10 at φ = −0.065, between the ends: a unit vector in the
+  // (x, y, L·φ) metric, φ decreasing (φ_g < φ_i), and (t_x, t_y)/t_φ the
+  // derivative dc/dφ of the arc's position (central difference, h = 10⁻⁵:
+  // the arc is smooth, the difference is good to about h²).
+  const double length = 10.0, mid = -0.065, h = 1e-5;
+  const ex::CArcPoint at = ex::carc_point_at_phi(item, n_i, n_g, mid, 256, length);
+  REQUIRE(at.has_tangent);
+  CHECK(at.tangent_phi.hi < 0.0);
+  CHECK(at.tangent_x.width() < 1e-15);
+  CHECK(at.tangent_phi.width() < 1e-15);
+  const double tx = at.tangent_x.lo, ty = at.tangent_y.lo, tp = at.tangent_phi.lo;
+  CHECK(std::fabs(tx * tx + ty * ty + length * length * tp * tp - 1.0) < 1e-14);
+  const ex::CArcPoint before = ex::carc_point_at_phi(item, n_i, n_g, mid - h);
+  const ex::CArcPoint after = ex::carc_point_at_phi(item, n_i, n_g, mid + h);
+  const double dx = (after.position.x.lo - before.position.x.lo) / (2 * h);
+  const double dy = (after.position.y.lo - before.position.y.lo) / (2 * h);
+  CHECK(std::fabs(tx / tp - dx) < 1e-6 * (1 + std::fabs(dx)));
+  CHECK(std::fabs(ty / tp - dy) < 1e-6 * (1 + std::fabs(dy)));
 }
 
 TEST_CASE("exact cface: the modified C-face of the nominal geometry is the nominal one") {

@@ -138,14 +138,22 @@ CAlpha citem_alpha(const CItem& item, const fast::Config& c, unsigned bits = kDe
 /// The C-arc (8)–(9) from n_i to n_g over the item, at orientation φ
 /// (φ_i ≠ φ_g): c(φ) = e₁(φ) + α(φ)(e₂(φ) − e₁(φ)), α(φ) = α_i + (α_g −
 /// α_i)(φ − φ_i)/(φ_g − φ_i), α_i from n_i and α_g from n_g. Enclosed at φ.
+/// With a length scale L (finite, > 0; fast::characteristic_length), also
+/// its unit tangent v_t = sign(φ_g − φ_i)·(c'_x, c'_y, 1)/√(|c'|² + L²),
+/// c' = dc/dφ = e₁' + α'(e₂ − e₁) + α(e₂' − e₁') (fast::carc_tangent's
+/// definition), each component enclosed at φ.
 struct CArcPoint {
   InputStatus input = InputStatus::ok;
   bool degenerate = false;
   Enclosure alpha;
   EnclosedPoint position;
+  bool has_tangent = false;  ///< a length scale was given
+  Enclosure tangent_x;
+  Enclosure tangent_y;
+  Enclosure tangent_phi;
 };
 CArcPoint carc_point_at_phi(const CItem& item, const fast::Config& n_i, const fast::Config& n_g,
-                            double phi, unsigned bits = kDefaultBits);
+                            double phi, unsigned bits = kDefaultBits, double length = 0.0);
 
 }  // namespace online
 }  // namespace gur::exact
