@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -148,6 +149,30 @@ TEST_CASE("cross-check: a task at 1e-112 mm, where CORE's sign filter underflowe
   CHECK(tally(r, Quantity::range_outer).checks > 0);
   for (const cmp::Failure& f : r.failures) CHECK(!is_failure(f));
   CHECK(unsound(r) == 0u);
+}
+
+TEST_CASE(
+    "cross-check: comparisons within an ulp of the float bound are decided with the "
+    "reference's tails",
+    "[crosscheck]") {
+  // Cases of the 1 000 000-case campaign of seed 20261213 left unresolved
+  // when the reference's enclosures were plain doubles: the float claim's
+  // end v ± err fell strictly between the two doubles enclosing the exact
+  // value (edge.psi_T in 124106, edge.psi_W in 148892), or the reference
+  // was widened to a few ulps by chaining double enclosures
+  // (mcedge.dpoint_dphi in 273125 on an axis-aligned task; carc.tangent in
+  // 381174, then computed in double intervals). Every comparison decides
+  // now, each certified.
+  for (const std::uint64_t index : {124106u, 148892u, 273125u, 381174u}) {
+    const cmp::Case c = cmp::generate(20261213u, index);
+    const cmp::CaseResult r = cmp::cross_check(c);
+    INFO("case " << index << ": " << compare_test::describe(c, r));
+    for (std::size_t q = 0; q < cmp::kQuantityCount; ++q) {
+      CHECK(r.tally[q].unresolved == 0u);
+      CHECK(r.tally[q].violations == 0u);
+    }
+    CHECK(unsound(r) == 0u);
+  }
 }
 
 TEST_CASE("cross-check property over random valid tasks", "[crosscheck][property]") {
