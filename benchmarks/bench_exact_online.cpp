@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "bench_stats.hpp"
 #include "gur/compare/crosscheck.hpp"
 #include "gur/compare/generators.hpp"
 #include "gur/exact/cspace.hpp"
@@ -123,15 +124,7 @@ void BM_certify_case(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
-double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
-
-#define GUR_BENCH(fn)                    \
-  BENCHMARK(fn)                          \
-      ->Repetitions(kRepetitions)        \
-      ->ReportAggregatesOnly(true)       \
-      ->ComputeStatistics("max", max_of) \
-      ->ComputeStatistics("min", min_of)
+#define GUR_BENCH(fn) GUR_BENCH_REPEATED(fn, kRepetitions)
 
 GUR_BENCH(BM_exact_observe_typeB_default)->Unit(benchmark::kMicrosecond);
 GUR_BENCH(BM_exact_observe_typeA_default)->Unit(benchmark::kMicrosecond);

@@ -25,6 +25,7 @@
 #include <random>
 #include <vector>
 
+#include "bench_stats.hpp"
 #include "gur/fast/actual.hpp"
 #include "gur/fast/contact_edge.hpp"
 #include "gur/fast/contact_vertex.hpp"
@@ -294,15 +295,7 @@ void BM_stage_modified_cface(benchmark::State& state) {
   }
 }
 
-double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
-double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
-
-#define GUR_BENCH(fn)                    \
-  BENCHMARK(fn)                          \
-      ->Repetitions(kRepetitions)        \
-      ->ReportAggregatesOnly(true)       \
-      ->ComputeStatistics("max", max_of) \
-      ->ComputeStatistics("min", min_of)
+#define GUR_BENCH(fn) GUR_BENCH_REPEATED(fn, kRepetitions)
 
 GUR_BENCH(BM_observe_typeB_default);
 GUR_BENCH(BM_observe_typeA_default);
@@ -323,11 +316,11 @@ GUR_BENCH(BM_stage_modified_cface);
 BENCHMARK(BM_observe_typeB_latency)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true)
-    ->ComputeStatistics("max", max_of);
+    ->ComputeStatistics("max", gur_bench::max_of);
 BENCHMARK(BM_observe_typeA_latency)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true)
-    ->ComputeStatistics("max", max_of);
+    ->ComputeStatistics("max", gur_bench::max_of);
 
 }  // namespace
 

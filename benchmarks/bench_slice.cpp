@@ -20,6 +20,7 @@
 #include <random>
 #include <vector>
 
+#include "bench_stats.hpp"
 #include "gur/compare/slice_check.hpp"
 #include "gur/exact/partition.hpp"
 #include "gur/exact/slice.hpp"
@@ -29,6 +30,9 @@
 #include "gur/fast/task.hpp"
 
 namespace {
+
+// Repetitions of every benchmark (median and worst over them).
+constexpr int kRepetitions = 5;
 
 using namespace gur;
 
@@ -198,27 +202,36 @@ void BM_ExactPartition_Peg(benchmark::State& st) {
 
 }  // namespace
 
-BENCHMARK(BM_FloatSlice_Peg_Phi005)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FloatSlice_Peg_Phi005_Libm)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FloatSliceBoundary_Peg_Phi005)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ExactSlice_Peg_Phi005)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CgalMinkowski_ReducedConvolution_Peg_Phi005)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CgalMinkowski_FullConvolution_Peg_Phi005)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CgalMinkowski_VerticalDecomposition_Peg_Phi005)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CgalMinkowski_SmallSideAngleBisector_Peg_Phi005)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FloatSlice_Peg_Phi0)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FloatSliceBoundary_Peg_Phi0)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ExactSlice_Peg_Phi0)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CgalMinkowski_ReducedConvolution_Peg_Phi0)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FloatSlice_Convex_Phi03)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FloatSliceBoundary_Convex_Phi03)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ExactSlice_Convex_Phi03)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CgalMinkowski_ReducedConvolution_Convex_Phi03)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FloatSlice_Star8_Phi03)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FloatSliceBoundary_Star8_Phi03)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ExactSlice_Star8_Phi03)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CgalMinkowski_ReducedConvolution_Star8_Phi03)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FloatPartition_Peg)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ExactPartition_Peg)->Unit(benchmark::kMillisecond)->Iterations(3);
+GUR_BENCH_REPEATED(BM_FloatSlice_Peg_Phi005, kRepetitions)->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_FloatSlice_Peg_Phi005_Libm, kRepetitions)->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_FloatSliceBoundary_Peg_Phi005, kRepetitions)->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_ExactSlice_Peg_Phi005, kRepetitions)->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_CgalMinkowski_ReducedConvolution_Peg_Phi005, kRepetitions)
+    ->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_CgalMinkowski_FullConvolution_Peg_Phi005, kRepetitions)
+    ->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_CgalMinkowski_VerticalDecomposition_Peg_Phi005, kRepetitions)
+    ->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_CgalMinkowski_SmallSideAngleBisector_Peg_Phi005, kRepetitions)
+    ->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_FloatSlice_Peg_Phi0, kRepetitions)->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_FloatSliceBoundary_Peg_Phi0, kRepetitions)->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_ExactSlice_Peg_Phi0, kRepetitions)->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_CgalMinkowski_ReducedConvolution_Peg_Phi0, kRepetitions)
+    ->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_FloatSlice_Convex_Phi03, kRepetitions)->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_FloatSliceBoundary_Convex_Phi03, kRepetitions)->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_ExactSlice_Convex_Phi03, kRepetitions)->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_CgalMinkowski_ReducedConvolution_Convex_Phi03, kRepetitions)
+    ->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_FloatSlice_Star8_Phi03, kRepetitions)->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_FloatSliceBoundary_Star8_Phi03, kRepetitions)->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_ExactSlice_Star8_Phi03, kRepetitions)->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_CgalMinkowski_ReducedConvolution_Star8_Phi03, kRepetitions)
+    ->Unit(benchmark::kMicrosecond);
+GUR_BENCH_REPEATED(BM_FloatPartition_Peg, kRepetitions)->Unit(benchmark::kMillisecond);
+GUR_BENCH_REPEATED(BM_ExactPartition_Peg, kRepetitions)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 BENCHMARK_MAIN();
