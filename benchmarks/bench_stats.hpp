@@ -11,12 +11,8 @@
 
 namespace gur_bench {
 
-inline double max_of(const std::vector<double>& v) {
-  return *std::max_element(v.begin(), v.end());
-}
-inline double min_of(const std::vector<double>& v) {
-  return *std::min_element(v.begin(), v.end());
-}
+inline double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+inline double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
 }  // namespace gur_bench
 
