@@ -712,7 +712,9 @@ class Run {
                          e3.nominal_geometry(),       e1.nominal_geometry_error(),
                          e2.nominal_geometry_error(), e3.nominal_geometry_error()};
     const ex::CItem xitem{f, f2, f3};
-    std::optional<ex::Enclosure> alpha_x[2];
+    // Whether α was compared at each end (both float and reference decided
+    // it): the arc is checked only then.
+    bool alpha_compared[2] = {false, false};
     const fa::Config ends[2] = {cs.n_i, cs.n_g};
     for (int e = 0; e < 2; ++e) {
       const fa::CAlpha fa_ = fa::citem_alpha(item, ends[e], fa::kInfinity);
@@ -723,11 +725,14 @@ class Run {
       decision(Quantity::citem_kind, f_unc, true, fname, xa.degenerate ? "degenerate" : "ok");
       if (fa_.status == fa::CStatus::ok && !xa.degenerate) {
         value(Quantity::citem_alpha, fa_.alpha, xa.alpha);
-        alpha_x[e] = xa.alpha;
+        alpha_compared[e] = true;
       }
     }
     const fa::CArcResult arc = fa::carc(item, cs.n_i, cs.n_g, fa::kInfinity);
-    if (arc.status != fa::CStatus::ok || arc.arc.translation || !alpha_x[0] || !alpha_x[1]) return;
+    if (arc.status != fa::CStatus::ok || arc.arc.translation || !alpha_compared[0] ||
+        !alpha_compared[1]) {
+      return;
+    }
     const double length = std::max(fa::characteristic_length(task.moving), 1e-300);
     for (const double phi : cs.arc_phis) {
       const fa::CArcPoint fp = fa::carc_point_at_phi(arc.arc, phi);
