@@ -33,6 +33,7 @@ namespace {
 
 // Repetitions of every benchmark (median and worst over them).
 constexpr int kRepetitions = 5;
+#define GUR_BENCH(fn) GUR_BENCH_REPEATED(fn, kRepetitions)
 
 using namespace gur;
 
@@ -202,36 +203,27 @@ void BM_ExactPartition_Peg(benchmark::State& st) {
 
 }  // namespace
 
-GUR_BENCH_REPEATED(BM_FloatSlice_Peg_Phi005, kRepetitions)->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_FloatSlice_Peg_Phi005_Libm, kRepetitions)->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_FloatSliceBoundary_Peg_Phi005, kRepetitions)->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_ExactSlice_Peg_Phi005, kRepetitions)->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_CgalMinkowski_ReducedConvolution_Peg_Phi005, kRepetitions)
-    ->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_CgalMinkowski_FullConvolution_Peg_Phi005, kRepetitions)
-    ->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_CgalMinkowski_VerticalDecomposition_Peg_Phi005, kRepetitions)
-    ->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_CgalMinkowski_SmallSideAngleBisector_Peg_Phi005, kRepetitions)
-    ->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_FloatSlice_Peg_Phi0, kRepetitions)->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_FloatSliceBoundary_Peg_Phi0, kRepetitions)->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_ExactSlice_Peg_Phi0, kRepetitions)->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_CgalMinkowski_ReducedConvolution_Peg_Phi0, kRepetitions)
-    ->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_FloatSlice_Convex_Phi03, kRepetitions)->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_FloatSliceBoundary_Convex_Phi03, kRepetitions)->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_ExactSlice_Convex_Phi03, kRepetitions)->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_CgalMinkowski_ReducedConvolution_Convex_Phi03, kRepetitions)
-    ->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_FloatSlice_Star8_Phi03, kRepetitions)->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_FloatSliceBoundary_Star8_Phi03, kRepetitions)->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_ExactSlice_Star8_Phi03, kRepetitions)->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_CgalMinkowski_ReducedConvolution_Star8_Phi03, kRepetitions)
-    ->Unit(benchmark::kMicrosecond);
-GUR_BENCH_REPEATED(BM_FloatPartition_Peg, kRepetitions)->Unit(benchmark::kMillisecond);
-GUR_BENCH_REPEATED(BM_ExactPartition_Peg, kRepetitions)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(3);
+GUR_BENCH(BM_FloatSlice_Peg_Phi005)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_FloatSlice_Peg_Phi005_Libm)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_FloatSliceBoundary_Peg_Phi005)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_ExactSlice_Peg_Phi005)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_CgalMinkowski_ReducedConvolution_Peg_Phi005)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_CgalMinkowski_FullConvolution_Peg_Phi005)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_CgalMinkowski_VerticalDecomposition_Peg_Phi005)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_CgalMinkowski_SmallSideAngleBisector_Peg_Phi005)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_FloatSlice_Peg_Phi0)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_FloatSliceBoundary_Peg_Phi0)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_ExactSlice_Peg_Phi0)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_CgalMinkowski_ReducedConvolution_Peg_Phi0)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_FloatSlice_Convex_Phi03)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_FloatSliceBoundary_Convex_Phi03)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_ExactSlice_Convex_Phi03)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_CgalMinkowski_ReducedConvolution_Convex_Phi03)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_FloatSlice_Star8_Phi03)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_FloatSliceBoundary_Star8_Phi03)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_ExactSlice_Star8_Phi03)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_CgalMinkowski_ReducedConvolution_Star8_Phi03)->Unit(benchmark::kMicrosecond);
+GUR_BENCH(BM_FloatPartition_Peg)->Unit(benchmark::kMillisecond);
+GUR_BENCH(BM_ExactPartition_Peg)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 BENCHMARK_MAIN();
