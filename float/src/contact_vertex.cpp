@@ -170,15 +170,12 @@ Membership contains(const VertexRegion& r, Vec2 p) noexcept {
   return Membership::uncertain;
 }
 
-ContactVertex contact_vertex(const ObservedContact& o) noexcept {
-  if (o.input != InputStatus::ok) return refused(o.input);
-  return contact_vertex(vertex_region(o));
-}
+namespace {
 
-ContactVertex contact_vertex(const VertexRegion& rg) noexcept {
-  const InputStatus st = check(rg);
-  if (st != InputStatus::ok) return refused(st);
-  ContactVertex cv;
+// (12)–(15) on a checked region (check(rg) == ok), into cv: every field of
+// cv is written.
+void compute(const VertexRegion& rg, ContactVertex& cv) noexcept {
+  cv.input = InputStatus::ok;
   cv.region = rg;
   const double ev = rg.eps_v;
   const double ee = rg.eps_e;
@@ -285,8 +282,67 @@ ContactVertex contact_vertex(const VertexRegion& rg) noexcept {
   if (!unc::finite(cv.estimate.p) || !std::isfinite(cv.estimate.err)) {
     cv.estimate.err = kInfinity;
   }
+}
+
+}  // namespace
+
+ContactVertex contact_vertex(const ObservedContact& o) noexcept {
+  if (o.input != InputStatus::ok) return refused(o.input);
+  return contact_vertex(vertex_region(o));
+}
+
+ContactVertex contact_vertex(const VertexRegion& rg) noexcept {
+  const InputStatus st = check(rg);
+  if (st != InputStatus::ok) return refused(st);
+  ContactVertex cv;
+  compute(rg, cv);
   return cv;
 }
+
+namespace detail {
+
+// observe_contact() accepted the features (prepare_contact(): finite, radii
+// ≥ 0, every coordinate and radius in the observation range) and c_o, and
+// copied the features of the edge's or the vertex's own frame unchanged;
+// only the placed points and their bounds are new. check(vertex_region(o))
+// tests the copied ones in the same order as the placed ones and they pass,
+// so its status is the one of the placed features alone.
+void contact_vertex_observed(const ObservedContact& o, ContactVertex& out) noexcept {
+  if (o.input != InputStatus::ok) {
+    out = refused(o.input);
+    return;
+  }
+  InputStatus st = InputStatus::ok;
+  if (o.type == ContactType::B) {
+    // The vertex is placed; the edge is B's (edge_err = 0).
+    if (!unc::finite(o.v) || !std::isfinite(o.vertex_err)) {
+      st = InputStatus::not_finite;
+    } else if (o.vertex_err < 0.0) {
+      st = InputStatus::negative_radius;
+    } else if (!in_observation_range(o.v.x) || !in_observation_range(o.v.y) ||
+               o.vertex_err > kObservationMaxMagnitude) {
+      st = InputStatus::out_of_range;
+    }
+  } else {
+    // The edge is placed; the vertex is B's (vertex_err = 0).
+    if (!unc::finite(o.a) || !unc::finite(o.b) || !std::isfinite(o.edge_err)) {
+      st = InputStatus::not_finite;
+    } else if (o.edge_err < 0.0) {
+      st = InputStatus::negative_radius;
+    } else if (!in_observation_range(o.a.x) || !in_observation_range(o.a.y) ||
+               !in_observation_range(o.b.x) || !in_observation_range(o.b.y) ||
+               o.edge_err > kObservationMaxMagnitude) {
+      st = InputStatus::out_of_range;
+    }
+  }
+  if (st != InputStatus::ok) {
+    out = refused(st);
+    return;
+  }
+  compute(vertex_region(o), out);
+}
+
+}  // namespace detail
 
 PointInT vertex_estimate_in_T(const ContactVertex& cv, const Config& c_o) noexcept {
   if (cv.input != InputStatus::ok) {

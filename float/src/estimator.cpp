@@ -262,7 +262,7 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, 
 
   // The contact vertex (12)–(16).
   n.c_o = c;
-  n.vertex = contact_vertex(o);
+  detail::contact_vertex_observed(o, n.vertex);
   s.region = n.vertex.kind;
   if (s.region == RegionKind::empty) {
     s.status = EstimatorStatus::inconsistent_vertex;
@@ -325,20 +325,22 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, 
                     mr::up(kSqrt2Up * initial_.geometry_err.normal +
                            estimated_geometry_error(n.beta_e.value).normal + n.beta_e.err),
                     gd.err};
-  if (n.edge.input != InputStatus::ok || !finite(n.geometry) || !finite(n.geometry_err)) {
-    // A value or a bound that is not finite: no bound holds.
-    n.face = CFace{};
-    n.face.status = CStatus::uncertain;
-    n.face_residual = {0.0, kInfinity};
-  } else if (!is_valid(n.geometry)) {
-    // Finite but beyond the magnitudes the C-space accepts (2⁵⁰⁰).
+  // is_valid() implies finite(): a geometry it refuses is either not
+  // finite (no bound holds: uncertain) or finite but beyond the magnitudes
+  // the C-space accepts (2⁵⁰⁰: out of range).
+  const bool inputs_finite = n.edge.input == InputStatus::ok && finite(n.geometry_err);
+  if (!inputs_finite || !is_valid(n.geometry)) {
     n.face = CFace{};
     n.face_residual = {0.0, kInfinity};
-    s.input = InputStatus::out_of_range;
+    if (!inputs_finite || !finite(n.geometry)) {
+      n.face.status = CStatus::uncertain;
+    } else {
+      s.input = InputStatus::out_of_range;
+    }
   } else {
     detail::NormalAngle face{memo.face_valid, memo.face_normal, memo.face_psi};
-    n.face =
-        detail::cface(n.geometry, c.phi, detail::face_rotation(rot, c.phi), n.geometry_err, face);
+    n.face = detail::cface_of_valid(n.geometry, c.phi, detail::face_rotation(rot, c.phi),
+                                    n.geometry_err, face);
     memo.face_valid = face.valid;
     memo.face_normal = face.normal;
     memo.face_psi = face.psi;

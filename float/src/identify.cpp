@@ -227,7 +227,8 @@ ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c,
   if (o.input != InputStatus::ok) return v;
 
   // 1. V_v ∩ E(0).
-  const ContactVertex cv = contact_vertex(o);
+  ContactVertex cv;
+  detail::contact_vertex_observed(o, cv);
   v.region = cv.kind;
   v.distance = cv.distance;
   v.radius_sum = o.eps_v + o.eps_e;

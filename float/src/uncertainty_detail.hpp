@@ -1,11 +1,13 @@
-// Private entry points of uncertainty.cpp for the estimator's hot path: the
-// same functions with the rotation of φ_o computed once by the caller.
+// Private entry points of uncertainty.cpp and contact_vertex.cpp for the
+// estimator's hot path: the same functions with the rotation of φ_o computed
+// once by the caller, or without the checks their caller already made.
 // Not installed, not part of the API.
 //
 // Each takes rot = Rotation::of(c.phi) (the libm cos and sin of the double
 // φ_o) and gives bit for bit the result of its public twin.
 #pragma once
 
+#include "gur/fast/contact_vertex.hpp"
 #include "gur/fast/geometry.hpp"
 #include "gur/fast/uncertainty.hpp"
 
@@ -31,5 +33,11 @@ BoundedPoint to_frame_T_point(const Config& c, const Rotation& rot,
 /// to_frame_T(c, rot, p_W), refused inputs included (p_T = 0 with a +∞
 /// bound gives h = γ = 0 with +∞ bounds).
 PointInT polar_form(const BoundedPoint& p_T) noexcept;
+
+/// out = contact_vertex(o) bit for bit, for an o returned by
+/// observe_contact(): only the placed points and their bounds are checked
+/// (the features copied from the prepared contact were checked by
+/// prepare_contact()), and the result is written in place.
+void contact_vertex_observed(const ObservedContact& o, ContactVertex& out) noexcept;
 
 }  // namespace gur::fast::detail

@@ -11,10 +11,13 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <random>
 #include <vector>
 
+#include "features.hpp"
 #include "gur/fast/estimator.hpp"
 #include "gur/fast/task.hpp"
+#include "gur/fast/uncertainty.hpp"
 #include "test_estimator_util.hpp"
 
 using namespace gur::fast;
@@ -324,6 +327,86 @@ TEST_CASE("estimator: vertex_estimate_T() equals to_frame_T(c_o, V_e) bit for bi
     }
     CHECK(accepted > 0);
   }
+}
+
+// The estimator computes V_v ∩ E(0) through a private entry that checks
+// only what observe_contact() placed (the rest was checked when the contact
+// was prepared). Its ContactVertex must be contact_vertex(observe_contact(f,
+// c_o)) bit for bit, for accepted regions and for placed points out of the
+// observation range alike (features near 2⁵⁰⁰, where the placement leaves
+// the range although every input is in it).
+TEST_CASE("estimator: its contact vertex is contact_vertex(observe_contact(c_o)) bit for bit",
+          "[estimator]") {
+  const auto bits = [](const ContactVertex& cv) {
+    std::vector<std::uint64_t> b{static_cast<std::uint64_t>(cv.input),
+                                 static_cast<std::uint64_t>(cv.kind),
+                                 static_cast<std::uint64_t>(cv.estimate_case)};
+    const VertexRegion& r = cv.region;
+    for (double x : {r.vertex.x,
+                     r.vertex.y,
+                     r.vertex_err,
+                     r.eps_v,
+                     r.a.x,
+                     r.a.y,
+                     r.b.x,
+                     r.b.y,
+                     r.edge_err,
+                     r.eps_e,
+                     cv.distance.value,
+                     cv.distance.err,
+                     cv.offset.value,
+                     cv.offset.err,
+                     cv.estimate.p.x,
+                     cv.estimate.p.y,
+                     cv.estimate.err,
+                     cv.radius.value,
+                     cv.radius.err,
+                     cv.normal_width.value,
+                     cv.normal_width.err}) {
+      b.push_back(std::bit_cast<std::uint64_t>(x));
+    }
+    return b;
+  };
+  const double big = 0x1p499;
+  const ContactFeatures far_b =
+      gur::testing::features_b({big, 0.0}, 0.05, {big, -1.0}, {big, 10.0}, 0.05, 0.01);
+  const ContactFeatures far_a = gur::testing::features(ContactType::A, {big, 0.0}, 0.05,
+                                                       {big, -1.0}, {big, 10.0}, 0.05, 0.01);
+  std::vector<ContactFeatures> fs{far_b, far_a};
+  for (const Contact& k : {kLeftWall, kRightWall, kBottomV1, kRightSide}) {
+    fs.push_back(contact_features(default_task(), k));
+  }
+  std::vector<Config> cs{{-0.17, -10.0, 0.0}, {-0.11, -1.0, 0.003}, {0.17, -10.0, -0.002},
+                         {0.1, -14.95, 0.0},  {0.0, 0.0, 0.0},      {big, 0.0, 0.0},
+                         {0x1p500, 0.0, 0.0}, {0.0, 0.0, 3.0},      {-0x1p500, 3.0, 1.0},
+                         {-big, -big, -0.5},  {1e9, -1e9, 1e100}};
+  std::mt19937_64 g(20261214);
+  // Near the hole's walls and bottom, where the default contacts can hold.
+  std::uniform_real_distribution<double> dx(-0.25, 0.25), y(-15.0, 0.0), phi(-0.01, 0.01);
+  for (int i = 0; i < 200; ++i) cs.push_back({dx(g), y(g), phi(g)});
+  int refused_placed = 0, nonempty = 0, accepted = 0;
+  for (const ContactFeatures& f : fs) {
+    EstimatorCreated made = ContactEstimator::from_features(f);
+    REQUIRE(made);
+    ContactEstimator& e = *made.estimator;
+    for (const Config& c : cs) {
+      const ObservedContact o = observe_contact(f, c);
+      if (o.input != InputStatus::ok) continue;  // the vertex stage is not reached
+      INFO("features type " << (f.type == ContactType::B ? "B" : "A") << " at (" << c.x << ", "
+                            << c.y << ", " << c.phi << ")");
+      const ContactVertex expected = contact_vertex(o);
+      if (expected.input != InputStatus::ok) ++refused_placed;
+      if (expected.kind == RegionKind::nonempty) ++nonempty;
+      CHECK(bits(e.evaluate(c).state.vertex) == bits(expected));
+      if (e.observe(c) == EstimatorStatus::ok) {
+        ++accepted;
+        CHECK(bits(e.vertex()) == bits(expected));
+      }
+    }
+  }
+  CHECK(refused_placed == 2);  // both far contacts at (2⁵⁰⁰, 0, 0) leave the range
+  CHECK(nonempty > 20);
+  CHECK(accepted > 10);
 }
 
 TEST_CASE("estimator factories: typed errors that name what is wrong", "[estimator]") {
