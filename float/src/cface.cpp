@@ -185,12 +185,13 @@ Rotation face_rotation(const Rotation& libm_rotation, double phi) noexcept {
 namespace {
 
 // The C-face; ψ_W (one atan2) only when memo is given, else ψ_W = 0 ± ∞.
+// g_checked: the caller has found is_valid(g) (the result is the same).
 CFace cface_impl(const ContactGeometry& g, double phi, const Rotation& r,
-                 const GeometryError& input, NormalAngle* memo) noexcept {
+                 const GeometryError& input, NormalAngle* memo, bool g_checked = false) noexcept {
   CFace f;
   f.type = g.type;
   f.phi = phi;
-  if (!is_valid(g) || !is_valid(input) || !std::isfinite(phi)) return f;
+  if ((!g_checked && !is_valid(g)) || !is_valid(input) || !std::isfinite(phi)) return f;
 
   const Vec2 m = g.edge_normal;
   const Vec2 p = g.vertex;
@@ -262,6 +263,11 @@ CFace cface(const ContactGeometry& g, double phi, const Rotation& r, const Geome
 CFace cface_without_psi(const ContactGeometry& g, double phi, const Rotation& r,
                         const GeometryError& input) noexcept {
   return cface_impl(g, phi, r, input, nullptr);
+}
+
+CFace cface_of_valid(const ContactGeometry& g, double phi, const Rotation& r,
+                     const GeometryError& input, NormalAngle& memo) noexcept {
+  return cface_impl(g, phi, r, input, &memo, true);
 }
 
 }  // namespace detail

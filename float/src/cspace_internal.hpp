@@ -35,6 +35,11 @@ struct NormalAngle {
 CFace cface(const ContactGeometry& g, double phi, const Rotation& r, const GeometryError& input,
             NormalAngle& memo) noexcept;
 
+/// cface(g, φ, r, input, memo) for a geometry the caller has found
+/// is_valid() (not tested again; identical results).
+CFace cface_of_valid(const ContactGeometry& g, double phi, const Rotation& r,
+                     const GeometryError& input, NormalAngle& memo) noexcept;
+
 /// cface(g, φ, input) without ψ_W (psi = 0 ± ∞, no atan2), for the C-edges
 /// and C-arcs, which use the normal, d_f and their derivatives only; every
 /// other field is cface()'s bit for bit.

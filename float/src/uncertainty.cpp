@@ -176,25 +176,29 @@ namespace detail {
 
 ObservedContact observe_contact(const PreparedContact& p, const Config& c_o,
                                 const Rotation& rot) noexcept {
+  // Every return returns o itself, so that it is built in the caller's
+  // object (NRVO) rather than copied out.
   ObservedContact o;
   o.type = p.type;
   o.c_o = c_o;
   auto refuse = [&o](InputStatus s) noexcept {
-    const ContactType t = o.type;
-    const Config c = o.c_o;
-    o = ObservedContact{};
-    o.type = t;
-    o.c_o = c;
+    // o holds only its defaults, type and c_o so far.
     o.input = s;
     o.edge_err = o.vertex_err = kInfinity;
     o.l0.err = o.psi_W.err = o.psi_T.err = kInfinity;
-    return o;
   };
-  if (p.input != InputStatus::ok) return refuse(p.input);
-  if (!std::isfinite(c_o.x) || !std::isfinite(c_o.y) || !std::isfinite(c_o.phi)) {
-    return refuse(InputStatus::not_finite);
+  if (p.input != InputStatus::ok) {
+    refuse(p.input);
+    return o;
   }
-  if (!in_range_all(c_o)) return refuse(InputStatus::out_of_range);
+  if (!std::isfinite(c_o.x) || !std::isfinite(c_o.y) || !std::isfinite(c_o.phi)) {
+    refuse(InputStatus::not_finite);
+    return o;
+  }
+  if (!in_range_all(c_o)) {
+    refuse(InputStatus::out_of_range);
+    return o;
+  }
 
   o.a_own = p.a_own;
   o.b_own = p.b_own;
