@@ -469,6 +469,7 @@ inline bool edge_angles(const ObservedContact& o, const Bounded& beta_e,
     out.psi_W.err = out.d_W.err = out.psi_T.err = out.d_T.err = kInfinity;
     return false;
   }
+  out.input = InputStatus::ok;
   out.psi_W = unc::reduce_angle(unc::add(o.psi_W, beta_e));
   out.psi_T = unc::reduce_angle(unc::add(o.psi_T, beta_e));
   return true;
@@ -512,12 +513,10 @@ EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
 //   |d̃_W − d_W| ≤ |ñ_W − n_W||Ṽ| + |n_W|e_V + γ₂|ñ_W||Ṽ| ≤ (E + γ₂(1 + E))|Ṽ| + e_V.
 // Each bound is a handful of roundings of non-negative terms (eup covers
 // them); |D̃| and |Ṽ| are the computed norms times (1 + λ).
-EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
-                             const BoundedPoint& vertex_estimate_W,
-                             const BoundedPoint& vertex_estimate_T, const Rotation& rot,
-                             AngleTrig& trig_own) noexcept {
-  EstimatedEdge out;
-  if (!edge_angles(o, beta_e, vertex_estimate_W, out)) return out;
+void estimated_edge(const ObservedContact& o, const Bounded& beta_e,
+                    const BoundedPoint& vertex_estimate_W, const BoundedPoint& vertex_estimate_T,
+                    const Rotation& rot, AngleTrig& trig_own, EstimatedEdge& out) noexcept {
+  if (!edge_angles(o, beta_e, vertex_estimate_W, out)) return;
   constexpr double kG2u = 2.0 * u / (1.0 - 2.0 * u);
   const Vec2 v = vertex_estimate_W.p;
   const double e_v = vertex_estimate_W.err;
@@ -537,7 +536,6 @@ EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
     const double nv = unc::hyp(v.x, v.y) * (1.0 + kLam);
     out.d_W = {dot(n, v), eup((big_e + kG2u * (1.0 + big_e)) * nv + e_v)};
   }
-  return out;
 }
 
 }  // namespace detail

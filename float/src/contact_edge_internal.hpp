@@ -43,10 +43,9 @@ EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
 /// computes them (trig_own as trig_W, resp. trig_T, above); the distance in
 /// the other frame from rot = Rotation::of(φ_o) and the own frame's normal,
 /// with its own bound (derivation in contact_edge.cpp), instead of a second
-/// sincos. Refusals as estimated_edge().
-EstimatedEdge estimated_edge(const ObservedContact& o, const Bounded& beta_e,
-                             const BoundedPoint& vertex_estimate_W,
-                             const BoundedPoint& vertex_estimate_T, const Rotation& rot,
-                             AngleTrig& trig_own) noexcept;
+/// sincos. Refusals as estimated_edge(). Written into `out` (every field).
+void estimated_edge(const ObservedContact& o, const Bounded& beta_e,
+                    const BoundedPoint& vertex_estimate_W, const BoundedPoint& vertex_estimate_T,
+                    const Rotation& rot, AngleTrig& trig_own, EstimatedEdge& out) noexcept;
 
 }  // namespace gur::fast::detail

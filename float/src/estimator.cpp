@@ -308,7 +308,7 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, 
   // (its cos/sin remembered while β_e is unchanged); the other frame's
   // distance comes from the rotation of φ_o.
   detail::AngleTrig trig{memo.w_valid, memo.w_psi, memo.w_c, memo.w_s};
-  n.edge = detail::estimated_edge(o, n.beta_e, n.vertex.estimate, vt, rot, trig);
+  detail::estimated_edge(o, n.beta_e, n.vertex.estimate, vt, rot, trig, n.edge);
   memo.w_valid = trig.valid;
   memo.w_psi = trig.psi;
   memo.w_c = trig.c;
@@ -321,10 +321,10 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, 
   // estimated_geometry(initial_.geometry, gv, β_e, d), whose normal
   // depends on β_e alone (estimated_normal()).
   n.geometry = {initial_.geometry.type, gv, estimated_normal(n.beta_e.value, memo), gd.value};
-  n.geometry_err = {gv_err,
-                    mr::up(kSqrt2Up * initial_.geometry_err.normal +
-                           estimated_geometry_error(n.beta_e.value).normal + n.beta_e.err),
-                    gd.err};
+  n.geometry_err = {
+      gv_err,
+      mr::up(kSqrt2Up * initial_.geometry_err.normal + memo.geometry_normal_err + n.beta_e.err),
+      gd.err};
   // is_valid() implies finite(): a geometry it refuses is either not
   // finite (no bound holds: uncertain) or finite but beyond the magnitudes
   // the C-space accepts (2⁵⁰⁰: out of range).
@@ -358,6 +358,7 @@ Vec2 ContactEstimator::estimated_normal(double beta, Memo& memo) const noexcept 
     memo.geometry_valid = true;
     memo.geometry_beta_e = beta;
     memo.geometry_normal = estimated_geometry(initial_.geometry, Vec2{}, beta, 0.0).edge_normal;
+    memo.geometry_normal_err = estimated_geometry_error(beta).normal;
   }
   return memo.geometry_normal;
 }
@@ -403,8 +404,7 @@ bool ContactEstimator::pairs_keep_range(const ObservedContact& o, const Rotation
   const Vec2 nm = estimated_normal(beta_m, memo);
   constexpr double u = kUnitRoundoff;
   constexpr double kSqrt2 = 1.4142135623730952;
-  double e_d =
-      mr::up(kSqrt2 * (estimated_geometry_error(beta_m).normal + initial_.geometry_err.normal));
+  double e_d = mr::up(kSqrt2 * (memo.geometry_normal_err + initial_.geometry_err.normal));
   Vec2 d = perp_ccw(nm);
   if (o.type == ContactType::A) {
     d = rot.apply(d);

@@ -260,7 +260,7 @@ class ContactEstimator {
   };
   /// libm results of the last committed observation that the next one can
   /// reuse when its inputs are bit for bit the same (β_e unchanged): the
-  /// estimated normal R(β_e)·n₀, cos/sin of the estimated edge's normal
+  /// estimated normal R(β_e)·n₀ (and its rotation error), cos/sin of the estimated edge's normal
   /// angle in the edge's own frame (w_*), and the modified C-face's ψ_W.
   /// Identical results either way; updated only when an observation is
   /// committed.
@@ -268,6 +268,7 @@ class ContactEstimator {
     bool geometry_valid = false;
     double geometry_beta_e = 0.0;
     Vec2 geometry_normal;
+    double geometry_normal_err = 0.0;  ///< estimated_geometry_error(geometry_beta_e).normal
     bool w_valid = false;
     double w_psi = 0.0, w_c = 1.0, w_s = 0.0;
     bool face_valid = false;
@@ -278,7 +279,8 @@ class ContactEstimator {
   /// entry the committed memo, on return the one this observation leaves.
   void run(const Config& c, EstimatorState& n, bool n_is_state, StepDecisions& s,
            Memo& memo) const noexcept;
-  /// R(β)·n₀ as estimated_geometry() computes it (memo: the committed one).
+  /// R(β)·n₀ as estimated_geometry() computes it (memo: the committed one);
+  /// memo.geometry_normal_err then holds estimated_geometry_error(β).normal.
   Vec2 estimated_normal(double beta, Memo& memo) const noexcept;
   /// Whether both pairs of o certainly admit all of the committed R_β.
   bool pairs_keep_range(const ObservedContact& o, const Rotation& rot, Memo& memo) const noexcept;
