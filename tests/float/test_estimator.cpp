@@ -337,36 +337,6 @@ TEST_CASE("estimator: vertex_estimate_T() equals to_frame_T(c_o, V_e) bit for bi
 // the range although every input is in it).
 TEST_CASE("estimator: its contact vertex is contact_vertex(observe_contact(c_o)) bit for bit",
           "[estimator]") {
-  const auto bits = [](const ContactVertex& cv) {
-    std::vector<std::uint64_t> b{static_cast<std::uint64_t>(cv.input),
-                                 static_cast<std::uint64_t>(cv.kind),
-                                 static_cast<std::uint64_t>(cv.estimate_case)};
-    const VertexRegion& r = cv.region;
-    for (double x : {r.vertex.x,
-                     r.vertex.y,
-                     r.vertex_err,
-                     r.eps_v,
-                     r.a.x,
-                     r.a.y,
-                     r.b.x,
-                     r.b.y,
-                     r.edge_err,
-                     r.eps_e,
-                     cv.distance.value,
-                     cv.distance.err,
-                     cv.offset.value,
-                     cv.offset.err,
-                     cv.estimate.p.x,
-                     cv.estimate.p.y,
-                     cv.estimate.err,
-                     cv.radius.value,
-                     cv.radius.err,
-                     cv.normal_width.value,
-                     cv.normal_width.err}) {
-      b.push_back(std::bit_cast<std::uint64_t>(x));
-    }
-    return b;
-  };
   const double big = 0x1p499;
   const ContactFeatures far_b =
       gur::testing::features_b({big, 0.0}, 0.05, {big, -1.0}, {big, 10.0}, 0.05, 0.01);
@@ -397,10 +367,10 @@ TEST_CASE("estimator: its contact vertex is contact_vertex(observe_contact(c_o))
       const ContactVertex expected = contact_vertex(o);
       if (expected.input != InputStatus::ok) ++refused_placed;
       if (expected.kind == RegionKind::nonempty) ++nonempty;
-      CHECK(bits(e.evaluate(c).state.vertex) == bits(expected));
+      CHECK(vertex_bits(e.evaluate(c).state.vertex) == vertex_bits(expected));
       if (e.observe(c) == EstimatorStatus::ok) {
         ++accepted;
-        CHECK(bits(e.vertex()) == bits(expected));
+        CHECK(vertex_bits(e.vertex()) == vertex_bits(expected));
       }
     }
   }

@@ -7,7 +7,9 @@
 //   * the estimated edge: the distance in the frame where ψ + β_e changes
 //     with φ_o comes from the rotation of φ_o instead of a second sincos;
 //     it estimates the same real quantity as estimated_edge(), so the two
-//     differ by at most the sum of their bounds, and the angles are equal.
+//     differ by at most the sum of their bounds, and the angles are equal;
+//   * V_v ∩ E(0): computed without re-checking what observe_contact()
+//     checked, it is contact_vertex(o) bit for bit.
 // Over realized sequences on the default task and on random valid tasks.
 #include <catch2/catch.hpp>
 
@@ -20,10 +22,12 @@
 
 #include "gur/fast/actual.hpp"
 #include "gur/fast/contact_edge.hpp"
+#include "gur/fast/contact_vertex.hpp"
 #include "gur/fast/estimator.hpp"
 #include "gur/fast/task.hpp"
 #include "gur/fast/uncertainty.hpp"
 #include "task_gen.hpp"
+#include "test_estimator_util.hpp"
 
 using namespace gur::fast;
 
@@ -79,6 +83,8 @@ Tally run(const Task& t, const Contact& c, std::uint64_t seed, int n) {
     REQUIRE(e.beta_range().outer == reference.outer);
     REQUIRE(covers(e.beta_range().inner, reference.inner));
     REQUIRE(e.beta_range().observations == reference.observations);
+    REQUIRE(estimator_test::vertex_bits(e.vertex()) ==
+            estimator_test::vertex_bits(contact_vertex(o)));
     if (e.beta_range().outer == before) {
       ++tally.kept;
     } else {
@@ -120,8 +126,9 @@ TEST_CASE("estimator shortcuts on the default task: R_beta and the estimated edg
 
 TEST_CASE("estimator shortcuts on random tasks", "[estimator][fastpath]") {
   rc::prop(
-      "the estimator's outer R_beta equals update()'s, its inner contains update()'s, and its "
-      "estimated edge agrees with estimated_edge() within both bounds",
+      "the estimator's outer R_beta equals update()'s, its inner contains update()'s, its "
+      "contact vertex is contact_vertex()'s bit for bit, and its estimated edge agrees with "
+      "estimated_edge() within both bounds",
       [](std::uint64_t seed) {
         const Task t = *gur::testing::valid_task();
         const std::vector<Contact> all = enumerate_contacts(t);

@@ -5,7 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "gur/fast/estimator.hpp"
@@ -76,6 +78,39 @@ inline std::vector<double> doubles_of(const EstimatorState& s) {
   push(v, s.face.dd_dphi);
   push(v, s.face_residual);
   return v;
+}
+
+/// Every field of a ContactVertex as bits (enums by value, doubles by their
+/// bits), to compare two bit for bit.
+inline std::vector<std::uint64_t> vertex_bits(const ContactVertex& cv) {
+  std::vector<std::uint64_t> b{static_cast<std::uint64_t>(cv.input),
+                               static_cast<std::uint64_t>(cv.kind),
+                               static_cast<std::uint64_t>(cv.estimate_case)};
+  const VertexRegion& r = cv.region;
+  for (double x : {r.vertex.x,
+                   r.vertex.y,
+                   r.vertex_err,
+                   r.eps_v,
+                   r.a.x,
+                   r.a.y,
+                   r.b.x,
+                   r.b.y,
+                   r.edge_err,
+                   r.eps_e,
+                   cv.distance.value,
+                   cv.distance.err,
+                   cv.offset.value,
+                   cv.offset.err,
+                   cv.estimate.p.x,
+                   cv.estimate.p.y,
+                   cv.estimate.err,
+                   cv.radius.value,
+                   cv.radius.err,
+                   cv.normal_width.value,
+                   cv.normal_width.err}) {
+    b.push_back(std::bit_cast<std::uint64_t>(x));
+  }
+  return b;
 }
 
 inline bool has_nan(const EstimatorState& s) {
