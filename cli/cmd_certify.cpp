@@ -56,6 +56,9 @@ struct CertifyOptions {
   unsigned max_bits = 1024;
   bool json = false;
   bool quiet = false;
+  /// Seconds between progress lines when standard error is not a terminal
+  /// (0: none); on a terminal one line is redrawn four times a second.
+  double progress_interval = 60.0;
 };
 
 // "K/M" with 0 ≤ K < M.
@@ -293,6 +296,18 @@ int run_campaign(const CertifyOptions& o) {
     return kExitBadInput;
   }
   const bool tty = isatty(STDERR_FILENO) != 0 && !o.quiet;
+  // Progress: on a terminal one line redrawn every 250 ms; elsewhere (a log
+  // file, a batch job) a whole line every --progress-interval seconds.
+  const bool lines = !tty && !o.quiet && o.progress_interval > 0.0;
+  const auto interval = tty ? std::chrono::duration<double>(0.25)
+                            : std::chrono::duration<double>(o.progress_interval);
+  auto progress = [&](const std::string& text) {
+    if (tty) {
+      std::cerr << '\r' << text << "   " << std::flush;
+    } else {
+      std::cerr << text << '\n' << std::flush;
+    }
+  };
   const std::uint64_t mine =
       c.cases > c.shard ? (c.cases - c.shard + c.shard_count - 1) / c.shard_count : 0;
   auto last = std::chrono::steady_clock::now();
@@ -310,20 +325,18 @@ int run_campaign(const CertifyOptions& o) {
       }
     }
     const auto now = std::chrono::steady_clock::now();
-    if (tty && (now - last > std::chrono::milliseconds(250) || rep.cases_run == mine)) {
+    if ((tty || lines) && (now - last > interval || rep.cases_run == mine)) {
       last = now;
       const cmp::Tally t = rep.total();
       const double rate = rep.wall_seconds > 0 ? rep.cases_run / rep.wall_seconds : 0.0;
       const double eta = rate > 0 ? (mine - rep.cases_run) / rate : 0.0;
-      std::cerr << strf(
-                       "\rcertify: %llu/%llu cases (%.1f%%), %.0f cases/s, %llu violations, "
-                       "%llu unsound, ETA %.0f s   ",
-                       static_cast<unsigned long long>(rep.cases_run),
-                       static_cast<unsigned long long>(mine),
-                       mine ? 100.0 * rep.cases_run / mine : 100.0, rate,
-                       static_cast<unsigned long long>(t.violations),
-                       static_cast<unsigned long long>(t.soundness_failures), eta)
-                << std::flush;
+      progress(
+          strf("certify: %llu/%llu cases (%.1f%%), %.0f cases/s, %llu violations, "
+               "%llu unsound, ETA %.0f s",
+               static_cast<unsigned long long>(rep.cases_run),
+               static_cast<unsigned long long>(mine), mine ? 100.0 * rep.cases_run / mine : 100.0,
+               rate, static_cast<unsigned long long>(t.violations),
+               static_cast<unsigned long long>(t.soundness_failures), eta));
     }
   };
   std::size_t slices_written = 0;
@@ -342,13 +355,12 @@ int run_campaign(const CertifyOptions& o) {
         }
         const std::uint64_t done = sp.slice_cases_run + sp.partition_cases_run;
         const auto now = std::chrono::steady_clock::now();
-        if (tty && (now - last > std::chrono::milliseconds(250) || done == my_slices)) {
+        if ((tty || lines) && (now - last > interval || done == my_slices)) {
           last = now;
-          std::cerr << strf("\rcertify: %llu/%llu slice and partition cases, %llu violations   ",
-                            static_cast<unsigned long long>(done),
-                            static_cast<unsigned long long>(my_slices),
-                            static_cast<unsigned long long>(sp.total().violations))
-                    << std::flush;
+          progress(strf("certify: %llu/%llu slice and partition cases, %llu violations",
+                        static_cast<unsigned long long>(done),
+                        static_cast<unsigned long long>(my_slices),
+                        static_cast<unsigned long long>(sp.total().violations)));
         }
       };
   const cmp::Report r = cmp::run_campaign(c, observer, slice_observer);
@@ -419,6 +431,11 @@ Command add_certify(CLI::App& parent) {
                   "Highest precision tried before a comparison is called unresolved")
       ->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "No progress or summary line on standard error");
+  cmd->add_option("--progress-interval", o->progress_interval,
+                  "Seconds between progress lines on standard error when it is not a terminal "
+                  "(a log file, a batch job; 0: none); a terminal gets one line redrawn")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   add_json_flag(*cmd, o->json);
   return {cmd, [o] { return run_certify(*o); }};
 }

@@ -4,7 +4,7 @@
 # unbalanced square brackets, which stop CMake from splitting the argument
 # list: match such characters with '.'.)
 function(gur_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;STDOUT;STDERR;STDOUT_NOT;STDIN" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "EXIT;STDOUT;STDERR;STDOUT_NOT;STDERR_NOT;STDIN" "ARGS" ${ARGN})
   string(REPLACE ";" "|" cmd "$<TARGET_FILE:gur>;${T_ARGS}")
   set(defs -DCMD=${cmd} -DEXIT=${T_EXIT})
   if(DEFINED T_STDOUT)
@@ -15,6 +15,9 @@ function(gur_cli_test name)
   endif()
   if(DEFINED T_STDOUT_NOT)
     list(APPEND defs "-DSTDOUT_NOT=${T_STDOUT_NOT}")
+  endif()
+  if(DEFINED T_STDERR_NOT)
+    list(APPEND defs "-DSTDERR_NOT=${T_STDERR_NOT}")
   endif()
   if(DEFINED T_STDIN)
     list(APPEND defs "-DSTDIN_FILE=${T_STDIN}")
@@ -166,6 +169,17 @@ if(TARGET gur_exact)
   gur_cli_test("certify --slices 0 --partitions 0 leaves the slice part out" EXIT 0
     STDOUT_NOT "slice and partition cross-check"
     ARGS certify --cases 10 --slices 0 --partitions 0 --quiet --out ${certify_out})
+  # Standard error is a pipe here, not a terminal: whole progress lines.
+  gur_cli_test("certify writes whole progress lines to a log, the last at 100 percent" EXIT 0
+    STDERR "certify: 1/20 cases \\([0-9.]+%\\), [0-9]+ cases/s, 0 violations, 0 unsound, ETA [0-9]+ s.*certify: 20/20 cases \\(100\\.0%\\)"
+    ARGS certify --cases 20 --slices 0 --partitions 0 --progress-interval 1e-9
+         --out ${certify_out})
+  gur_cli_test("certify --progress-interval 0 writes the summary line only" EXIT 0
+    STDERR "certify: 10 cases in" STDERR_NOT "certify: [0-9]+/10 cases"
+    ARGS certify --cases 10 --slices 0 --partitions 0 --progress-interval 0 --out ${certify_out})
+  gur_cli_test("certify refuses a negative --progress-interval" EXIT 2
+    STDERR "progress-interval"
+    ARGS certify --cases 10 --progress-interval -1 --out ${certify_out})
   gur_cli_test("certify --json has the slices object" EXIT 0
     STDOUT ".slices.: [{].*.slice_cases.: 6,.*.partition_cases.: 0,.*.result.: .ok.*.slice\\.pieces.: [{].*.families.*.timing.*.cpu_seconds_per_case"
     ARGS certify --cases 4 --slices 6 --partitions 0 --json --quiet --out ${certify_out})
