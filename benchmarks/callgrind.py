@@ -19,9 +19,10 @@ compiler and flags: libm's instruction counts depend on all of them).
       by more than the tolerance (default 2 %), 0 otherwise
   callgrind.py --driver ... --write-baseline
       (re)writes the baseline from this run
-  callgrind.py --driver ... --profile observe_typeB
-      also prints callgrind's per-function breakdown (self cost) of one
-      operation: where the instructions go
+  callgrind.py --driver ... --profile observe_typeB [--inclusive]
+      also prints callgrind's per-function breakdown (self cost, or with
+      --inclusive each function with what it calls) of one operation:
+      where the instructions go
   --ctest: as the default, but exit 77 (CTest's "skipped") instead of
       comparing when valgrind is missing or the machine, compiler or build
       type differs from the baseline's (the counts would not be comparable).
@@ -141,13 +142,13 @@ def count(driver, valgrind, op, keep=None):
         return ir / calls, calls, ir
 
 
-def profile(path, top):
+def profile(path, top, inclusive=False):
     annotate = shutil.which("callgrind_annotate")
     if not annotate:
         print("(callgrind_annotate not found: no per-function breakdown)")
         return
     out = subprocess.run(
-        [annotate, "--inclusive=no", f"--threshold=99", path],
+        [annotate, f"--inclusive={'yes' if inclusive else 'no'}", "--threshold=99", path],
         capture_output=True,
         text=True,
         check=False,
@@ -159,7 +160,10 @@ def profile(path, top):
             name = m.group(3)
             name = re.sub(r"\s*\[[^\]]*\]\s*$", "", name)  # the object file
             name = re.sub(r"^\S*?:(?=[^:])", "", name, count=1)  # the source file
-            rows.append((int(m.group(1).replace(",", "")), float(m.group(2)), name))
+            pct = float(m.group(2))
+            if inclusive and pct >= 100.0:
+                continue  # the counted function and the driver's frames around it
+            rows.append((int(m.group(1).replace(",", "")), pct, name))
     return rows[:top]
 
 
@@ -174,6 +178,8 @@ def main():
                     help="skip (exit 77) when the counts are not comparable with the baseline")
     ap.add_argument("--only", default="", help="comma-separated operations (default: all)")
     ap.add_argument("--profile", default="", help="an operation to break down per function")
+    ap.add_argument("--inclusive", action="store_true",
+                    help="with --profile: each function's cost with what it calls")
     ap.add_argument("--top", type=int, default=25)
     ap.add_argument("--json", default="", help="also write this run's counts to this file")
     args = ap.parse_args()
@@ -245,11 +251,12 @@ def main():
             print(f"{op['name']:<16} {per_call:>11.1f} {'-':>11} {'':>8}  {op['what']}")
 
     if prof_file:
-        rows = profile(prof_file, args.top)
+        rows = profile(prof_file, args.top, args.inclusive)
         if rows:
             calls = results[args.profile]["calls"]
+            kind = "inclusive" if args.inclusive else "self"
             print()
-            print(f"where {args.profile}'s instructions go (self cost per call, top {args.top}):")
+            print(f"where {args.profile}'s instructions go ({kind} cost per call, top {args.top}):")
             for ir, pct, name in rows:
                 print(f"  {ir / calls:>9.1f} {pct:>6.2f}%  {name}")
         os.unlink(prof_file)
