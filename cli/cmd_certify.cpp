@@ -370,7 +370,7 @@ int run_campaign(const CertifyOptions& o) {
         "certify: %llu cases in %.1f s (%.1f CPU s), %llu slice and partition cases in %.1f s "
         "(%.1f CPU s), %s\n",
         static_cast<unsigned long long>(r.cases_run), r.wall_seconds, r.cpu_seconds,
-        static_cast<unsigned long long>(r.slices.slice_cases_run + r.slices.partition_cases_run),
+        static_cast<unsigned long long>(r.slices.slice_cases_run) + r.slices.partition_cases_run,
         r.slices.wall_seconds, r.slices.cpu_seconds,
         r.failed_any() ? "FAILED" : "no violation, no soundness failure");
   }
