@@ -54,6 +54,7 @@ SliceView view_of_exact(const gur::fast::Task& task, const ex::Slice& s) {
   v.t = s.t.str();
   const auto labels = [](const std::vector<gur::fast::Contact>& cs) {
     std::vector<std::string> out;
+    out.reserve(cs.size());
     for (const auto& c : cs) out.push_back(gur::fast::label(c));
     return out;
   };

@@ -27,6 +27,7 @@ std::string join(const std::vector<std::string>& xs, const char* sep) {
 
 std::vector<std::string> labels(const std::vector<fast::Contact>& cs) {
   std::vector<std::string> out;
+  out.reserve(cs.size());
   for (const auto& c : cs) out.push_back(fast::label(c));
   return out;
 }

@@ -160,7 +160,10 @@ void read_slices(Reader& rd, const J& j, SliceCampaignPart& sp) {
       const std::string name(slice_quantity_name(static_cast<SliceQuantity>(i)));
       const J* t = rd.member(*q, name.c_str(), p + ".quantities");
       if (t == nullptr) break;
-      read_count(*t, p + ".quantities." + name, sp.quantities[i]);
+      std::string qp = p;
+      qp += ".quantities.";
+      qp += name;
+      read_count(*t, qp, sp.quantities[i]);
     }
   }
   if (const J* f = rd.member(j, "families", p); f != nullptr) {
@@ -168,7 +171,9 @@ void read_slices(Reader& rd, const J& j, SliceCampaignPart& sp) {
       const std::string name(slice_family_name(static_cast<SliceFamily>(i)));
       const J* t = rd.member(*f, name.c_str(), p + ".families");
       if (t == nullptr) break;
-      const std::string fp = p + ".families." + name;
+      std::string fp = p;
+      fp += ".families.";
+      fp += name;
       SliceFamilyTally& x = sp.families[i];
       x.cases = rd.count(*t, "cases", fp);
       x.uncertain_cases = rd.count(*t, "uncertain_cases", fp);

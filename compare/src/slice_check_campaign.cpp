@@ -107,7 +107,9 @@ Task random_task(Rng& rng, int objects, int min_n, int max_n, bool convex) {
     const bool snap = integer(rng, 0, 1) == 1;
     t.moving = polygon(star(rng, {0.0, 0.3}, 1.0, integer(rng, min_n, max_n), snap, convex));
     for (int k = 0; k < objects; ++k) {
-      const Vec2 c{3.0 * (k % 2) - 1.0, -2.0 - 3.0 * (k / 2)};
+      // Two columns, a row per two objects.
+      const int column = k % 2, row = k / 2;
+      const Vec2 c{3.0 * column - 1.0, -2.0 - 3.0 * row};
       t.statics.push_back(
           polygon(star(rng, c, uniform(rng, 0.8, 1.4), integer(rng, min_n, max_n), snap, convex)));
     }
@@ -122,6 +124,7 @@ Task rectilinear(Rng& rng) {
   t.moving = polygon({{0, 0}, {1.0 * w, 0}, {1.0 * w, 1.0 * h}, {0, 1.0 * h}});
   const int cols = integer(rng, 1, 4);
   std::vector<int> hs;
+  hs.reserve(static_cast<std::size_t>(cols));
   for (int i = 0; i < cols; ++i) hs.push_back(integer(rng, 1, 3));
   const double x0 = -3, y0 = -5;
   std::vector<Vec2> v = {{x0, y0}, {x0 + cols, y0}};

@@ -279,11 +279,19 @@ SliceReport check_partition(const fast::Task& task, const exact::Partition& ex,
       }
       matched[r] = ok = true;
     }
-    std::string desc = it.full_circle ? std::string(" over the whole circle")
-                                      : " from " + num(fl.breakpoints[it.from].phi) + " to " +
-                                            num(fl.breakpoints[it.to].phi);
-    rep.add(SliceQuantity::partition_items, ok, it.uncertain,
-            where + ": float C-item " + sig + desc + " has no exact twin");
+    std::string desc = " over the whole circle";
+    if (!it.full_circle) {
+      desc = " from ";
+      desc += num(fl.breakpoints[it.from].phi);
+      desc += " to ";
+      desc += num(fl.breakpoints[it.to].phi);
+    }
+    std::string message = where;
+    message += ": float C-item ";
+    message += sig;
+    message += desc;
+    message += " has no exact twin";
+    rep.add(SliceQuantity::partition_items, ok, it.uncertain, message);
   }
   for (std::size_t r = 0; r < eruns.size(); ++r) {
     if (matched[r]) continue;

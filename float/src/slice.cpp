@@ -328,12 +328,14 @@ Slice compute_slice(const Task& task, Rotation r, double rho, const SliceOptions
       if (x.vertex != y.vertex) return false;
       const std::vector<Vec2>& b = task.statics[x.object].vertices;
       const std::uint32_t nb = static_cast<std::uint32_t>(b.size());
+      if (nb == 0) return false;  // (a valid task has ≥ 3 vertices per polygon)
       if ((x.edge + 1) % nb == y.edge) return straight_at(b, y.edge);
       if ((y.edge + 1) % nb == x.edge) return straight_at(b, x.edge);
       return false;
     }
     if (x.vertex != y.vertex) return false;
     const std::uint32_t n = static_cast<std::uint32_t>(na);
+    if (n == 0) return false;
     if ((x.edge + 1) % n == y.edge) return straight_at(a, y.edge);
     if ((y.edge + 1) % n == x.edge) return straight_at(a, x.edge);
     return false;

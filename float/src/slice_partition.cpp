@@ -39,6 +39,10 @@ constexpr double kPiHi = 0x1.921fb54442d19p+1;
 constexpr double kChart1 = 1.0 + 0x1p-19;
 constexpr double kChart2 = 1.0 - 0x1p-20;
 constexpr int kSectorsPerChart = 32;
+// The index in sectors_ of sector k of chart `chart` (both ≥ 0).
+constexpr std::size_t sector_index(int chart, int k) noexcept {
+  return static_cast<std::size_t>(chart) * kSectorsPerChart + static_cast<std::size_t>(k);
+}
 constexpr int kSectors = 2 * kSectorsPerChart;
 using Mask = std::uint64_t;
 constexpr Mask kAllSectors = ~Mask{0};
@@ -453,8 +457,7 @@ void Solver::isolate_chart(const BPoly& p, int chart, Mask mask,
     }
     int e = k;
     while (e + 1 < kSectorsPerChart && (mask >> (bit + (e + 1 - k)) & 1u)) ++e;
-    isolate(p, sectors_[static_cast<std::size_t>(chart * kSectorsPerChart + k)].x_lo,
-            sectors_[static_cast<std::size_t>(chart * kSectorsPerChart + e)].x_hi, out);
+    isolate(p, sectors_[sector_index(chart, k)].x_lo, sectors_[sector_index(chart, e)].x_hi, out);
     k = e + 1;
   }
 }
@@ -514,7 +517,7 @@ void Solver::solve(const BPoly& p1, ExactFn exact_fn, Mask mask, const EventId& 
       // Only where the domain covers it.
       bool covered = false;
       for (int k = 0; k < kSectorsPerChart; ++k) {
-        const Sector& s = sectors_[static_cast<std::size_t>(chart * kSectorsPerChart + k)];
+        const Sector& s = sectors_[sector_index(chart, k)];
         if ((mask >> (chart * kSectorsPerChart + k) & 1u) && s.x_lo <= x0 && x0 <= s.x_hi) {
           covered = true;
         }
