@@ -4,12 +4,9 @@
 // answer with --json.
 #include <CLI/CLI.hpp>
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "commands.hpp"
 #include "common.hpp"
@@ -17,6 +14,7 @@
 #include "gur/fast/estimator.hpp"
 #include "gur/io/json.hpp"
 #include "gur/io/query.hpp"
+#include "gur/io/text.hpp"
 
 namespace gur::cli {
 
@@ -24,7 +22,6 @@ namespace {
 
 using gur::fast::Config;
 using gur::fast::Diagnostic;
-using gur::fast::Severity;
 
 struct EstimateOptions {
   std::string task;
@@ -33,78 +30,15 @@ struct EstimateOptions {
   bool json = false;
 };
 
-// Parses one CSV field as a finite double; the whole field must be a number.
-bool parse_field(const std::string& field, double& out) {
-  std::size_t b = field.find_first_not_of(" \t");
-  std::size_t e = field.find_last_not_of(" \t\r");
-  if (b == std::string::npos) return false;
-  const std::string s = field.substr(b, e - b + 1);
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && errno != ERANGE && std::isfinite(out);
-}
-
-// The observations file: one configuration "x,y,phi" (phi in radians) per
-// line; blank lines and lines starting with '#' are skipped, and a first
-// line "x,y,phi" is taken as a header.
+// The observations file: one configuration "x,y,phi" per line
+// (gur::io::read_observations_csv: JSON's number grammar, errors with line
+// and column).
 std::optional<std::vector<Config>> read_observations(const std::string& path,
                                                      std::vector<Diagnostic>& ds) {
   const auto text = path == "-" ? read_stdin(ds) : read_file(path, ds);
   if (!text) return std::nullopt;
-  std::vector<Config> out;
-  std::istringstream in(*text);
-  std::string line;
-  std::size_t lineno = 0;
-  bool any_data = false;
-  while (std::getline(in, line)) {
-    ++lineno;
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::vector<std::string> fields;
-    std::stringstream ls(line);
-    std::string f;
-    while (std::getline(ls, f, ',')) fields.push_back(f);
-    if (!line.empty() && line.back() == ',') fields.emplace_back();
-    const std::string where = path + ":" + std::to_string(lineno);
-    if (!any_data && fields.size() == 3) {
-      std::string h;
-      for (const auto& x : fields) {
-        for (char ch : x) {
-          if (ch != ' ' && ch != '\t' && ch != '\r') h += ch;
-        }
-        h += ',';
-      }
-      if (h == "x,y,phi,") continue;
-    }
-    any_data = true;
-    if (fields.size() != 3) {
-      ds.push_back({Severity::error, where, "wrong_length",
-                    "expected 3 comma-separated numbers x,y,phi, got " +
-                        std::to_string(fields.size()) + " fields"});
-      continue;
-    }
-    Config c;
-    double* dst[3] = {&c.x, &c.y, &c.phi};
-    static const char* const names[3] = {"x", "y", "phi"};
-    bool ok = true;
-    for (int i = 0; i < 3; ++i) {
-      if (!parse_field(fields[static_cast<std::size_t>(i)], *dst[i])) {
-        ds.push_back({Severity::error, where, "not_finite",
-                      std::string(names[i]) + ": expected a finite number, got \"" +
-                          gur::io::sanitize_utf8(fields[static_cast<std::size_t>(i)]) + "\""});
-        ok = false;
-      }
-    }
-    if (ok) out.push_back(c);
-    if (out.size() > gur::io::kMaxObservations) {
-      ds.push_back({Severity::error, where, "too_large",
-                    "more than " + std::to_string(gur::io::kMaxObservations) + " observations"});
-      return std::nullopt;
-    }
-  }
-  if (gur::fast::has_errors(ds)) return std::nullopt;
-  return out;
+  return gur::io::read_observations_csv(*text, path == "-" ? "<stdin>" : path,
+                                        gur::io::kMaxObservations, ds);
 }
 
 std::string cell(const gur::io::OrderedJson& j, const char* fmt) {
@@ -113,6 +47,10 @@ std::string cell(const gur::io::OrderedJson& j, const char* fmt) {
 }
 
 int run_estimate(const EstimateOptions& o) {
+  if (o.task == "-" && o.observations == "-") {
+    std::cerr << "gur estimate: --task and --observations cannot both read standard input (-)\n";
+    return kExitBadInput;
+  }
   const auto loaded = load_task(o.task, std::cerr);
   if (!loaded) return kExitBadInput;
   std::vector<Diagnostic> ds;

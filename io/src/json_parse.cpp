@@ -34,6 +34,11 @@ struct Overflows {
   std::string text;                  // the patched text, empty when nothing was patched
   std::vector<bool> placeholder;     // per null literal, in order: whether it is a patch
   std::vector<std::string> numbers;  // the replaced tokens, in order
+  // The ordinals, among the numbers left in the text, of the tokens "-0":
+  // nlohmann/json reads them as the integer 0, but the double they denote
+  // (and the one every other gur reader gives, gur::io::parse_number) is
+  // -0.0.
+  std::vector<std::size_t> negative_zeros;
 };
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
@@ -112,6 +117,7 @@ bool overflows(std::string_view tok) {
 Overflows find_overflows(std::string_view s) {
   Overflows r;
   std::size_t i = 0;
+  std::size_t kept = 0;  // numbers left in the text so far
   while (i < s.size()) {
     const char c = s[i];
     if (c == '"') {
@@ -130,6 +136,9 @@ Overflows find_overflows(std::string_view s) {
         r.text.replace(i, tok.size(), "null" + std::string(tok.size() - 4, ' '));
         r.placeholder.push_back(true);
         r.numbers.emplace_back(tok);
+      } else {
+        if (tok == "-0") r.negative_zeros.push_back(kept);
+        ++kept;
       }
       i = j;
     } else if (c == 'n' && s.substr(i, 4) == "null") {
@@ -177,9 +186,23 @@ class Builder {
     return add(nullptr) != nullptr;
   }
   bool boolean(bool v) { return add(v) != nullptr; }
-  bool number_integer(number_integer_t v) { return add(v) != nullptr; }
-  bool number_unsigned(number_unsigned_t v) { return add(v) != nullptr; }
-  bool number_float(number_float_t v, const string_t&) { return add(v) != nullptr; }
+  bool number_integer(number_integer_t v) {
+    const std::size_t ordinal = numbers_++;
+    if (v == 0 && next_negative_zero_ < ovf_.negative_zeros.size() &&
+        ovf_.negative_zeros[next_negative_zero_] == ordinal) {
+      ++next_negative_zero_;
+      return add(-0.0) != nullptr;
+    }
+    return add(v) != nullptr;
+  }
+  bool number_unsigned(number_unsigned_t v) {
+    ++numbers_;
+    return add(v) != nullptr;
+  }
+  bool number_float(number_float_t v, const string_t&) {
+    ++numbers_;
+    return add(v) != nullptr;
+  }
   bool string(string_t& v) { return add(std::move(v)) != nullptr; }
   bool binary(binary_t& v) { return add(Json::binary(std::move(v))) != nullptr; }
 
@@ -323,6 +346,8 @@ class Builder {
 
   std::string_view text_;
   const Overflows& ovf_;
+  std::size_t numbers_ = 0;             // numbers seen, for negative_zeros
+  std::size_t next_negative_zero_ = 0;  // the next entry of negative_zeros
   std::vector<Diagnostic>& out_;
   const std::string& base_;
   JsonLimits limits_;
@@ -409,6 +434,20 @@ std::optional<Json> parse_json(std::string_view text, std::vector<Diagnostic>& o
     out.push_back({Severity::error, base, "file_too_large",
                    "the document is " + std::to_string(text.size()) + " bytes; the limit is " +
                        std::to_string(kMaxFileBytes) + " (64 MiB)"});
+    return std::nullopt;
+  }
+  // nlohmann/json's lexer takes a NUL byte for the end of the input and
+  // would accept whatever follows it; JSON text never holds one (not even
+  // inside a string, where control characters must be escaped).
+  if (const std::size_t at = text.find('\0'); at != std::string_view::npos) {
+    const std::string_view before = text.substr(0, at);
+    const std::size_t line =
+        1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+    const std::size_t nl = before.rfind('\n');
+    const std::size_t column = nl == std::string_view::npos ? at + 1 : at - nl;
+    out.push_back({Severity::error, base, "syntax",
+                   "line " + std::to_string(line) + ", column " + std::to_string(column) +
+                       ": a NUL byte, which JSON text cannot hold"});
     return std::nullopt;
   }
   const Overflows ovf = find_overflows(text);
