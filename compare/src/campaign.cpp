@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 
 #include "format.hpp"
@@ -128,6 +129,139 @@ Tally Report::total() const noexcept {
 
 bool Report::complete() const noexcept { return shards.size() == shard_count; }
 
+namespace {
+
+constexpr std::uint64_t kMaxCount = std::uint64_t{1} << 63;
+constexpr std::uint32_t kMaxShards = std::uint32_t{1} << 20;
+
+// Indices below n that are k (mod m).
+std::uint64_t in_shard(std::uint64_t n, std::uint32_t k, std::uint32_t m) {
+  return n > k ? (n - k - 1) / m + 1 : 0;
+}
+
+// The first of the named counts that is not below 2^63.
+std::optional<std::string> too_large(
+    const std::string& where, std::initializer_list<std::pair<const char*, std::uint64_t>> xs) {
+  for (const auto& [name, v] : xs) {
+    if (v >= kMaxCount) {
+      return where + name + strf(" = %llu is not below 2^63", static_cast<unsigned long long>(v));
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> tally_inconsistency(const std::string& where, const Tally& t,
+                                               std::uint64_t cases) {
+  if (auto e = too_large(where, {{"checks", t.checks},
+                                 {"certified", t.certified},
+                                 {"uncertain", t.uncertain},
+                                 {"violations", t.violations},
+                                 {"unresolved", t.unresolved},
+                                 {"soundness_failures", t.soundness_failures}})) {
+    return e;
+  }
+  // Each term is below 2^63, so no partial sum that stays at most the
+  // checks (below 2^63) wraps when the next term is added.
+  std::uint64_t sum = t.certified + t.uncertain;
+  if (sum <= t.checks) sum += t.violations;
+  if (sum <= t.checks) sum += t.unresolved;
+  if (sum != t.checks) {
+    return where + "certified + uncertain + violations + unresolved differs from checks";
+  }
+  if (t.soundness_failures > t.checks) return where + "soundness_failures exceed checks";
+  if (!std::isfinite(t.worst_ratio) || t.worst_ratio < 0.0) {
+    return where + "worst_ratio is not a finite number >= 0";
+  }
+  if (t.worst_ratio > 0.0 && t.worst_case >= cases) {
+    return where + "worst_case is not a case of the campaign";
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> Report::inconsistency() const {
+  if (shard_count < 1 || shard_count > kMaxShards) {
+    return strf("shard_count %u is not in [1, 2^20]", shard_count);
+  }
+  if (shards.empty()) return std::string("shards: no shard");
+  std::vector<std::uint32_t> ks = shards;
+  std::sort(ks.begin(), ks.end());
+  if (std::adjacent_find(ks.begin(), ks.end()) != ks.end()) {
+    return std::string("shards: a shard is listed twice");
+  }
+  if (ks.back() >= shard_count) return std::string("shards: a shard is not below shard_count");
+  std::uint64_t expect = 0, expect_slices = 0, expect_partitions = 0;
+  for (const std::uint32_t k : ks) {
+    expect += in_shard(cases, k, shard_count);
+    expect_slices += in_shard(slices.slice_cases, k, shard_count);
+    expect_partitions += in_shard(slices.partition_cases, k, shard_count);
+  }
+  if (cases_run != expect) {
+    return strf("cases_run is %llu, but shards %s of %u of a %llu-case campaign hold %llu cases",
+                static_cast<unsigned long long>(cases_run), ks.size() == 1 ? "K" : "K...",
+                shard_count, static_cast<unsigned long long>(cases),
+                static_cast<unsigned long long>(expect));
+  }
+  if (slices.slice_cases_run != expect_slices || slices.partition_cases_run != expect_partitions) {
+    return std::string("slices: the slice and partition cases run do not match the shards");
+  }
+  for (std::size_t q = 0; q < kQuantityCount; ++q) {
+    const std::string where =
+        "quantities." + std::string(quantity_name(static_cast<Quantity>(q))) + ".";
+    if (auto e = tally_inconsistency(where, quantities[q], cases)) return e;
+  }
+  std::uint64_t generator_cases = 0;
+  for (std::size_t g = 0; g < kGeneratorCount; ++g) {
+    const GeneratorTally& t = generators[g];
+    const std::string where =
+        "generators." + std::string(generator_name(static_cast<Generator>(g))) + ".";
+    if (auto e = too_large(where, {{"cases", t.cases}, {"checks", t.checks}})) return e;
+    if (t.uncertain_cases > t.cases || t.failed_cases > t.cases || t.unresolved_cases > t.cases ||
+        t.retried_cases > t.cases) {
+      return where + "a count of cases exceeds its cases";
+    }
+    if (t.uncertain_checks > t.checks) return where + "uncertain_checks exceed checks";
+    generator_cases += t.cases;
+  }
+  if (generator_cases != cases_run) {
+    return std::string("generators: their cases do not add up to cases_run");
+  }
+  const auto listed = [&](const char* key, const std::vector<FailedCase>& fs,
+                          std::uint64_t count) -> std::optional<std::string> {
+    if (count > cases_run || fs.size() > count || fs.size() > kMaxReportedFailures) {
+      return std::string(key) + ": more cases than were run or counted";
+    }
+    for (const FailedCase& f : fs) {
+      if (f.index >= cases ||
+          !std::binary_search(ks.begin(), ks.end(),
+                              static_cast<std::uint32_t>(f.index % shard_count))) {
+        return std::string(key) + strf(": case %llu is not a case of these shards",
+                                       static_cast<unsigned long long>(f.index));
+      }
+    }
+    return std::nullopt;
+  };
+  if (auto e = listed("failed", failed, failed_cases)) return e;
+  if (auto e = listed("unresolved", unresolved, unresolved_cases)) return e;
+  for (const double t : {wall_seconds, cpu_seconds, max_wall_seconds, slices.wall_seconds,
+                         slices.cpu_seconds, slices.max_wall_seconds}) {
+    if (!std::isfinite(t) || t < 0.0) return std::string("timing: not a finite number >= 0");
+  }
+  for (std::size_t q = 0; q < kSliceQuantityCount; ++q) {
+    const SliceCount& c = slices.quantities[q];
+    if (auto e = too_large("slices.quantities.", {{"checks", c.checks}})) return e;
+    if (c.certified > c.checks || c.uncertain > c.checks || c.violations > c.checks) {
+      return std::string("slices.quantities: a count exceeds its checks");
+    }
+  }
+  if (slices.failed_cases > slices.slice_cases_run + slices.partition_cases_run ||
+      slices.failed.size() > slices.failed_cases) {
+    return std::string("slices.failed: more cases than were run or counted");
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> Report::merge(const Report& o) {
   if (o.slices.slice_cases != slices.slice_cases ||
       o.slices.partition_cases != slices.partition_cases) {
@@ -152,6 +286,8 @@ std::optional<std::string> Report::merge(const Report& o) {
       return strf("shard %u/%u is in both reports", k, shard_count);
     }
   }
+  if (auto e = inconsistency()) return "the first report: " + *e;
+  if (auto e = o.inconsistency()) return *e;
   shards.insert(shards.end(), o.shards.begin(), o.shards.end());
   std::sort(shards.begin(), shards.end());
   cases_run += o.cases_run;

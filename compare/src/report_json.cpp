@@ -279,13 +279,17 @@ std::string report_to_json(const Report& r, int indent) {
 }
 
 std::optional<Report> report_from_json(std::string_view text, std::string& error) {
-  J doc;
-  try {
-    doc = J::parse(text.begin(), text.end());
-  } catch (const std::exception& e) {
-    error = std::string("not JSON: ") + e.what();
+  // The same JSON reader as every gur input: no trailing bytes, no NUL, no
+  // repeated key, no number beyond a double.
+  std::vector<gur::fast::Diagnostic> ds;
+  const std::optional<J> parsed = gur::io::parse_json(text, ds, "");
+  if (!parsed || gur::fast::has_errors(ds)) {
+    const gur::fast::Diagnostic* d = ds.empty() ? nullptr : &ds.front();
+    error = "not JSON: " + (d == nullptr ? std::string("unreadable")
+                                         : (d->path.empty() ? "" : d->path + ": ") + d->message);
     return std::nullopt;
   }
+  const J& doc = *parsed;
   Reader rd{error};
   if (rd.text(doc, "format", "") != kFormat) {
     if (rd.ok) rd.fail(std::string("not a gur certify report (format is not ") + kFormat + ")");
@@ -383,8 +387,8 @@ std::optional<Report> report_from_json(std::string_view text, std::string& error
   // reports of campaigns that predate it: then no such case was run.
   if (rd.ok && doc.contains("slices")) read_slices(rd, doc.at("slices"), r.slices);
   if (!rd.ok) return std::nullopt;
-  if (r.shard_count == 0) {
-    error = "shard_count: must be at least 1";
+  if (auto e = r.inconsistency()) {
+    error = "not a consistent report: " + *e;
     return std::nullopt;
   }
   return r;

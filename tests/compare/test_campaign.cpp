@@ -119,6 +119,47 @@ TEST_CASE("campaign: merge refuses reports that do not belong together", "[campa
   CHECK_FALSE(cmp::report_from_json("[1, 2", error).has_value());
 }
 
+TEST_CASE("campaign: a report whose counts cannot be a campaign's is inconsistent", "[campaign]") {
+  cmp::CampaignOptions o;
+  o.cases = 5;
+  o.shard_count = 2;
+  o.shard = 1;
+  o.slices = 0;
+  o.partitions = 0;
+  const cmp::Report genuine = cmp::run_campaign(o);
+  REQUIRE_FALSE(genuine.inconsistency().has_value());
+  const auto broken = [&](auto&& mutate) {
+    cmp::Report r = genuine;
+    mutate(r);
+    std::string error;
+    const bool refused = !cmp::report_from_json(cmp::report_to_json(r), error).has_value();
+    return r.inconsistency().has_value() && refused;
+  };
+  CHECK(broken([](cmp::Report& r) { r.quantities[0].checks = ~std::uint64_t{0}; }));
+  CHECK(broken([](cmp::Report& r) { r.quantities[0].certified = r.quantities[0].checks + 1; }));
+  CHECK(broken([](cmp::Report& r) { ++r.cases_run; }));
+  CHECK(broken([](cmp::Report& r) { r.shards = {1, 1}; }));
+  CHECK(broken([](cmp::Report& r) { r.shards = {2}; }));
+  CHECK(broken([](cmp::Report& r) { r.shards.clear(); }));
+  CHECK(broken([](cmp::Report& r) { r.shard_count = 0; }));
+  CHECK(broken([](cmp::Report& r) { ++r.generators[0].cases; }));
+  CHECK(broken([](cmp::Report& r) { r.failed_cases = r.cases_run + 1; }));
+  CHECK(broken([](cmp::Report& r) { r.failed.push_back({4, "random", {}}); }));
+  CHECK(broken([](cmp::Report& r) { r.wall_seconds = -1.0; }));
+  CHECK(broken([](cmp::Report& r) { r.quantities[1].worst_ratio = -0.5; }));
+  // A merge never wraps: the sum of two counts below 2^63 fits, and the
+  // next merge refuses a sum at or above it.
+  cmp::Report big = genuine;
+  big.quantities[0].checks = big.quantities[0].certified = (std::uint64_t{1} << 62) + 1;
+  big.quantities[0].uncertain = big.quantities[0].violations = big.quantities[0].unresolved = 0;
+  REQUIRE_FALSE(big.inconsistency().has_value());
+  o.shard = 0;
+  cmp::Report sum = cmp::run_campaign(o);
+  sum.quantities[0] = big.quantities[0];
+  REQUIRE_FALSE(sum.merge(big).has_value());
+  CHECK(sum.inconsistency().has_value());
+}
+
 TEST_CASE("campaign: a case's gur eval query reproduces its estimator part", "[campaign]") {
   for (std::uint64_t i = 0; i < 20; ++i) {
     const cmp::Case c = cmp::generate(8, i);

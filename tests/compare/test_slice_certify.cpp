@@ -114,6 +114,10 @@ TEST_CASE("slice cases: a failure fails the report and survives the JSON file",
   cmp::Report r;
   r.seed = 1;
   r.slices.slice_cases = 3;
+  // Shard 2 of 3: of the 3 slice cases, it runs case 2 alone (a report
+  // read back must be consistent, Report::inconsistency).
+  r.shard_count = 3;
+  r.shards = {2};
   const cmp::SliceCampaignCase c = cmp::generate_slice_case(1, SliceCaseKind::slice, 2);
   cmp::SliceReport bad;
   bad.add(cmp::SliceQuantity::slice_pieces, true, false);
@@ -134,7 +138,9 @@ TEST_CASE("slice cases: a failure fails the report and survives the JSON file",
   CHECK(cmp::report_to_json(r).find("\"result\": \"failed\"") != std::string::npos);
 
   // A report written before the slice part existed reads with no slice case.
-  std::string old = cmp::report_to_json(cmp::Report{});
+  cmp::Report empty;  // a campaign of no case, shard 0 of 1
+  empty.shards = {0};
+  std::string old = cmp::report_to_json(empty);
   const auto at = old.find("\"slices\"");
   const auto end = old.rfind("\"timing\"");  // the report's own, after the slices'
   REQUIRE(at != std::string::npos);

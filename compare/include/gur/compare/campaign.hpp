@@ -138,6 +138,18 @@ struct Report {
   Tally total() const noexcept;
   /// Whether every shard of the campaign is in.
   bool complete() const noexcept;
+  /// What makes this report impossible as the report of its shards of its
+  /// campaign, or nullopt: 1 <= M <= 2^20 shards, K distinct and below M;
+  /// cases_run (and the slice and partition cases run) equal to the indices
+  /// below N in those shards; per quantity certified + uncertain +
+  /// violations + unresolved = checks, soundness failures at most the checks,
+  /// a finite worst ratio >= 0 met in a case below N; the generators' cases
+  /// adding up to cases_run, each of their counts at most its cases or
+  /// checks; the failed and unresolved cases listed in the shards, below N
+  /// and at most their counts; every count below 2^63 (so that adding two
+  /// reports cannot wrap); timings finite and >= 0. Reports read from JSON
+  /// (report_from_json) and merged reports are checked with it.
+  std::optional<std::string> inconsistency() const;
   /// The counts and findings of `o`, a report of other shards of the same
   /// campaign (same seed, N, M, numbers of slice and partition cases;
   /// disjoint shards). Returns an error message
