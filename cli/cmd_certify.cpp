@@ -18,9 +18,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -34,12 +35,22 @@
 #include "gur/compare/slice_check.hpp"
 #include "gur/io/query.hpp"
 #include "gur/io/task_io.hpp"
+#include "options.hpp"
+#include "output.hpp"
 
 namespace gur::cli {
 
 namespace {
 
 namespace cmp = gur::compare;
+
+/// The largest campaign one command may ask for (a billion cases is a
+/// cluster-week, see docs/certification.md), the largest number of slice or
+/// partition cases, and the precisions of the exact reference (MPFR bits).
+constexpr std::uint64_t kMaxCases = 1'000'000'000'000;
+constexpr std::uint64_t kMaxSliceCases = 1'000'000'000;
+constexpr unsigned kMinBits = 53;
+constexpr unsigned kMaxBits = 1u << 16;
 
 struct CertifyOptions {
   std::uint64_t cases = 1000;
@@ -90,12 +101,12 @@ std::string write_reproducer(const std::string& out, const cmp::Case& c, const c
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   const std::string base = dir + "/case-" + std::to_string(c.index);
-  {
-    std::ofstream q(base + ".json");
-    q << cmp::case_to_query(c) << '\n';
-    if (!q) return {};
+  if (const std::string e = write_file_atomic(base + ".json", cmp::case_to_query(c) + '\n');
+      !e.empty()) {
+    std::cerr << "gur certify: cannot write " << e << '\n';
+    return {};
   }
-  std::ofstream n(base + ".txt");
+  std::ostringstream n;
   n << "gur certify: case " << c.index << " of seed " << c.seed << " (generator " << c.generator
     << ")\n"
     << "regenerate the whole case: gur certify --seed " << c.seed << " --case " << c.index << "\n"
@@ -105,6 +116,10 @@ std::string write_reproducer(const std::string& out, const cmp::Case& c, const c
     n << cmp::quantity_name(f.quantity);
     if (f.step >= 0) n << " (observation " << f.step << ")";
     n << ": " << f.detail << '\n';
+  }
+  if (const std::string e = write_file_atomic(base + ".txt", n.str()); !e.empty()) {
+    std::cerr << "gur certify: cannot write " << e << '\n';
+    return {};
   }
   return base + ".json";
 }
@@ -118,16 +133,15 @@ std::string write_slice_reproducer(const std::string& out, const cmp::SliceCampa
   std::filesystem::create_directories(out, ec);
   const std::string kind(cmp::slice_case_kind_name(c.kind));
   const std::string base = out + "/" + kind + "-" + std::to_string(c.index);
-  {
-    std::ofstream q(base + ".json");
-    q << cmp::slice_case_to_query(c) << '\n';
-    if (!q) return {};
+  for (const auto& [file, text] :
+       {std::pair{base + ".json", cmp::slice_case_to_query(c) + '\n'},
+        std::pair{base + ".task.json", gur::io::serialize_task(c.task) + '\n'}}) {
+    if (const std::string e = write_file_atomic(file, text); !e.empty()) {
+      std::cerr << "gur certify: cannot write " << e << '\n';
+      return {};
+    }
   }
-  {
-    std::ofstream t(base + ".task.json");
-    t << gur::io::serialize_task(c.task) << '\n';
-  }
-  std::ofstream n(base + ".txt");
+  std::ostringstream n;
   n << "gur certify: " << cmp::slice_case_context(c);
   if (c.kind == cmp::SliceCaseKind::slice) n << ", t = " << c.t.str();
   n << "\nreplay the whole check:  gur certify --replay " << base << ".json\n"
@@ -135,6 +149,10 @@ std::string write_slice_reproducer(const std::string& out, const cmp::SliceCampa
     << "                           gur " << kind << ' ' << base << ".task.json"
     << (c.kind == cmp::SliceCaseKind::slice ? " --t " + c.t.str() : std::string()) << "\n\n";
   for (const std::string& v : r.violations) n << v << '\n';
+  if (const std::string e = write_file_atomic(base + ".txt", n.str()); !e.empty()) {
+    std::cerr << "gur certify: cannot write " << e << '\n';
+    return {};
+  }
   return base + ".json";
 }
 
@@ -164,11 +182,10 @@ void print_failures(std::ostream& os, const cmp::Case& c, const cmp::CaseResult&
 
 int emit(const cmp::Report& r, const CertifyOptions& o) {
   if (!o.report.empty()) {
-    std::ofstream f(o.report);
-    f << cmp::report_to_json(r) << '\n';
-    if (!f) {
-      std::cerr << "gur certify: cannot write " << o.report << '\n';
-      return kExitBadInput;
+    if (const std::string e = write_file_atomic(o.report, cmp::report_to_json(r) + '\n');
+        !e.empty()) {
+      std::cerr << "gur certify: --report: cannot write " << e << '\n';
+      return kExitFailed;
     }
   }
   if (o.json) {
@@ -382,6 +399,20 @@ int run_certify(const CertifyOptions& o) {
     std::cerr << "gur certify: --max-bits must be at least --bits\n";
     return kExitBadInput;
   }
+  // Where the results go is checked before any work: an unwritable
+  // --report found after an hour-long campaign loses the campaign.
+  if (!o.report.empty()) {
+    if (const std::string e = check_output_file(o.report); !e.empty()) {
+      std::cerr << "gur certify: --report: " << e << '\n';
+      return kExitBadInput;
+    }
+  }
+  if (o.merge.empty()) {
+    if (const std::string e = check_output_dir(o.out); !e.empty()) {
+      std::cerr << "gur certify: --out: " << e << '\n';
+      return kExitBadInput;
+    }
+  }
   if (!o.merge.empty()) return run_merge(o);
   if (!o.replay.empty()) return run_replay(o);
   if (o.one_case >= 0) return run_one(o);
@@ -401,14 +432,17 @@ Command add_certify(CLI::App& parent) {
       "--slices, --partitions). Exit 1 on any violation or soundness failure, each written as a "
       "gur eval query in --out.");
   cmd->add_option("--cases", o->cases, "Number of cases of the campaign (N)")
+      ->check(at_most(kMaxCases))
       ->capture_default_str();
   cmd->add_option("--slices", o->slices,
                   "Number of slice cases: float C-slices against exact ones, over the families of "
                   "docs/cell-partition.md section 9.3 (0: none)")
+      ->check(at_most(kMaxSliceCases))
       ->capture_default_str();
   cmd->add_option("--partitions", o->partitions,
                   "Number of partition cases: float C-item lists against exact partitions, "
                   "0.1-2 s each (0: none)")
+      ->check(at_most(kMaxSliceCases))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of the campaign (S): a case is a function of (S, index)")
       ->capture_default_str();
@@ -419,22 +453,25 @@ Command add_certify(CLI::App& parent) {
   cmd->add_option("--out", o->out, "Directory for the reproducers of failed cases")
       ->capture_default_str();
   cmd->add_option("--report", o->report, "Also write the report as JSON to this file");
-  cmd->add_option("--case", o->one_case, "Regenerate and cross-check case I of --seed alone");
+  cmd->add_option("--case", o->one_case, "Regenerate and cross-check case I of --seed alone")
+      ->check(int_within(0, std::numeric_limits<std::int64_t>::max()));
   cmd->add_option("--replay", o->replay,
                   "Cross-check gur eval estimate, slice or partition queries (reproducers) "
                   "instead of a campaign");
   cmd->add_option("--merge", o->merge,
                   "Merge the JSON reports of the shards of one campaign into one report");
   cmd->add_option("--bits", o->bits, "Precision of the exact reference's first attempt")
+      ->check(count_within(kMinBits, kMaxBits))
       ->capture_default_str();
   cmd->add_option("--max-bits", o->max_bits,
                   "Highest precision tried before a comparison is called unresolved")
+      ->check(count_within(kMinBits, kMaxBits))
       ->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "No progress or summary line on standard error");
   cmd->add_option("--progress-interval", o->progress_interval,
                   "Seconds between progress lines on standard error when it is not a terminal "
                   "(a log file, a batch job; 0: none); a terminal gets one line redrawn")
-      ->check(CLI::NonNegativeNumber)
+      ->check(number_within(0.0, 1e6))
       ->capture_default_str();
   add_json_flag(*cmd, o->json);
   return {cmd, [o] { return run_certify(*o); }};

@@ -17,6 +17,7 @@
 #include "format.hpp"
 #include "gur/fast/actual.hpp"
 #include "gur/fast/estimator.hpp"
+#include "options.hpp"
 
 namespace gur::cli {
 
@@ -271,7 +272,9 @@ Command add_demo(CLI::App& parent) {
       "and show, per step, the uncertainty and the actual estimation error shrinking. Exit 1 if "
       "an actual value ever falls outside its reduced region.");
   cmd->add_option("--seed", o->seed, "Seed of the actual geometry")->capture_default_str();
-  cmd->add_option("--steps", o->steps, "Observations per contact")->capture_default_str();
+  cmd->add_option("--steps", o->steps, "Observations per contact")
+      ->check(int_within(1, 10000))
+      ->capture_default_str();
   add_json_flag(*cmd, o->json);
   return {cmd, [o] { return run_demo(*o); }};
 }

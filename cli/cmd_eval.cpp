@@ -5,23 +5,30 @@
 
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "commands.hpp"
 #include "common.hpp"
 #include "eval_exact.hpp"
 #include "gur/io/query.hpp"
+#include "options.hpp"
 
 namespace gur::cli {
 
 namespace {
+
+/// The widest indentation of an answer. (nlohmann/json 3.11.2 grows its
+/// indentation buffer only once, to 1024 spaces, whatever the nesting asks
+/// for: a wider indent times the depth read past it.)
+constexpr int kMaxIndent = 16;
 
 struct EvalOptions {
   std::string input = "-";
   int indent = 2;
 };
 
-int answer(const gur::io::OrderedJson& j, int indent, int code) {
-  std::cout << j.dump(indent < 0 ? -1 : indent) << '\n';
+int answer(std::ostream& out, const gur::io::OrderedJson& j, int indent, int code) {
+  out << j.dump(indent < 0 ? -1 : indent) << '\n';
   return code;
 }
 
@@ -33,28 +40,33 @@ int run_eval(const EvalOptions& o) {
   } else {
     text = read_file(o.input, ds);
   }
-  if (!text) return answer(gur::io::error_answer(ds), o.indent, kExitBadInput);
-  auto env = gur::io::parse_query(*text, ds);
-  if (!env) return answer(gur::io::error_answer(ds), o.indent, kExitBadInput);
+  if (!text) return answer(std::cout, gur::io::error_answer(ds), o.indent, kExitBadInput);
+  return eval_query_text(*text, o.indent, std::cout);
+}
+
+}  // namespace
+
+int eval_query_text(std::string_view text, int indent, std::ostream& out) {
+  std::vector<gur::fast::Diagnostic> ds;
+  auto env = gur::io::parse_query(text, ds);
+  if (!env) return answer(out, gur::io::error_answer(ds), indent, kExitBadInput);
 
   switch (env->kind) {
     case gur::io::QueryKind::estimate: {
       const auto q = gur::io::estimate_query_from_json(env->body, env->task, ds, env->body_path);
-      if (!q) return answer(gur::io::error_answer(ds), o.indent, kExitBadInput);
+      if (!q) return answer(out, gur::io::error_answer(ds), indent, kExitBadInput);
       const gur::io::OrderedJson a = gur::io::answer_estimate(env->task, *q);
-      return answer(a, o.indent, a.contains("error") ? kExitBadInput : kExitOk);
+      return answer(out, a, indent, a.contains("error") ? kExitBadInput : kExitOk);
     }
     case gur::io::QueryKind::slice:
     case gur::io::QueryKind::partition: {
       int code = kExitOk;
       const gur::io::OrderedJson a = answer_exact_query(*env, code);
-      return answer(a, o.indent, code);
+      return answer(out, a, indent, code);
     }
   }
   return kExitBadInput;
 }
-
-}  // namespace
 
 Command add_eval(CLI::App& parent) {
   auto o = std::make_shared<EvalOptions>();
@@ -65,7 +77,10 @@ Command add_eval(CLI::App& parent) {
       "[[x, y, phi], ...]}}. A bad query gets {\"error\": {\"path\", \"message\"}} and exit 2.");
   cmd->add_option("--input", o->input, "Read the query from this file instead of standard input")
       ->capture_default_str();
-  cmd->add_option("--indent", o->indent, "Indentation of the answer; -1 for one line")
+  cmd->add_option("--indent", o->indent,
+                  "Indentation of the answer, at most " + std::to_string(kMaxIndent) +
+                      " spaces; -1 for one line")
+      ->check(int_within(-1, kMaxIndent))
       ->capture_default_str();
   return {cmd, [o] { return run_eval(*o); }};
 }

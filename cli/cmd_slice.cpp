@@ -7,7 +7,6 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -17,12 +16,14 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "eval_exact.hpp"
 #include "format.hpp"
 #include "gur/fast/slice.hpp"
+#include "gur/io/text.hpp"
+#include "output.hpp"
 #include "slice_view.hpp"
 
 #ifdef GUR_HAVE_EXACT
-#include "eval_exact.hpp"
 #include "gur/compare/slice_check.hpp"
 #include "gur/exact/slice.hpp"
 #endif
@@ -102,37 +103,34 @@ std::string status_of(const gur::compare::SliceReport& r, const gur::fast::Slice
 }
 #endif
 
-// "a,b,…" as n finite numbers.
+// "a,b,…" as exactly n finite numbers (JSON's number grammar,
+// gur::io::parse_number).
 bool parse_numbers(const std::string& text, std::size_t n, std::vector<double>& out) {
   out.clear();
   std::size_t pos = 0;
-  while (pos <= text.size()) {
+  while (true) {
     const std::size_t comma = text.find(',', pos);
-    const std::string item =
-        text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-    try {
-      std::size_t used = 0;
-      const double v = std::stod(item, &used);
-      if (used != item.size() || !std::isfinite(v)) return false;
-      out.push_back(v);
-    } catch (const std::exception&) {
+    const std::string_view item = std::string_view(text).substr(
+        pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    double v = 0;
+    if (out.size() == n || gur::io::parse_number(item, v) != gur::io::NumberError::none) {
       return false;
     }
-    if (comma == std::string::npos) break;
+    out.push_back(v);
+    if (comma == std::string::npos) return out.size() == n;
     pos = comma + 1;
   }
-  return out.size() == n;
 }
 
-int write_svg(const SliceOptions& o, const gur::fast::Task& task, const SliceView& v) {
-  if (o.svg.empty()) return kExitOk;
-  DrawOptions d;
+// The drawing options from --view and --at; false (with a message) when
+// either is malformed.
+bool draw_options(const SliceOptions& o, DrawOptions& d) {
   std::vector<double> xs;
   if (!o.view.empty()) {
     if (!parse_numbers(o.view, 4, xs) || !(xs[2] > xs[0]) || !(xs[3] > xs[1])) {
       std::cerr << "gur slice: --view expects x0,y0,x1,y1 with x0 < x1 and y0 < y1, got \""
                 << o.view << "\"\n";
-      return kExitBadInput;
+      return false;
     }
     d.has_view = true;
     d.view_x0 = xs[0], d.view_y0 = xs[1], d.view_x1 = xs[2], d.view_y1 = xs[3];
@@ -140,21 +138,20 @@ int write_svg(const SliceOptions& o, const gur::fast::Task& task, const SliceVie
   if (!o.at.empty()) {
     if (!parse_numbers(o.at, 2, xs)) {
       std::cerr << "gur slice: --at expects x,y, got \"" << o.at << "\"\n";
-      return kExitBadInput;
+      return false;
     }
     d.has_at = true;
     d.at = {xs[0], xs[1]};
   }
-  std::ofstream f(o.svg, std::ios::binary);
-  if (!f) {
-    std::cerr << "gur slice: cannot write " << o.svg << '\n';
-    return kExitBadInput;
-  }
-  f << slice_svg(task, v, d);
-  f.close();
-  if (!f) {
-    std::cerr << "gur slice: cannot write " << o.svg << '\n';
-    return kExitBadInput;
+  return true;
+}
+
+int write_svg(const SliceOptions& o, const gur::fast::Task& task, const SliceView& v,
+              const DrawOptions& d) {
+  if (o.svg.empty()) return kExitOk;
+  if (const std::string e = write_file_atomic(o.svg, slice_svg(task, v, d)); !e.empty()) {
+    std::cerr << "gur slice: cannot write " << e << '\n';
+    return kExitFailed;
   }
   if (!o.json) std::cout << "wrote " << o.svg << '\n';
   return kExitOk;
@@ -169,6 +166,19 @@ int run_slice(const SliceOptions& o) {
   if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) {
     std::cerr << "gur slice: --tolerance must be a positive finite number\n";
     return kExitBadInput;
+  }
+  if (o.t.size() > kMaxTChars) {
+    std::cerr << "gur slice: --t: " << o.t.size() << " characters; an exact t has at most "
+              << kMaxTChars << '\n';
+    return kExitBadInput;
+  }
+  DrawOptions draw;
+  if (!draw_options(o, draw)) return kExitBadInput;
+  if (!o.svg.empty()) {
+    if (const std::string e = check_output_file(o.svg); !e.empty()) {
+      std::cerr << "gur slice: --svg: " << e << '\n';
+      return kExitBadInput;
+    }
   }
   const auto loaded = load_task(o.file, std::cerr);
   if (!loaded) return kExitBadInput;
@@ -196,7 +206,7 @@ int run_slice(const SliceOptions& o) {
     } else {
       print_slice(std::cout, v);
     }
-    const int code = write_svg(o, task, v);
+    const int code = write_svg(o, task, v, draw);
     if (code != kExitOk) return code;
     return rep.ok() ? kExitOk : kExitFailed;
   }
@@ -218,7 +228,7 @@ int run_slice(const SliceOptions& o) {
                  "slice is not certified against the exact one)\n";
 #endif
   }
-  return write_svg(o, task, v);
+  return write_svg(o, task, v, draw);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <functional>
+#include <iosfwd>
+#include <string_view>
 
 namespace CLI {
 class App;
@@ -24,5 +26,9 @@ Command add_demo(CLI::App& parent);
 Command add_slice(CLI::App& parent);
 Command add_partition(CLI::App& parent);
 Command add_certify(CLI::App& parent);  // exact builds only (GUR_HAVE_EXACT)
+
+/// gur eval's answer to one query text, written to `out` with `indent`;
+/// returns the exit code (0, or 2 for a bad query).
+int eval_query_text(std::string_view text, int indent, std::ostream& out);
 
 }  // namespace gur::cli

@@ -83,6 +83,7 @@ bool half_angle_of(const gur::io::Json& body, const std::string& base, ex::HalfA
                         "\" (expected one of phi, t, tolerance)"});
     }
   }
+  if (gur::fast::has_errors(ds)) return false;
   const bool has_phi = body.contains("phi");
   const bool has_t = body.contains("t");
   if (has_phi == has_t) {
@@ -117,7 +118,14 @@ bool half_angle_of(const gur::io::Json& body, const std::string& base, ex::HalfA
                           gur::io::describe_value(tj)});
         return false;
       }
-      out = ex::HalfAngle::parse(tj.get<std::string>());
+      const auto& text = tj.get_ref<const std::string&>();
+      if (text.size() > kMaxTChars) {
+        ds.push_back({Severity::error, gur::io::path_key(base, "t"), "too_large",
+                      std::to_string(text.size()) + " characters; an exact t has at most " +
+                          std::to_string(kMaxTChars)});
+        return false;
+      }
+      out = ex::HalfAngle::parse(text);
     }
   } catch (const std::exception& e) {
     ds.push_back({Severity::error, gur::io::path_key(base, has_phi ? "phi" : "t"), "invalid_value",

@@ -3,11 +3,19 @@
 // an error answer that says so.
 #pragma once
 
+#include <cstddef>
+
 #include "gur/fast/task.hpp"
 #include "gur/io/json.hpp"
 #include "gur/io/query.hpp"
 
 namespace gur::cli {
+
+/// Longest exact orientation t = tan(φ/2) (`"t"` of a slice query, `gur
+/// slice --t`) read, in characters: a rational of two 1000-digit integers.
+/// The rational nearest a double φ needs far fewer; longer ones only make
+/// every exact slice predicate slower (a million digits take minutes).
+inline constexpr std::size_t kMaxTChars = 2048;
 
 /// Answers a slice or partition query; sets `exit_code` (0, or 2 for a bad
 /// query or a build without the exact reference).

@@ -139,8 +139,9 @@ void print_slice(std::ostream& os, const SliceView& v) {
   const auto piece = [](std::int32_t p) { return p < 0 ? std::string("-") : strf("p%d", p); };
   for (std::size_t i = 0; i < v.cells.size(); ++i) {
     const auto& c = v.cells[i];
-    const std::string xl = c.left_unbounded ? "-inf" : strf("%.6f", c.x_left);
-    const std::string xr = c.right_unbounded ? "+inf" : strf("%.6f", c.x_right);
+    // An unbounded side is a word, never a printed infinity (docs/limits.md).
+    const std::string xl = c.left_unbounded ? "unbounded" : strf("%.6f", c.x_left);
+    const std::string xr = c.right_unbounded ? "unbounded" : strf("%.6f", c.x_right);
     os << strf("    c%-4zu %-15s %-15s %-7s %-7s %u\n", i, xl.c_str(), xr.c_str(),
                piece(c.bottom).c_str(), piece(c.top).c_str(), c.component);
   }

@@ -9,7 +9,8 @@
 #   float-only  GUR_BUILD_EXACT=OFF: float/ and its tests with CGAL, Boost,
 #               GMP and MPFR headers made unreachable, then a check that no
 #               object depends on any of their headers
-#   fuzz        clang + libFuzzer: the parser fuzzer for a bounded time
+#   fuzz        clang + libFuzzer: the task parser fuzzer and the CLI fuzzer
+#               (options, eval queries, CSV), each for a bounded time
 #
 # Usage: scripts/test.sh [--werror] [--only STAGE[,STAGE...]] [--fuzz-seconds N]
 # Environment: GUR_WERROR=ON is the same as --werror.
@@ -25,7 +26,7 @@ while (($#)); do
     --werror) werror=ON ;;
     --only) stages="$2"; shift ;;
     --fuzz-seconds) fuzz_seconds="$2"; shift ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     *) echo "test.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -99,6 +100,12 @@ if want fuzz; then
   build/fuzz/tests/fuzz/fuzz_task_parser "$corpus_work" tests/fuzz/corpus/task_parser \
     -dict=tests/fuzz/task_parser.dict -max_total_time="$fuzz_seconds" -max_len=4096 \
     -print_final_stats=1 -artifact_prefix=build/fuzz/ 2>&1 | tail -n 20
+  corpus_work=build/fuzz/corpus/cli
+  mkdir -p "$corpus_work"
+  echo "==> [fuzz] fuzz_cli (the option parser, the eval reader, the CSV reader) for ${fuzz_seconds}s"
+  build/fuzz/tests/fuzz/fuzz_cli "$corpus_work" tests/fuzz/corpus/cli -close_fd_mask=3 \
+    -max_total_time="$fuzz_seconds" -max_len=4096 -print_final_stats=1 \
+    -artifact_prefix=build/fuzz/ 2>&1 | tail -n 20
   finish fuzz "$t0"
 fi
 

@@ -70,3 +70,31 @@ if(TARGET gur_compare)
     set_tests_properties(fuzz_eval_replay PROPERTIES LABELS fuzz)
   endif()
 endif()
+
+# fuzz_cli: the gur program's option parser (every command), the gur eval
+# query reader and answer, and the CSV observations reader together
+# (fuzz_cli.cpp says what must hold). Needs the CLI library (gur_cli):
+#   cmake --preset fuzz && cmake --build --preset fuzz --target fuzz_cli
+#   build/fuzz/tests/fuzz/fuzz_cli -close_fd_mask=3 -max_total_time=300 -max_len=4096 \
+#       corpus-dir tests/fuzz/corpus/cli
+if(TARGET gur_cli)
+  if(GUR_BUILD_FUZZERS)
+    add_executable(fuzz_cli fuzz_cli.cpp)
+    target_link_libraries(fuzz_cli PRIVATE gur_cli)
+    gur_target_defaults(fuzz_cli)
+    if(DEFINED ENV{LIB_FUZZING_ENGINE} AND NOT "$ENV{LIB_FUZZING_ENGINE}" STREQUAL "")
+      separate_arguments(_gur_fuzz_engine UNIX_COMMAND "$ENV{LIB_FUZZING_ENGINE}")
+      target_link_libraries(fuzz_cli PRIVATE ${_gur_fuzz_engine})
+    elseif(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      target_compile_options(fuzz_cli PRIVATE -fsanitize=fuzzer)
+      target_link_options(fuzz_cli PRIVATE -fsanitize=fuzzer)
+    endif()
+  endif()
+  if(GUR_BUILD_TESTS)
+    add_executable(fuzz_cli_replay fuzz_cli.cpp replay_main.cpp)
+    target_link_libraries(fuzz_cli_replay PRIVATE gur_cli)
+    gur_target_defaults(fuzz_cli_replay)
+    add_test(NAME fuzz_cli_replay COMMAND fuzz_cli_replay ${GUR_FUZZ_CORPUS}/cli)
+    set_tests_properties(fuzz_cli_replay PROPERTIES LABELS fuzz)
+  endif()
+endif()
