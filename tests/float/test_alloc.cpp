@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "gur/fast/actual.hpp"
+#include "gur/fast/angle.hpp"
 #include "gur/fast/estimator.hpp"
 #include "gur/fast/identify.hpp"
 #include "gur/fast/task.hpp"
@@ -126,6 +127,9 @@ TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
     // Identification, the non-allocating entry point and one contact.
     const IdentifySummary s = id.identify(good_b, verdicts);
     sink += static_cast<double>(s.compatible) + id.classify(3, good_a).amount;
+    // The exact reduction of an input angle, also inside identification.
+    sink += reduce_two_pi(1e300).value + reduce_two_pi(-1e10).err;
+    statuses += static_cast<int>(id.classify(3, {0.15, -2.0, 1e10}).verdict);
     b.reset();
     a.reset();
     face.reset();
