@@ -12,6 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "gur/fast/angle.hpp"
+
 namespace gur::exact {
 
 using slice_detail::Q;
@@ -164,7 +166,10 @@ Rational rational_from_double(double x) {
 HalfAngle HalfAngle::near(double phi, double tol) {
   if (!std::isfinite(phi)) throw std::invalid_argument("HalfAngle::near: phi is not finite");
   if (!(tol > 0.0)) throw std::invalid_argument("HalfAngle::near: tol must be > 0");
-  double r = std::remainder(phi, 2.0 * std::numbers::pi);
+  // φ reduced modulo 2π exactly, as the float path's sin and cos of φ are
+  // (docs/float-cspace.md, "Reduction of an input angle"): within half an ulp,
+  // so that both paths compute a slice at the same angle for any φ.
+  double r = fast::reduce_two_pi(phi).value;
   if (r == -std::numbers::pi) r = std::numbers::pi;
   if (r == std::numbers::pi) return at_infinity();
   const double t0 = std::tan(r / 2.0);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gur/fast/angle.hpp"
 #include "gur/fast/validate.hpp"
 #include "uncertainty_detail.hpp"
 
@@ -273,11 +274,12 @@ ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c,
   if (eo.a.kind != PairKind::bounds || eo.b.kind != PairKind::bounds) {
     v.free_side = FreeSide::not_applicable;
   } else {
-    // φ reduced modulo 2π: remainder() is exact with respect to 2π_d, and
-    // each of the k turns removed is off by less than 2.45·10⁻¹⁶.
-    double r = std::remainder(c.phi, kTwoPi);
-    const double turns = std::fabs(std::nearbyint((c.phi - r) / kTwoPi));
-    const double e_phi = (turns + 1.0) * 2.45e-16;
+    // φ reduced modulo 2π exactly (docs/float-cspace.md, "Reduction of an
+    // input angle"): r is within e_φ = ½ulp(r)·(1 + 2⁻⁵¹) + 2⁻¹³⁵ < 2.3·10⁻¹⁶
+    // of φ − 2πk, whatever the size of φ, and e_φ = 0 for |φ| ≤ π_d.
+    const Bounded red = reduce_two_pi(c.phi);
+    const double r = red.value;
+    const double e_phi = red.err;
     const double x = reduce_pm_pi(e.y + e.phi_sign * r);
     // With the upper bounds of the two β_max (an enclosure for exclusion)
     // and with their lower bounds (a subset, for "fits").

@@ -11,6 +11,7 @@
 
 #include "gur/exact/angle.hpp"
 #include "gur/exact/libm.hpp"
+#include "gur/exact/slice.hpp"
 #include "gur/fast/angle.hpp"
 
 namespace ex = gur::exact;
@@ -149,4 +150,19 @@ TEST_CASE("reduce_two_pi: within its bound of MPFR at the doubles nearest multip
     }
   }
   report("near multiples of pi/2", w);
+}
+
+TEST_CASE("HalfAngle::near: at 1e10 and 1e300 the exact slice's angle is the float reduction's",
+          "[angle][slice]") {
+  for (double phi : {1e10, -1e10, 1e300, -1e300, 7.5, 1e6}) {
+    const double tol = 1e-12;
+    const ex::HalfAngle t = ex::HalfAngle::near(phi, tol);
+    const fast::Bounded r = fast::reduce_two_pi(phi);
+    INFO("phi = " << phi << ", t = " << t.str() << ", 2 atan t = " << t.phi()
+                  << ", r = " << r.value);
+    REQUIRE(!t.infinite);
+    // |t − tan(r/2)| ≤ tol·max(1, |t|) and dφ/dt = 2/(1 + t²) ≤ 2.
+    CHECK(std::fabs(t.phi() - r.value) <= 4.0 * tol);
+    CHECK(ex::reduction_error(phi, t.phi()) <= 4.0 * tol);
+  }
 }

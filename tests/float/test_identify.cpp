@@ -15,6 +15,7 @@
 #include <rapidcheck/catch.h>
 
 #include "gur/fast/actual.hpp"
+#include "gur/fast/angle.hpp"
 #include "gur/fast/identify.hpp"
 #include "gur/fast/task.hpp"
 #include "task_gen.hpp"
@@ -138,6 +139,30 @@ TEST_CASE("identify: the free side excludes a corner that would penetrate the wa
   const std::vector<ContactVerdict> w = id.identify(c);
   CHECK(not_excluded(w) == std::set<std::string>{"B:A.v0-B0.e5"});
   CHECK(find(w, kLeftSide).test == ContactTest::free_side);
+}
+
+TEST_CASE("identify: a huge φ is the same configuration as its exact reduction", "[identify]") {
+  // φ ≈ 0.05 + 1591549431 turns: the double 2π would put the free-side
+  // interval 3.9·10⁻⁷ away from where the exact reduction puts it.
+  const Task t = default_task();
+  const ContactIdentifier id = make_identifier(t);
+  const double big = 0.05 + 1591549431.0 * 6.283185307179586;
+  const double r = reduce_two_pi(big).value;
+  REQUIRE(std::fabs(r - 0.05) < 1e-5);
+  const std::vector<ContactVerdict> a = id.identify({-0.2, -5.0, big});
+  const std::vector<ContactVerdict> b = id.identify({-0.2, -5.0, r});
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    INFO(label(a[i].contact));
+    CHECK(a[i].verdict == b[i].verdict);
+    CHECK(a[i].test == b[i].test);
+    CHECK(a[i].free_side == b[i].free_side);
+    if (a[i].free_side != FreeSide::not_applicable) {
+      CHECK(std::fabs(a[i].required.lo - b[i].required.lo) < 1e-12);
+      CHECK(std::fabs(a[i].required.hi - b[i].required.hi) < 1e-12);
+    }
+  }
+  CHECK(find(a, kLeftWall).test == ContactTest::free_side);
 }
 
 TEST_CASE("identify: a reflex vertex cannot touch the interior of an edge", "[identify]") {

@@ -67,7 +67,8 @@ struct HalfAngle {
   static HalfAngle at_infinity() { return {Rational{}, true}; }
   /// The rational t of smallest denominator with |t − tan(φ/2)| ≤ tol·max(1, |tan(φ/2)|),
   /// found by continued fractions on the exact value of the double tan(φ/2).
-  /// φ is reduced to (−π, π] first; φ = ±π (as doubles) gives t = ∞.
+  /// φ is reduced modulo 2π exactly first (gur::fast::reduce_two_pi, within
+  /// half an ulp at any magnitude); a reduced ±π_d gives t = ∞.
   /// Throws std::invalid_argument for a non-finite φ or tol ≤ 0.
   static HalfAngle near(double phi, double tol = 1e-12);
 
