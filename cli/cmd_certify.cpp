@@ -474,6 +474,18 @@ Command add_certify(CLI::App& parent) {
       ->check(number_within(0.0, 1e6))
       ->capture_default_str();
   add_json_flag(*cmd, o->json);
+  // An option the chosen mode would ignore is a usage error, not dropped in
+  // silence: --merge, --replay and --case run no campaign.
+  const auto excludes = [cmd](const char* mode, std::initializer_list<const char*> others) {
+    CLI::Option* m = cmd->get_option(mode);
+    for (const char* other : others) m->excludes(cmd->get_option(other));
+  };
+  excludes("--merge", {"--cases", "--slices", "--partitions", "--shard", "--progress-interval",
+                       "--case", "--replay", "--seed", "--out", "--bits", "--max-bits"});
+  excludes("--replay", {"--cases", "--slices", "--partitions", "--shard", "--progress-interval",
+                        "--case", "--seed", "--out", "--report", "--json"});
+  excludes("--case", {"--cases", "--slices", "--partitions", "--shard", "--progress-interval",
+                      "--report", "--json"});
   return {cmd, [o] { return run_certify(*o); }};
 }
 

@@ -130,6 +130,13 @@ def option_cases(exact, tmp):
     # The separate-argument form of a negative count.
     out.append(Case("options", "demo --steps -1 (two arguments)", ["demo", "--steps", "-1"], 2,
                     timeout=20))
+    if exact:
+        for combo in [["--merge", "r.json", "--cases", "3"], ["--merge", "r.json", "--seed", "2"],
+                      ["--replay", "q.json", "--report", "r.json"],
+                      ["--replay", "q.json", "--json"], ["--case", "3", "--json"],
+                      ["--case", "3", "--report", "r.json"], ["--case", "3", "--cases", "9"]]:
+            out.append(Case("options", f"certify {' '.join(combo)}: an option the mode ignores",
+                            ["certify"] + combo, 2, stderr="excludes", timeout=20))
     for bad in ["", "x", "1/0", "0/1/2", "-1/2", "2/2", "1/-2", "0x1/2", "1/2x"]:
         if exact:
             out.append(Case("options", f"certify --shard={bad!r}",
