@@ -94,6 +94,33 @@ struct Reader {
     return std::nullopt;
   }
 
+  // Text for people (a name, a unit): at most kMaxLabelBytes bytes, and no
+  // control character but tab and line feed: the others (C0, DEL, C1) a
+  // terminal would execute (escape sequences, carriage returns) or XML 1.0
+  // cannot hold (the SVG drawings).
+  std::optional<std::string> label(const Json& j, const std::string& path) {
+    auto s = string(j, path);
+    if (!s) return s;
+    if (s->size() > kMaxLabelBytes) {
+      error(path, "too_large",
+            std::to_string(s->size()) + " bytes; at most " + std::to_string(kMaxLabelBytes));
+      return std::nullopt;
+    }
+    for (std::size_t i = 0; i < s->size(); ++i) {
+      const auto c = static_cast<unsigned char>((*s)[i]);
+      const bool c1 = c == 0xC2 && i + 1 < s->size() &&
+                      static_cast<unsigned char>((*s)[i + 1]) >= 0x80 &&
+                      static_cast<unsigned char>((*s)[i + 1]) <= 0x9F;
+      if ((c < 0x20 && c != '\t' && c != '\n') || c == 0x7F || c1) {
+        error(path, "control_character",
+              "a control character at byte " + std::to_string(i) +
+                  " (only tab and line feed are allowed in a name or unit)");
+        return std::nullopt;
+      }
+    }
+    return s;
+  }
+
   // A non-negative integer index (1.5, -1, "2" and true are refused).
   std::optional<std::uint64_t> index(const Json& j, const std::string& path) {
     if (j.is_number_unsigned()) return j.get<std::uint64_t>();
@@ -297,10 +324,10 @@ std::optional<Task> task_from_json(const Json& j, std::vector<Diagnostic>& out,
     }
   }
   if (const auto it = j.find("name"); it != j.end()) {
-    if (auto s = r.string(*it, path_key(base, "name"))) task.name = std::move(*s);
+    if (auto s = r.label(*it, path_key(base, "name"))) task.name = std::move(*s);
   }
   if (const auto it = j.find("units"); it != j.end()) {
-    if (auto s = r.string(*it, path_key(base, "units"))) task.units = std::move(*s);
+    if (auto s = r.label(*it, path_key(base, "units"))) task.units = std::move(*s);
   }
 
   struct Read {

@@ -147,3 +147,28 @@ TEST_CASE("parse_json refuses a NUL byte and whatever follows it", "[io][json]")
   CHECK(ds[0].message.find("line 1, column 9") != std::string::npos);
   CHECK(ds[0].message.find("NUL") != std::string::npos);
 }
+
+TEST_CASE("a task's name and units refuse control characters but tab and line feed", "[io][task]") {
+  const auto with_name = [](const std::string& name) {
+    std::vector<gur::fast::Diagnostic> ds;
+    gur::io::Json t = gur::io::Json::parse(R"({"format": "gur-task/1", "moving":
+      {"vertices": [[0,0],[1,0],[0,1]], "eps": 0.01}, "static": [{"vertices":
+      [[5,5],[6,5],[5,6]], "eps": 0.01}]})");
+    t["name"] = name;
+    const auto task = gur::io::task_from_json(t, ds);
+    return std::pair{task.has_value(), ds.empty() ? std::string() : ds.front().code};
+  };
+  CHECK(with_name("peg\tin\nhole \xC3\xA9").first);
+  for (const std::string bad : {std::string("a\x1b[31m"), std::string("bell\x07"),
+                                std::string("cr\r"), std::string("del\x7f"),
+                                std::string("csi\xC2\x9B"
+                                            "2J"),
+                                std::string("nul\0x", 5)}) {
+    INFO(bad);
+    const auto [ok, code] = with_name(bad);
+    CHECK_FALSE(ok);
+    CHECK(code == "control_character");
+  }
+  CHECK(with_name(std::string(gur::io::kMaxLabelBytes, 'a')).first);
+  CHECK(with_name(std::string(gur::io::kMaxLabelBytes + 1, 'a')).second == "too_large");
+}

@@ -109,7 +109,7 @@ inline rc::Gen<std::string> task_name() {
                       [](const std::vector<int>& ks) {
                         static const char* const kPieces[] = {
                             "peg", "-",  "hole",         " ",  "\xC3\xA9", "\"",
-                            "\\",  "\n", "\xE2\x86\x92", "\t", "\x01",     "\xF0\x9F\x98\x80"};
+                            "\\",  "\n", "\xE2\x86\x92", "\t", "\x7E",     "\xF0\x9F\x98\x80"};
                         std::string s;
                         for (const int k : ks) s += kPieces[k];
                         return s;

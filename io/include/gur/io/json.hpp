@@ -23,6 +23,9 @@ using Json = nlohmann::json;
 inline constexpr std::size_t kMaxJsonValues = 2'000'000;
 /// Deepest nesting of arrays and objects parse_json accepts (a task needs 4).
 inline constexpr std::size_t kMaxJsonDepth = 64;
+/// Longest task name or unit, in bytes (one line of printable text: no
+/// control character either).
+inline constexpr std::size_t kMaxLabelBytes = 1024;
 
 /// What parse_json refuses to build (each refusal is a diagnostic and ends
 /// the parse): more than `max_values` values (`too_large`), nesting deeper
