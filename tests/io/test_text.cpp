@@ -152,12 +152,13 @@ TEST_CASE("a task's name and units refuse control characters but tab and line fe
   const auto with_name = [](const std::string& name) {
     std::vector<gur::fast::Diagnostic> ds;
     gur::io::Json t = gur::io::Json::parse(R"({"format": "gur-task/1", "moving":
-      {"vertices": [[0,0],[1,0],[0,1]], "eps": 0.01}, "static": [{"vertices":
-      [[5,5],[6,5],[5,6]], "eps": 0.01}]})");
+      {"vertices": [[0,0],[1,0],[0,1]], "eps": 0.01, "eps_t": 0.01}, "static": [{"vertices":
+      [[5,5],[6,5],[5,6]], "eps": 0.01, "eps_t": 0.01}]})");
     t["name"] = name;
     const auto task = gur::io::task_from_json(t, ds);
     return std::pair{task.has_value(), ds.empty() ? std::string() : ds.front().code};
   };
+  INFO(with_name("peg\tin\nhole \xC3\xA9").second);
   CHECK(with_name("peg\tin\nhole \xC3\xA9").first);
   for (const std::string bad : {std::string("a\x1b[31m"), std::string("bell\x07"),
                                 std::string("cr\r"), std::string("del\x7f"),
