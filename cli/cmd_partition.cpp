@@ -55,11 +55,12 @@ int run_partition(const PartitionOptions& o) {
               << p.stats.event_polynomials << " event polynomials, " << p.stats.candidate_roots
               << " candidate roots, " << p.stats.slices << " exact slices, "
               << strf("%.2f s", p.stats.seconds) << ")\n";
-    std::cout << "  critical orientations (t = tan(phi/2), phi, events):\n";
+    std::cout
+        << "  critical orientations (phi, events; t = tan(phi/2) exactly, t = inf at phi = pi):\n";
     for (const auto& c : p.critical) {
       std::string ev;
       for (const auto e : c.events) ev += std::string(ev.empty() ? "" : ",") + ex::name(e);
-      std::cout << strf("    %-22.17g %s\n      %s\n", c.t.phi, ev.c_str(), c.t.str().c_str());
+      std::cout << strf("    %-22.17g %s\n      t = %s\n", c.t.phi, ev.c_str(), c.t.str().c_str());
     }
     std::cout << "\nC-item table:\n" << ex::citem_table(p);
     const gur::fast::Partition fl = gur::fast::compute_partition(task);

@@ -251,7 +251,22 @@ def no_xfsz():
 
 
 def output_cases(exact, tmp):
-    out = []
+    # Every command's ordinary output, text and JSON: no NaN or infinity.
+    out = [Case("outputs", f"{' '.join(a)}: ordinary output", a, 0, timeout=120, stdin=i)
+           for a, i in [(["describe"], None), (["describe", "--json"], None),
+                        (["validate", "--json", EXAMPLE], None), (["demo"], None),
+                        (["demo", "--json", "--steps", "3"], None),
+                        (["slice", "--float", "--phi", "0.05"], None),
+                        (["slice", "--float", "--phi", "0", "--json"], None),
+                        (["partition", "--float"], None),
+                        (["partition", "--float", "--json"], None),
+                        (["eval"], query("estimate", ESTIMATE)),
+                        (["estimate", "--task", EXAMPLE, "--contact", "B:A.v0-B0.e5",
+                          "--observations", os.path.join(CLI_DATA, "observations.csv")], None)]]
+    if exact:
+        out += [Case("outputs", f"{' '.join(a)}: ordinary output", a, 0, timeout=120)
+                for a in [["slice", "--phi", "0.05"], ["slice", "--t", "1/40", "--json"],
+                          ["partition"]]]
     if os.path.exists("/dev/full"):
         for args in [["describe"], ["describe", "--json"], ["validate", EXAMPLE],
                      ["demo", "--steps", "2"], ["slice", "--float", "--phi", "0.05"]]:
