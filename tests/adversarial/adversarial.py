@@ -266,7 +266,11 @@ def output_cases(exact, tmp):
     if exact:
         out += [Case("outputs", f"{' '.join(a)}: ordinary output", a, 0, timeout=120)
                 for a in [["slice", "--phi", "0.05"], ["slice", "--t", "1/40", "--json"],
-                          ["partition"]]]
+                          ["partition", "--json"]]]
+        # (The text of the exact partition names the exact orientation
+        # t = tan(pi/2) "inf" in its C-item table's t columns, as --t takes
+        # it: the name of a point of the projective line, not a printed
+        # floating-point infinity; docs/limits.md.)
     if os.path.exists("/dev/full"):
         for args in [["describe"], ["describe", "--json"], ["validate", EXAMPLE],
                      ["demo", "--steps", "2"], ["slice", "--float", "--phi", "0.05"]]:
