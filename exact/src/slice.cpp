@@ -324,7 +324,10 @@ std::vector<std::uint32_t> components(std::size_t n, const Arcs& arcs, Get ends,
 }  // namespace
 
 Slice compute_slice(const fast::Task& task, const HalfAngle& t) {
-  const ExactTask et = exact_task(task);
+  // Computed on the task scaled by 2^−shift (see scale_shift), the numbers
+  // scaled back at the end.
+  const int shift = scale_shift(task);
+  const ExactTask et = exact_task(task, shift);
   const ExactRotation r = rotation(t);
 
   Slice out;
@@ -502,6 +505,7 @@ Slice compute_slice(const fast::Task& task, const HalfAngle& t) {
       out.pieces.size(), out.contact_adjacency,
       [](const ContactAdjacency& a) { return std::pair(a.a, a.b); }, ncontact);
   out.contact_components = ncontact;
+  unscale(out, shift);
   return out;
 }
 

@@ -227,10 +227,14 @@ bool interiors_overlap(const std::vector<Point>& p, const std::vector<Point>& q)
 }
 
 bool placement_overlaps(const fast::Task& task, const HalfAngle& t, const Point& position) {
-  const slice_detail::ExactTask et = slice_detail::exact_task(task);
+  const int shift = slice_detail::scale_shift(task);
+  const slice_detail::ExactTask et = slice_detail::exact_task(task, shift);
   const slice_detail::ExactRotation r = slice_detail::rotation(t);
-  const std::vector<slice_detail::Point_2> placed =
-      slice_detail::placed_moving(et.a, r, slice_detail::to_point(position));
+  const slice_detail::Q f = slice_detail::pow2(-shift);
+  const std::vector<slice_detail::Point_2> placed = slice_detail::placed_moving(
+      et.a, r,
+      slice_detail::leaf_point(slice_detail::Q(slice_detail::to_q(position.x) * f),
+                               slice_detail::Q(slice_detail::to_q(position.y) * f)));
   for (const slice_detail::ExactPolygon& b : et.b) {
     if (slice_detail::interiors_overlap_exact(placed, b.v)) return true;
   }
@@ -248,8 +252,9 @@ namespace {
   throw std::invalid_argument("invalid task for the exact slice: " + what);
 }
 
-ExactPolygon exact_polygon(const fast::Polygon& poly, const std::string& path) {
+ExactPolygon exact_polygon(const fast::Polygon& poly, const std::string& path, int shift) {
   ExactPolygon p;
+  const Q scale = pow2(-shift);
   const std::size_t n = poly.size();
   if (n < 3) bad_task(path + ": fewer than 3 vertices");
   for (std::size_t i = 0; i < n; ++i) {
@@ -257,7 +262,11 @@ ExactPolygon exact_polygon(const fast::Polygon& poly, const std::string& path) {
     if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
       bad_task(path + ".vertices[" + std::to_string(i) + "]: not finite");
     }
-    p.v.emplace_back(FT(v.x), FT(v.y));
+    if (shift == 0) {
+      p.v.emplace_back(FT(v.x), FT(v.y));
+    } else {
+      p.v.push_back(leaf_point(Q(Q(v.x) * scale), Q(Q(v.y) * scale)));
+    }
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (p.at(i) == p.at(i + 1)) {
@@ -304,14 +313,57 @@ ExactPolygon exact_polygon(const fast::Polygon& poly, const std::string& path) {
 
 }  // namespace
 
-ExactTask exact_task(const fast::Task& task) {
+ExactTask exact_task(const fast::Task& task, int shift) {
   ExactTask t;
-  t.a = exact_polygon(task.moving, "moving");
+  t.a = exact_polygon(task.moving, "moving", shift);
   if (task.statics.empty()) bad_task("no static object");
   for (std::size_t k = 0; k < task.statics.size(); ++k) {
-    t.b.push_back(exact_polygon(task.statics[k], "static[" + std::to_string(k) + "]"));
+    t.b.push_back(exact_polygon(task.statics[k], "static[" + std::to_string(k) + "]", shift));
   }
   return t;
+}
+
+int scale_shift(const fast::Task& task) {
+  double m = 0.0;
+  const auto add = [&](const fast::Polygon& p) {
+    for (const fast::Vec2& v : p.vertices) {
+      if (std::isfinite(v.x)) m = std::max(m, std::fabs(v.x));
+      if (std::isfinite(v.y)) m = std::max(m, std::fabs(v.y));
+    }
+  };
+  add(task.moving);
+  for (const fast::Polygon& b : task.statics) add(b);
+  if (!(m >= 0x1p64)) return 0;
+  return std::ilogb(m);
+}
+
+Q pow2(int k) { return Q(std::ldexp(1.0, k)); }
+
+void unscale(Slice& s, int shift) {
+  if (shift == 0) return;
+  const Q f = pow2(shift);
+  const auto r = [&](Rational& x) { x = from_q(Q(to_q(x) * f)); };
+  const auto p = [&](Point& x) {
+    r(x.x);
+    r(x.y);
+  };
+  const auto d = [&](double& x) { x = std::ldexp(x, shift); };
+  for (CFaceSegment& c : s.candidates) {
+    p(c.source);
+    p(c.target);
+  }
+  for (SliceFace& f2 : s.faces) p(f2.sample);
+  for (SliceVertex& v : s.vertices) p(v.p);
+  for (FreeCell& c : s.cells) {
+    if (!c.left_unbounded) r(c.x_left);
+    if (!c.right_unbounded) r(c.x_right);
+    p(c.sample);
+    d(c.y_bottom_left);
+    d(c.y_bottom_right);
+    d(c.y_top_left);
+    d(c.y_top_right);
+  }
+  for (FreeAdjacency& a : s.free_adjacency) r(a.x);
 }
 
 ExactRotation rotation(const HalfAngle& t) {

@@ -43,7 +43,24 @@ struct ExactTask {
   ExactPolygon a;               ///< moving, in {T}
   std::vector<ExactPolygon> b;  ///< static, in {W}
 };
-ExactTask exact_task(const fast::Task& task);
+/// The task scaled by 2^−shift (exactly), see scale_shift.
+ExactTask exact_task(const fast::Task& task, int shift = 0);
+
+/// The exact slice's combinatorics do not change when every coordinate is
+/// multiplied by a power of two; its CGAL sweep does not survive interval
+/// filters that overflow (coordinates near 1e200 have products beyond the
+/// double range, and CGAL's SSE interval code then loses the enclosure:
+/// inconsistent predicates, a segfault inside the sweep). The shift k ≥ 0
+/// with which the task's largest coordinate magnitude, times 2^−k, lies in
+/// [1, 2) when it is at least 2^64 (0 otherwise: ordinary tasks are computed
+/// unscaled). Small magnitudes need no shift (underflow is sound in the
+/// filters).
+int scale_shift(const fast::Task& task);
+/// 2^k as an exact rational, |k| ≤ 1023.
+Q pow2(int k);
+/// Every exact number of a slice computed on the task scaled by 2^−shift,
+/// multiplied back by 2^shift (the doubles for drawing too).
+void unscale(Slice& s, int shift);
 
 /// Exact values as leaves of the lazy kernel: computed on Q and wrapped, so
 /// that reading them back (CGAL::exact) costs nothing. Constructions on FT
