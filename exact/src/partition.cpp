@@ -39,6 +39,7 @@
 #include <stdexcept>
 
 #include "gur/exact/partition.hpp"
+#include "gur/fast/budget.hpp"
 
 namespace gur::exact {
 
@@ -174,9 +175,14 @@ struct QPolygon {
   }
 };
 
-QPolygon qpolygon(const fast::Polygon& p) {
+// The polygon times 2^−shift (exactly): the event polynomials' roots do
+// not change when every coordinate is scaled, and with the largest
+// coordinate near 1 the interval filters below (CGAL::Interval_nt on
+// coefficients of degree up to 3 in the coordinates) stay finite.
+QPolygon qpolygon(const fast::Polygon& p, int shift) {
   QPolygon q;
-  for (const fast::Vec2& v : p.vertices) q.v.push_back({QQ(v.x), QQ(v.y)});
+  const QQ scale = shift == 0 ? QQ(1) : QQ(1) / QQ(std::ldexp(1.0, shift));
+  for (const fast::Vec2& v : p.vertices) q.v.push_back({QQ(v.x) * scale, QQ(v.y) * scale});
   const std::size_t n = q.size();
   for (std::size_t i = 0; i < n; ++i) {
     const V a = q.edge(i + n - 1), b = q.edge(i);
@@ -447,15 +453,40 @@ const char* name(EventKind k) noexcept {
   return "?";
 }
 
-Partition compute_partition(const fast::Task& task) {
+Partition compute_partition(const fast::Task& task) { return compute_partition(task, {}); }
+
+Partition compute_partition(const fast::Task& task, const fast::Budget& budget) {
   const auto start = std::chrono::steady_clock::now();
+  const fast::BudgetGuard guard(budget);
+  const char* stage = "parallel-edge events";
+  std::size_t done = 0, total = 0;
+  const auto begin_stage = [&](const char* name, std::size_t n) {
+    stage = name;
+    done = 0;
+    total = n;
+    guard.check(stage, done, total);
+  };
+  const auto step = [&] { guard.check(stage, ++done, total); };
   Partition out;
   // Validates the task (throws) and gives the structure at t = ∞.
   const Slice at_infinity = compute_slice(task, HalfAngle::at_infinity());
 
-  const QPolygon a = qpolygon(task.moving);
+  // Like the exact slice (slice_kernel.hpp: scale_shift), and for tiny tasks
+  // too (where the filters underflow and keep roots they could drop): 0 for a
+  // largest magnitude in [2^−64, 2^64), else its exponent.
+  int shift = 0;
+  {
+    double m = 0.0;
+    for (const fast::Vec2& v : task.moving.vertices)
+      m = std::max({m, std::fabs(v.x), std::fabs(v.y)});
+    for (const fast::Polygon& b : task.statics) {
+      for (const fast::Vec2& v : b.vertices) m = std::max({m, std::fabs(v.x), std::fabs(v.y)});
+    }
+    if (m >= 0x1p64 || (m > 0 && m < 0x1p-64)) shift = std::ilogb(m);
+  }
+  const QPolygon a = qpolygon(task.moving, shift);
   std::vector<QPolygon> bs;
-  for (const fast::Polygon& b : task.statics) bs.push_back(qpolygon(b));
+  for (const fast::Polygon& b : task.statics) bs.push_back(qpolygon(b, shift));
   std::vector<Pot> pots = potential_candidates(a, bs);
 
   // Parallel-edge roots: the cells on which the candidate sets are constant.
@@ -463,6 +494,7 @@ Partition compute_partition(const fast::Task& task) {
   const auto solve = [&](const QPoly& p, std::vector<Alg>& rs) {
     rs.clear();
     if (is_zero(p) || p.c.size() < 2) return;
+    guard.check(stage, done, total);
     ++out.stats.event_polynomials;
     std::vector<std::pair<Alg, int>> sol;
     ak().solve_1_object()(to_ipoly(p), std::back_inserter(sol));
@@ -541,7 +573,8 @@ Partition compute_partition(const fast::Task& task) {
   };
 
   std::vector<Alg> rs;
-  for (std::size_t i = 0; i < pots.size(); ++i) {
+  begin_stage("pair events (candidate contacts)", pots.size());
+  for (std::size_t i = 0; i < pots.size(); ++i, step()) {
     for (std::size_t j = i + 1; j < pots.size(); ++j) {
       const Pot& p = pots[i];
       const Pot& q = pots[j];
@@ -578,7 +611,8 @@ Partition compute_partition(const fast::Task& task) {
       }
     }
   }
-  for (std::size_t i = 0; i < pots.size(); ++i) {
+  begin_stage("triple events (candidate contacts)", pots.size());
+  for (std::size_t i = 0; i < pots.size(); ++i, step()) {
     for (std::size_t j = i + 1; j < pots.size(); ++j) {
       if (!share({&pots[i], &pots[j]}) || identically_parallel(pots[i], pots[j])) continue;
       for (std::size_t k = j + 1; k < pots.size(); ++k) {
@@ -615,6 +649,7 @@ Partition compute_partition(const fast::Task& task) {
   }
 
   // Distinct roots, each with the events that have it.
+  begin_stage("sorting candidate roots", roots.size());
   std::sort(roots.begin(), roots.end(),
             [](const Root& x, const Root& y) { return less(x.r, y.r); });
   std::vector<Alg> bps;
@@ -662,8 +697,12 @@ Partition compute_partition(const fast::Task& task) {
   }
 
   std::map<std::string, PieceInfo> info;
+  begin_stage("exact slices",
+              static_cast<std::size_t>(
+                  std::count_if(st.begin(), st.end(), [](const Station& s) { return s.sliced; })));
   for (Station& s : st) {
     if (!s.sliced) continue;
+    step();
     const Slice sl = s.t.infinite ? at_infinity : compute_slice(task, s.t);
     ++out.stats.slices;
     for (const ContactPiece& p : sl.pieces) {

@@ -22,6 +22,7 @@
 #include <string>
 
 #include "gur/fast/bounds.hpp"
+#include "gur/fast/budget.hpp"
 #include "gur/fast/predicates.hpp"
 #include "gur/fast/slice.hpp"
 #include "slice_poly.hpp"
@@ -391,15 +392,71 @@ struct SigInfo {
 
 // ---------------------------------------------------------------------------
 
+// The task times 2^k, with k such that the largest coordinate magnitude
+// lies in [1, 2), when that magnitude is outside [2^−32, 2^32] and every
+// number scales exactly (no bit lost to the
+// subnormal range); the task itself otherwise. The partition does not change
+// under a uniform scaling (its output holds orientations and contacts, no
+// coordinate), but its bounds do: the event polynomials have coefficients of
+// degree up to 3 in the coordinates, whose error bounds carry absolute
+// floors near the underflow threshold (tiny tasks: every value within its
+// bound of zero, no root isolated, the subdivision running to its budget on
+// every polynomial) and which overflow for large ones. At scale 1 they are
+// the bounds the partition was built for.
+Task normalized(const Task& task) {
+  double m = 0.0;
+  const auto each = [&](const auto& f) {
+    f(task.moving);
+    for (const Polygon& b : task.statics) f(b);
+  };
+  each([&](const Polygon& p) {
+    for (const Vec2& v : p.vertices) m = std::max({m, std::fabs(v.x), std::fabs(v.y)});
+  });
+  // Ordinary magnitudes are left alone (the results are the same; this keeps
+  // them bit for bit what they were).
+  if (!(m > 0.0) || !std::isfinite(m) || (m >= 0x1p-32 && m <= 0x1p32)) return task;
+  const int k = -std::ilogb(m);
+  Task t = task;
+  bool exact = true;
+  const auto sc = [&](double& x) {
+    const double y = std::ldexp(x, k);
+    exact = exact && std::isfinite(y) && std::ldexp(y, -k) == x;
+    x = y;
+  };
+  const auto scale = [&](Polygon& p) {
+    for (Vec2& v : p.vertices) {
+      sc(v.x);
+      sc(v.y);
+    }
+    for (double& e : p.eps) sc(e);
+    for (double& e : p.eps_t) sc(e);
+  };
+  scale(t.moving);
+  for (Polygon& b : t.statics) scale(b);
+  return exact ? t : task;
+}
+
 class Solver {
  public:
-  explicit Solver(const Task& task) : task_(task), sectors_(make_sectors()) {}
+  Solver(const Task& task, const Budget& budget)
+      : task_(normalized(task)), sectors_(make_sectors()), guard_(budget) {}
 
   Partition run();
 
  private:
-  const Task& task_;
+  const Task task_;
   std::vector<Sector> sectors_;
+  BudgetGuard guard_;
+  // The stage the budget checks report, and how far it is.
+  const char* stage_ = "parallel-edge events";
+  std::size_t done_ = 0, total_ = 0;
+  void stage(const char* name, std::size_t total) {
+    stage_ = name;
+    done_ = 0;
+    total_ = total;
+    guard_.check(stage_, done_, total_);
+  }
+  void step() { guard_.check(stage_, ++done_, total_); }
   std::vector<PotInfo> info_;
   std::vector<Lines<BRing>> lines_;
   std::vector<Lines<BRing>> lines2_;  // chart 2 (reversed)
@@ -468,6 +525,7 @@ void Solver::isolate_chart(const BPoly& p, int chart, Mask mask,
 template <class ExactFn>
 void Solver::solve(const BPoly& p1, ExactFn exact_fn, Mask mask, const EventId& id,
                    std::vector<Root>& out) {
+  guard_.check(stage_, done_, total_);
   const EventKind kind = id.kind;
   std::optional<XPoly> exact;
   const auto get_exact = [&]() -> const XPoly* {
@@ -780,6 +838,7 @@ Partition Solver::run() {
   const auto start = std::chrono::steady_clock::now();
   Partition out;
   potential_candidates();
+  stage("parallel-edge events", 0);
   candidacy_cells();
 
   // Drop contacts that are never candidates.
@@ -836,7 +895,8 @@ Partition Solver::run() {
   };
   std::map<std::pair<std::array<std::uint32_t, 3>, std::size_t>, EndpointEvent> endpoint_events;
   // Pairs: coincident faces and ends on faces.
-  for (std::size_t i = 0; i < np; ++i) {
+  stage("pair events (candidate contacts)", np);
+  for (std::size_t i = 0; i < np; ++i, step()) {
     for (std::size_t j = i + 1; j < np; ++j) {
       const Mask m = meet_mask[i * np + j];
       if (!m) continue;
@@ -888,7 +948,9 @@ Partition Solver::run() {
       }
     }
   }
+  stage("endpoint events", endpoint_events.size());
   for (auto& [key, ev] : endpoint_events) {
+    step();
     const std::size_t sp = ev.segments.front(), l = key.second;
     const int end = ev.ends.front();
     rs.clear();
@@ -917,7 +979,8 @@ Partition Solver::run() {
   // contacts sharing a segment end (a vertex–vertex contact V) is skipped:
   // their lines meet only at V (or are parallel), so its roots are those of
   // "V on the third line" and of a parallel-edge event, both listed.
-  for (std::size_t i = 0; i < np; ++i) {
+  stage("triple events (candidate contacts)", np);
+  for (std::size_t i = 0; i < np; ++i, step()) {
     for (std::size_t j = i + 1; j < np; ++j) {
       const Mask mij = meet_mask[i * np + j];
       if (!mij || parallel[i * np + j] || shared[i * np + j]) continue;
@@ -1004,7 +1067,9 @@ Partition Solver::run() {
     }
   }
   const std::size_t nb = cl.size();
+  stage("breakpoints", nb);
   for (const Cluster& c : cl) {
+    step();
     Breakpoint b;
     b.lo = c.lo;
     b.hi = c.hi;
@@ -1041,7 +1106,9 @@ Partition Solver::run() {
   // One float slice inside each interval between breakpoints.
   std::vector<std::map<std::string, int>> counts(nb);
   std::map<std::string, SigInfo> info;
+  stage("slices", nb);
   for (std::size_t k = 0; k < nb; ++k) {
+    step();
     const double a = cl[k].hi;
     const double b = k + 1 < nb ? cl[k + 1].lo : cl[0].lo + 2 * kPi;
     // Away from the interval's middle (symmetric tasks have ties there that
@@ -1072,6 +1139,7 @@ Partition Solver::run() {
     b.critical = nb > 1 && counts[before] != counts[after];
     b.uncertain = out.sample_uncertain[before] || out.sample_uncertain[after];
     if (b.exact != AxisAngle::none) {
+      guard_.check(stage_, done_, total_);
       const Slice s = compute_slice(task_, rotation_of_axis(b.exact), 0.0);
       ++stats_.slices;
       if (s.uncertain_decisions == s.uncertain_cell_decisions) {
@@ -1206,7 +1274,10 @@ std::vector<std::uint32_t> Partition::critical() const {
   return out;
 }
 
-Partition compute_partition(const Task& task) { return Solver(task).run(); }
+Partition compute_partition(const Task& task) { return Solver(task, Budget{}).run(); }
+Partition compute_partition(const Task& task, const Budget& budget) {
+  return Solver(task, budget).run();
+}
 
 std::string citem_table(const Partition& p) {
   std::ostringstream os;

@@ -243,10 +243,17 @@ inline void isolate(const BPoly& p, double a, double b, std::vector<RootRegion>&
   };
   std::vector<Job> stack{{a, b}};
   std::vector<RootRegion> found;
-  int budget = 20000;  // subdivision steps; beyond it the rest is uncertain
+  // Subdivision steps; beyond them the rest is uncertain. Every step counts
+  // (a monotone stretch whose end signs stay within their bounds would
+  // otherwise be split down to min_width everywhere: 2^41 jobs).
+  int budget = 20000;
   while (!stack.empty()) {
     const Job j = stack.back();
     stack.pop_back();
+    if (--budget < 0) {
+      found.push_back({j.a, j.b, false});
+      continue;
+    }
     const Analysis an = analyze(p, j.a, j.b);
     if (an.excluded) continue;
     if (an.monotone) {
@@ -286,7 +293,7 @@ inline void isolate(const BPoly& p, double a, double b, std::vector<RootRegion>&
         found.push_back({j.a, j.b, true});  // at most one root, near an end
         continue;
       }
-    } else if (j.b - j.a <= min_width || (an.flat && j.b - j.a <= flat_width) || --budget <= 0) {
+    } else if (j.b - j.a <= min_width || (an.flat && j.b - j.a <= flat_width)) {
       // p is within its bound of 0 here and p' may vanish: a possible
       // multiple root (or roots closer than the bounds resolve).
       found.push_back({j.a, j.b, false});

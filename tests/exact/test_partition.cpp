@@ -3,9 +3,11 @@
 #include <rapidcheck/catch.h>
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <string>
 
 #include "gur/exact/partition.hpp"
 #include "gur/exact/slice.hpp"
@@ -181,4 +183,119 @@ TEST_CASE("random small tasks: the C-items at any orientation are the slice's pi
         RC_PRE(distance_to_ends(p, t.phi()) > 1e-9);
         check_items_match_slice(task, p, t);
       });
+}
+
+// ---------------------------------------------------------------------------
+// Extreme scales (issue 11): the task scaled by 1e±100…1e±300 has the same
+// slices (up to the scale) and the same partition. Before, the exact sweep
+// crashed at 1e200 (interval filters overflowing).
+
+namespace {
+
+fast::Task scaled(const fast::Task& t, double f) {
+  fast::Task s = t;
+  const auto sc = [&](fast::Polygon& p) {
+    for (auto& v : p.vertices) v = {v.x * f, v.y * f};
+    for (double& e : p.eps) e *= f;
+    for (double& e : p.eps_t) e *= f;
+  };
+  sc(s.moving);
+  for (auto& b : s.statics) sc(b);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("exact slice at extreme scales: the same pieces and contacts as the peg's",
+          "[slice][scale]") {
+  const fast::Task peg = fast::default_task();
+  const exact::HalfAngle t = exact::HalfAngle::near(0.05);
+  const exact::Slice ref = exact::compute_slice(peg, t);
+  for (const double f : {1e200, 1e300, 0x1p600, 1e-300}) {
+    CAPTURE(f);
+    const exact::Slice s = exact::compute_slice(scaled(peg, f), t);
+    REQUIRE(s.pieces.size() == ref.pieces.size());
+    for (std::size_t i = 0; i < s.pieces.size(); ++i) {
+      CHECK(exact::piece_signature(s, s.pieces[i]) == exact::piece_signature(ref, ref.pieces[i]));
+    }
+    CHECK(s.cells.size() == ref.cells.size());
+    CHECK(s.free_components == ref.free_components);
+    // The vertices are the peg's, times f (exactly when f is a power of 2).
+    if (f == 0x1p600) {
+      for (std::size_t i = 0; i < s.vertices.size(); ++i) {
+        CHECK(s.vertices[i].p.x.value == std::ldexp(ref.vertices[i].p.x.value, 600));
+      }
+    }
+    for (const auto& v : s.vertices) {
+      CHECK(std::isfinite(v.p.x.value));
+      CHECK(std::isfinite(v.p.y.value));
+    }
+  }
+}
+
+TEST_CASE("exact partition at extreme scales: the peg's critical orientations and items",
+          "[partition][scale]") {
+  const fast::Task peg = fast::default_task();
+  const exact::Partition ref = exact::compute_partition(peg);
+  // Powers of two: the same task exactly, up to the scale, so the same event
+  // polynomials (homogeneous in the coordinates, made primitive) and the
+  // same table, digit for digit.
+  for (const double f : {0x1p1000, 0x1p-1000}) {
+    CAPTURE(f);
+    const exact::Partition p = exact::compute_partition(scaled(peg, f));
+    CHECK(exact::citem_table(p) == exact::citem_table(ref));
+    CHECK(p.stats.candidate_roots == ref.stats.candidate_roots);
+  }
+  // Decimal factors round the coordinates (5.2·1e300 is not exactly 5.2
+  // times 1e300): nearly the same task, the same structure.
+  for (const double f : {1e300, 1e-300}) {
+    CAPTURE(f);
+    const exact::Partition p = exact::compute_partition(scaled(peg, f));
+    REQUIRE(p.critical.size() == ref.critical.size());
+    for (std::size_t i = 0; i < p.critical.size(); ++i) {
+      CHECK(std::fabs(p.critical[i].t.phi - ref.critical[i].t.phi) < 1e-9);
+      CHECK(p.critical[i].events == ref.critical[i].events);
+    }
+    REQUIRE(p.items.size() == ref.items.size());
+    for (std::size_t i = 0; i < p.items.size(); ++i) {
+      CHECK(p.items[i].face == ref.items[i].face);
+      CHECK(p.items[i].edge_from == ref.items[i].edge_from);
+      CHECK(p.items[i].edge_to == ref.items[i].edge_to);
+      CHECK(p.items[i].from_closed == ref.items[i].from_closed);
+    }
+    CHECK(p.stats.candidate_roots == ref.stats.candidate_roots);
+  }
+}
+
+TEST_CASE("exact partition under a budget: a deadline in the past stops it, typed",
+          "[partition][budget]") {
+  fast::Budget b;
+  b.deadline = fast::Budget::Clock::now() - std::chrono::seconds(1);
+  try {
+    (void)exact::compute_partition(fast::default_task(), b);
+    FAIL("no BudgetExceeded");
+  } catch (const fast::BudgetExceeded& e) {
+    CHECK(std::string(e.what()).find("deadline") != std::string::npos);
+    CHECK(std::string(e.where().stage) == "parallel-edge events");
+  }
+  // A hook that stops at the first check of the slices stage.
+  fast::Budget h;
+  std::size_t calls = 0;
+  h.progress = [&](const fast::Progress& p) {
+    ++calls;
+    return std::string(p.stage) != "exact slices";
+  };
+  try {
+    (void)exact::compute_partition(fast::default_task(), h);
+    FAIL("no BudgetExceeded");
+  } catch (const fast::BudgetExceeded& e) {
+    CHECK(std::string(e.where().stage) == "exact slices");
+    CHECK(e.where().total == 24);
+  }
+  CHECK(calls > 9000);  // at least one per event polynomial
+  // A generous budget changes nothing.
+  fast::Budget g;
+  g.deadline = fast::Budget::Clock::now() + std::chrono::hours(1);
+  CHECK(exact::citem_table(exact::compute_partition(fast::default_task(), g)) ==
+        exact::citem_table(exact::compute_partition(fast::default_task())));
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -206,4 +207,91 @@ TEST_CASE("float partition on random tasks", "[partition][float][random]") {
           RC_ASSERT(items_at(p, p.samples[k]) == slice_at(s));
         }
       });
+}
+
+// ---------------------------------------------------------------------------
+// Extreme scales (issue 11): the float partition of the peg scaled by
+// 1e±100…1e±300 is the peg's, certified (before, tiny scales never ended: no
+// root isolated, the subdivision split monotone stretches down to 2^-40).
+
+namespace {
+
+Task scaled(const Task& t, double f) {
+  Task s = t;
+  const auto sc = [&](Polygon& p) {
+    for (auto& v : p.vertices) v = {v.x * f, v.y * f};
+    for (double& e : p.eps) e *= f;
+    for (double& e : p.eps_t) e *= f;
+  };
+  sc(s.moving);
+  for (auto& b : s.statics) sc(b);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("float partition at extreme scales: the peg's, certified", "[partition][float][scale]") {
+  const Partition ref = compute_partition(default_task());
+  for (const double f : {1e100, 1e200, 1e300, 1e-100, 1e-200, 1e-300}) {
+    CAPTURE(f);
+    const Partition p = compute_partition(scaled(default_task(), f));
+    CHECK_FALSE(p.uncertain);
+    const auto crit = p.critical(), rc = ref.critical();
+    REQUIRE(crit.size() == rc.size());
+    for (std::size_t i = 0; i < crit.size(); ++i) {
+      CHECK(std::fabs(p.breakpoints[crit[i]].phi - ref.breakpoints[rc[i]].phi) < 1e-9);
+      CHECK(p.breakpoints[crit[i]].exact == ref.breakpoints[rc[i]].exact);
+    }
+    REQUIRE(p.items.size() == ref.items.size());
+    for (std::size_t i = 0; i < p.items.size(); ++i) {
+      CHECK(sig(p.items[i].face, p.items[i].edge_from, p.items[i].edge_to) ==
+            sig(ref.items[i].face, ref.items[i].edge_from, ref.items[i].edge_to));
+      CHECK_FALSE(p.items[i].uncertain);
+    }
+  }
+}
+
+TEST_CASE("float partition at a scale that does not normalize exactly: ends, uncertain at worst",
+          "[partition][float][scale]") {
+  // 1e300 beside a subnormal: no power of two brings the largest magnitude
+  // to 1 without losing the subnormal's bits, so the task is solved as given.
+  Task t = scaled(default_task(), 1e300);
+  t.moving.eps[0] = 4.9e-324;
+  t.moving.eps_t[0] = 0.0;
+  const auto start = std::chrono::steady_clock::now();
+  const Partition p = compute_partition(t);
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(20));
+  CHECK_FALSE(p.breakpoints.empty());
+}
+
+TEST_CASE("float partition under a budget: a deadline in the past stops it, typed",
+          "[partition][float][budget]") {
+  Budget b;
+  b.deadline = Budget::Clock::now() - std::chrono::seconds(1);
+  try {
+    (void)compute_partition(default_task(), b);
+    FAIL("no BudgetExceeded");
+  } catch (const BudgetExceeded& e) {
+    CHECK(std::string(e.what()).find("deadline") != std::string::npos);
+    CHECK(std::string(e.where().stage) == "parallel-edge events");
+  }
+  Budget h;
+  std::size_t calls = 0;
+  h.progress = [&](const Progress& p) {
+    ++calls;
+    return std::string(p.stage) != "slices" || p.done < 3;
+  };
+  try {
+    (void)compute_partition(default_task(), h);
+    FAIL("no BudgetExceeded");
+  } catch (const BudgetExceeded& e) {
+    CHECK(std::string(e.where().stage) == "slices");
+    CHECK(e.where().done == 3);
+    CHECK(e.where().total == 20);
+  }
+  CHECK(calls > 100);
+  Budget g;
+  g.deadline = Budget::Clock::now() + std::chrono::hours(1);
+  CHECK(citem_table(compute_partition(default_task(), g)) ==
+        citem_table(compute_partition(default_task())));
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gur/exact/slice.hpp"
+#include "gur/fast/budget.hpp"
 #include "gur/fast/task.hpp"
 
 namespace gur::exact {
@@ -90,6 +91,13 @@ struct Partition {
 
 /// Computes the partition. Throws std::invalid_argument on an invalid task.
 Partition compute_partition(const fast::Task& task);
+/// The same under a budget: checked before every event polynomial, per
+/// candidate contact of the pair and triple stages and per exact slice;
+/// throws fast::BudgetExceeded (nothing partial) when the deadline passes or
+/// the progress hook returns false. Stages, in order: "parallel-edge
+/// events", "pair events (candidate contacts)", "triple events (candidate
+/// contacts)", "sorting candidate roots", "exact slices".
+Partition compute_partition(const fast::Task& task, const fast::Budget& budget);
 
 /// The C-item table, one item per line, tab-separated (docs/cell-partition.md §6):
 ///   kind  face  edge_from  edge_to  from  to  phi_from  phi_to

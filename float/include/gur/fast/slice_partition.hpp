@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "gur/fast/budget.hpp"
 #include "gur/fast/task.hpp"
 
 namespace gur::fast {
@@ -127,6 +128,13 @@ struct Partition {
 /// Computes the float partition. Precondition: a valid task (fast::validate
 /// without errors).
 Partition compute_partition(const Task& task);
+/// The same under a budget: checked before every event polynomial, per
+/// candidate contact of the pair and triple stages, per breakpoint and per
+/// slice; throws BudgetExceeded (nothing partial) when the deadline passes
+/// or the progress hook returns false. Stages, in order: "parallel-edge
+/// events", "pair events (candidate contacts)", "endpoint events", "triple
+/// events (candidate contacts)", "breakpoints", "slices".
+Partition compute_partition(const Task& task, const Budget& budget);
 
 /// The C-item table, tab-separated (docs/cell-partition.md §10.3):
 ///   face  edge_from  edge_to  phi_from  phi_to  from_lo  from_hi  to_lo  to_hi  status
