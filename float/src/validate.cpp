@@ -74,6 +74,11 @@ const char* const kUncertainWhy =
     "predicates are exact (mixing nonzero magnitudes more than about 2^458 apart); rescale or "
     "round the coordinates";
 
+const char* const kTooLargeWhy =
+    " exceeds 2^1020 (about 1.1e307), the largest magnitude gur supports (sums and "
+    "differences of coordinates, and the C-face ends b - R(phi) a, must stay finite doubles); "
+    "rescale the task (choose a larger length unit)";
+
 // ---------------------------------------------------------------------------
 // Exact geometric helpers (all on top of orient2d)
 
@@ -361,6 +366,9 @@ struct RadiiCheck {
           scalar ? std::string(key) : std::string(key) + "[" + std::to_string(i) + "]";
       if (!std::isfinite(r[i])) {
         out.error(where, "non_finite", name + " is not finite (" + num(r[i]) + ")");
+        ok = false;
+      } else if (std::fabs(r[i]) > kMaxTaskMagnitude) {
+        out.error(where, "magnitude_too_large", name + " = " + num(r[i]) + kTooLargeWhy);
         ok = false;
       } else if (r[i] < 0.0) {
         out.error(where, negative_code,
@@ -868,6 +876,10 @@ std::vector<Diagnostic> validate_polygon(const Polygon& poly, const std::string&
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
       out.error(at(path + ".vertices", i), "non_finite",
                 "vertex " + std::to_string(i) + " " + pt(p) + " is not finite");
+      geometry = false;
+    } else if (std::fabs(p.x) > kMaxTaskMagnitude || std::fabs(p.y) > kMaxTaskMagnitude) {
+      out.error(at(path + ".vertices", i), "magnitude_too_large",
+                "vertex " + std::to_string(i) + " " + pt(p) + kTooLargeWhy);
       geometry = false;
     }
   }

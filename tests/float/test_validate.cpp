@@ -108,6 +108,26 @@ TEST_CASE("validate: non_finite coordinates and radii", "[validate]") {
   CHECK(nf[1].message == "eps[2] is not finite (inf)");
 }
 
+TEST_CASE("validate: magnitude_too_large above 2^1020, accepted up to it", "[validate][scale]") {
+  Polygon p = poly({{0, 0}, {2e307, 0}, {0, 1e300}});
+  p.eps[2] = 0x1p1021;
+  p.eps[0] = 0.5;  // not uniform: per-vertex paths
+  const auto ds = validate(task_moving(p));
+  const auto big = with_code(ds, "magnitude_too_large");
+  REQUIRE(big.size() == 2);
+  CHECK(big[0].path == "moving.vertices[1]");
+  CHECK_THAT(big[0].message,
+             Contains("vertex 1") && Contains("exceeds 2^1020") && Contains("rescale"));
+  CHECK(big[1].path == "moving.eps[2]");
+  // At the limit, and far below 1: valid.
+  for (const double f : {kMaxTaskMagnitude, 1e-300}) {
+    Polygon q = poly({{0, 0}, {f, 0}, {0, f}});
+    q.eps.assign(3, f / 100);
+    q.eps_t.assign(3, 0.0);
+    CHECK(with_code(validate(task_moving(q)), "magnitude_too_large").empty());
+  }
+}
+
 TEST_CASE("validate: wrong_length when eps does not have one entry per vertex", "[validate]") {
   Polygon p = square(0, 0, 1);
   p.eps.pop_back();

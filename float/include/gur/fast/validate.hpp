@@ -35,6 +35,10 @@ bool has_errors(std::span<const Diagnostic> ds) noexcept;
 
 /// Limits on what a task may hold (absurd sizes are refused, not attempted).
 inline constexpr std::size_t kMaxTotalVertices = 100'000;
+/// The largest magnitude of a vertex coordinate, eps or eps_t (error
+/// `magnitude_too_large`): sums and differences of a few of them, and the
+/// C-face ends b − R a, stay finite doubles (docs/task-format.md, "Ranges").
+inline constexpr double kMaxTaskMagnitude = 0x1p1020;
 
 /// Checks a task model; returns every finding, errors and warnings, in path
 /// order. An empty result or warnings only: the task is usable.
