@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "budget_option.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 #include "format.hpp"
@@ -28,9 +29,27 @@ struct PartitionOptions {
   std::string file;
   bool json = false;
   bool float_path = false;
+  double max_seconds = kNoMaxSeconds;
 };
 
+int run_budgeted(const PartitionOptions& o, CommandBudget& cb);
+
 int run_partition(const PartitionOptions& o) {
+  if (!max_seconds_ok(o.max_seconds)) {
+    std::cerr << "gur partition: --max-seconds must be a positive finite number of seconds\n";
+    return kExitBadInput;
+  }
+  CommandBudget cb("gur partition", o.max_seconds);
+  try {
+    return run_budgeted(o, cb);
+  } catch (const gur::fast::BudgetExceeded& e) {
+    std::cout << std::flush;
+    std::cerr << cb.stopped(e) << '\n';
+    return kExitFailed;
+  }
+}
+
+int run_budgeted(const PartitionOptions& o, CommandBudget& cb) {
   const auto loaded = load_task(o.file, std::cerr);
   if (!loaded) return kExitBadInput;
   const gur::fast::Task& task = loaded->task;
@@ -39,7 +58,8 @@ int run_partition(const PartitionOptions& o) {
 #ifdef GUR_HAVE_EXACT
   if (!o.float_path) {
     namespace ex = gur::exact;
-    const ex::Partition p = ex::compute_partition(task);
+    cb.set_what("exact partition");
+    const ex::Partition p = ex::compute_partition(task, cb.budget());
     if (o.json) {
       const OJson a = partition_answer(task, p);
       std::cout << OJson{{"partition", a}}.dump(2) << '\n';
@@ -62,8 +82,11 @@ int run_partition(const PartitionOptions& o) {
       std::cout << strf("    %-22.17g %s\n      %s\n", c.t.phi, ev.c_str(), c.t.str().c_str());
     }
     std::cout << "\nC-item table:\n" << ex::citem_table(p);
-    const gur::fast::Partition fl = gur::fast::compute_partition(task);
+    cb.set_what("float partition");
+    const gur::fast::Partition fl = gur::fast::compute_partition(task, cb.budget());
     std::cout << '\n';
+    cb.set_what("cross-check");
+    cb.check("the cross-check of the float partition against the exact one");
     print_float_partition(std::cout, fl);
     const gur::compare::SliceReport r = gur::compare::check_partition(task, p, fl);
     const auto t = r.total();
@@ -89,7 +112,8 @@ int run_partition(const PartitionOptions& o) {
     return r.ok() ? kExitOk : kExitFailed;
   }
 #endif
-  const gur::fast::Partition fl = gur::fast::compute_partition(task);
+  cb.set_what("float partition");
+  const gur::fast::Partition fl = gur::fast::compute_partition(task, cb.budget());
   if (o.json) {
     std::cout << OJson{{"partition", {{"float", float_partition_json(fl)}}}}.dump(2) << '\n';
     return kExitOk;
@@ -118,6 +142,10 @@ Command add_partition(CLI::App& parent) {
                   "Task file (gur-task/1), - for standard input; default: the built-in "
                   "peg-in-hole");
   cmd->add_flag("--float", o->float_path, "The float partition only (no exact one, no check)");
+  cmd->add_option("--max-seconds", o->max_seconds,
+                  "Stop after this many seconds (wall clock) with exit 1 and a message saying "
+                  "where; default: no limit. Runs longer than 2 s write progress lines to "
+                  "standard error");
   add_json_flag(*cmd, o->json);
   return {cmd, [o] { return run_partition(*o); }};
 }

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "budget_option.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 #include "format.hpp"
@@ -41,6 +42,7 @@ struct SliceOptions {
   std::string at;
   bool json = false;
   bool float_path = false;
+  double max_seconds = kNoMaxSeconds;
 };
 
 #ifdef GUR_HAVE_EXACT
@@ -160,7 +162,24 @@ int write_svg(const SliceOptions& o, const gur::fast::Task& task, const SliceVie
   return kExitOk;
 }
 
+int run_budgeted(const SliceOptions& o, CommandBudget& cb);
+
 int run_slice(const SliceOptions& o) {
+  if (!max_seconds_ok(o.max_seconds)) {
+    std::cerr << "gur slice: --max-seconds must be a positive finite number of seconds\n";
+    return kExitBadInput;
+  }
+  CommandBudget cb("gur slice", o.max_seconds);
+  try {
+    return run_budgeted(o, cb);
+  } catch (const gur::fast::BudgetExceeded& e) {
+    std::cout << std::flush;
+    std::cerr << cb.stopped(e) << '\n';
+    return kExitFailed;
+  }
+}
+
+int run_budgeted(const SliceOptions& o, CommandBudget& cb) {
   const bool have_phi = std::isfinite(o.phi);
   if (have_phi == !o.t.empty()) {
     std::cerr << "gur slice: give exactly one of --phi (radians) and --t (tan(phi/2), exact)\n";
@@ -183,9 +202,15 @@ int run_slice(const SliceOptions& o) {
       std::cerr << "gur slice: " << (have_phi ? "--phi" : "--t") << ": " << e.what() << '\n';
       return kExitBadInput;
     }
-    const ex::Slice s = ex::compute_slice(task, t);
+    cb.set_what("exact slice");
+    const ex::Slice s = ex::compute_slice(task, t, cb.budget());
     const gur::compare::FloatRotation fr = gur::compare::float_rotation(s);
-    const gur::fast::Slice fl = gur::fast::compute_slice(task, fr.r, fr.err);
+    cb.set_what("float slice");
+    gur::fast::SliceOptions so;
+    so.budget = &cb.budget();
+    const gur::fast::Slice fl = gur::fast::compute_slice(task, fr.r, fr.err, so);
+    cb.set_what("cross-check");
+    cb.check("the certification of the float slice against the exact one");
     const gur::compare::SliceReport rep = gur::compare::check_slice(s, fl);
     SliceView v = view_of_exact(task, s);
     v.status = status_of(rep, fl);
@@ -206,7 +231,10 @@ int run_slice(const SliceOptions& o) {
                  "built with GUR_BUILD_EXACT=OFF (use --phi for the float slice)\n";
     return kExitBadInput;
   }
-  const gur::fast::Slice fl = gur::fast::compute_slice(task, o.phi);
+  cb.set_what("float slice");
+  gur::fast::SliceOptions so;
+  so.budget = &cb.budget();
+  const gur::fast::Slice fl = gur::fast::compute_slice(task, o.phi, so);
   const SliceView v = view_of(task, fl, o.phi);
   if (o.json) {
     std::cout << OJson{{"slice", {{"phi", o.phi}, {"float", float_slice_json(fl)}}}}.dump(2)
@@ -249,6 +277,10 @@ Command add_slice(CLI::App& parent) {
                   "deepest in a slot of C_contact)");
   cmd->add_flag("--float", o->float_path,
                 "Use the float path only (no exact slice, no certification)");
+  cmd->add_option("--max-seconds", o->max_seconds,
+                  "Stop after this many seconds (wall clock) with exit 1 and a message saying "
+                  "where; default: no limit. Runs longer than 2 s write progress lines to "
+                  "standard error");
   add_json_flag(*cmd, o->json);
   return {cmd, [o] { return run_slice(*o); }};
 }

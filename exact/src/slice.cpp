@@ -324,6 +324,12 @@ std::vector<std::uint32_t> components(std::size_t n, const Arcs& arcs, Get ends,
 }  // namespace
 
 Slice compute_slice(const fast::Task& task, const HalfAngle& t) {
+  return compute_slice(task, t, fast::Budget{});
+}
+
+Slice compute_slice(const fast::Task& task, const HalfAngle& t, const fast::Budget& budget) {
+  const fast::BudgetGuard guard(budget);
+  guard.check("candidates", 0);
   // Computed on the task scaled by 2^−shift (see scale_shift), the numbers
   // scaled back at the end.
   const int shift = scale_shift(task);
@@ -343,6 +349,7 @@ Slice compute_slice(const fast::Task& task, const HalfAngle& t) {
     curves.emplace_back(Segment_2(cands[i].source, cands[i].target), i);
   }
 
+  guard.check("arrangement", 0, curves.size());
   Arrangement arr;
   CGAL::insert(arr, curves.begin(), curves.end());
   out.stats.arrangement_vertices = arr.number_of_vertices();
@@ -376,6 +383,7 @@ Slice compute_slice(const fast::Task& task, const HalfAngle& t) {
   FT far_x = 0;
   for (const EdgeGeom& e : edges) far_x = CGAL::max(far_x, e.right.x());
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+    guard.check("faces", out.faces.size(), arr.number_of_faces());
     SliceFace sf;
     sf.unbounded = f->is_unbounded();
     if (sf.unbounded) {
@@ -403,7 +411,9 @@ Slice compute_slice(const fast::Task& task, const HalfAngle& t) {
     return it->second;
   };
   std::vector<std::pair<Halfedge_const_handle, std::uint32_t>> piece_halfedges;
+  std::size_t edge_count = 0;
   for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
+    guard.check("pieces", edge_count++, arr.number_of_edges());
     const Halfedge_const_handle h = e;
     const bool f1 = forbidden(h->face());
     const bool f2 = forbidden(h->twin()->face());
@@ -492,6 +502,7 @@ Slice compute_slice(const fast::Task& task, const HalfAngle& t) {
     vp.free_above = dir->direction() == CGAL::ARR_RIGHT_TO_LEFT;
     vps.push_back(vp);
   }
+  guard.check("free cells", 0);
   decompose_free(out, vps);
 
   std::size_t nfree = 0;

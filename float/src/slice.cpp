@@ -350,7 +350,11 @@ Slice compute_slice(const Task& task, Rotation r, double rho, const SliceOptions
     std::uint32_t i = 0, j = 0;
   };
   std::vector<PairCross> pair_cross;
+  const Budget unlimited;
+  const BudgetGuard guard(options.budget ? *options.budget : unlimited);
+  guard.check("candidate pairs", 0, nc);
   for (std::size_t i = 0; i < nc; ++i) {
+    if (i % 64 == 0) guard.check("candidate pairs", i, nc);
     for (std::size_t j = i + 1; j < nc; ++j) {
       Cand& p = cands[i];
       Cand& q = cands[j];
@@ -472,6 +476,7 @@ Slice compute_slice(const Task& task, Rotation r, double rho, const SliceOptions
   std::vector<std::pair<double, std::uint32_t>> bps;
 
   for (std::uint32_t ci = 0; ci < nc; ++ci) {
+    if (ci % 64 == 0) guard.check("pieces", ci, nc);
     Cand& c = cands[ci];
     CrossView* const xs = views.data() + c.cross_first;
     const std::size_t nx = c.cross_count;
@@ -566,6 +571,7 @@ Slice compute_slice(const Task& task, Rotation r, double rho, const SliceOptions
     out.candidates.push_back(c.seg);
     if (c.uncertain) ++out.uncertain_decisions;
   }
+  guard.check("free cells", 0);
   decompose_free(out, keys, options.decompose_free);
   out.uncertain = out.uncertain_decisions > 0;
   return out;

@@ -158,6 +158,50 @@ else()
     STDERR "needs the exact reference" ARGS slice --t 1/40)
 endif()
 
+# Extreme scales and bounded work (issue 11; docs/cell-partition.md §12)
+gur_cli_test("validate accepts the peg scaled by 1e300" EXIT 0 STDOUT "valid"
+  ARGS validate ${data}/peg-scaled-1e300.json)
+gur_cli_test("validate refuses a coordinate above 2^1020 at its path" EXIT 2
+  STDERR "static\\[0\\]\\.vertices\\[1\\]: vertex 1 .3e.307, -20. exceeds 2.1020 .about 1\\.1e307., the largest magnitude gur supports"
+  ARGS validate ${data}/too-large.json)
+gur_cli_test("partition refuses a coordinate above 2^1020 with exit 2" EXIT 2
+  STDERR "exceeds 2.1020" ARGS partition --float ${data}/too-large.json)
+gur_cli_test("partition --float of the peg scaled by 1e-300 ends, certified" EXIT 0
+  STDOUT "12 critical orientations, 68 C-items of the generic orientations .certified"
+  ARGS partition --float ${data}/peg-scaled-1e-300.json)
+gur_cli_test("partition --float of the peg scaled by 1e300: the peg's, certified" EXIT 0
+  STDOUT "12 critical orientations, 68 C-items of the generic orientations .certified"
+  ARGS partition --float ${data}/peg-scaled-1e300.json)
+gur_cli_test("partition refuses a negative --max-seconds" EXIT 2
+  STDERR "--max-seconds must be a positive finite number" ARGS partition --float --max-seconds -1)
+gur_cli_test("slice refuses --max-seconds 0" EXIT 2
+  STDERR "--max-seconds must be a positive finite number" ARGS slice --phi 0.05 --max-seconds 0)
+gur_cli_test("partition --float --max-seconds stops with exit 1 and says where" EXIT 1
+  STDERR "gur partition: stopped after [0-9.]+ s .--max-seconds 1e-09.: float partition: deadline reached during"
+  ARGS partition --float --max-seconds 1e-9)
+gur_cli_test("slice --float --max-seconds stops with exit 1 and says where" EXIT 1
+  STDERR "gur slice: stopped after [0-9.]+ s .--max-seconds 1e-09.: float slice: deadline reached during candidate pairs"
+  ARGS slice --phi 0.05 --float --max-seconds 1e-9)
+gur_cli_test("quick runs write no progress lines" EXIT 0 STDERR_NOT "gur partition:"
+  ARGS partition --float --max-seconds 100)
+if(TARGET gur_exact)
+  gur_cli_test("slice of the peg scaled by 1e300: the exact sweep does not crash" EXIT 0
+    STDOUT "C_contact: 12 pieces.*0 violations|C_contact: 12 pieces.*certified"
+    ARGS slice --phi 0.05 ${data}/peg-scaled-1e300.json)
+  gur_cli_test("partition of the peg scaled by 1e300: the peg's, no violation" EXIT 0
+    STDOUT "exact partition: 12 critical orientations, 136 C-items.*0 violations"
+    ARGS partition ${data}/peg-scaled-1e300.json)
+  gur_cli_test("partition of the peg scaled by 1e-300 ends: no hang after the exact table" EXIT 0
+    STDOUT "exact partition: 12 critical orientations, 136 C-items.*float partition: 20 breakpoints.*0 violations"
+    ARGS partition ${data}/peg-scaled-1e-300.json)
+  gur_cli_test("slice --max-seconds stops the exact slice with exit 1" EXIT 1
+    STDERR "gur slice: stopped after [0-9.]+ s .--max-seconds 1e-09.: exact slice: deadline reached during candidates"
+    ARGS slice --phi 0.05 --max-seconds 1e-9)
+  gur_cli_test("partition of a 40-vertex comb: progress lines after 2 s, then stopped at 3 s" EXIT 1
+    STDERR "gur partition: exact partition: [a-z -]+ .candidate contacts. [0-9]+/[0-9]+, [2-3]\\.[0-9] s.*gur partition: stopped after 3\\.[0-9] s .--max-seconds 3.: exact partition: deadline reached during"
+    ARGS partition ${data}/peg-comb-40.json --max-seconds 3)
+endif()
+
 # certify: the slice and partition cross-check (docs/certification.md §7)
 if(TARGET gur_exact)
   set(certify_out ${CMAKE_CURRENT_BINARY_DIR}/certify)

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gur/fast/budget.hpp"
 #include "gur/fast/geometry.hpp"
 #include "gur/fast/task.hpp"
 
@@ -208,6 +209,11 @@ struct Slice {
 /// valid (fast::validate without errors); throws std::invalid_argument
 /// otherwise, with the first error's message.
 Slice compute_slice(const fast::Task& task, const HalfAngle& t);
+/// The same under a budget, checked between the stages ("candidates",
+/// "arrangement", then per arrangement face "faces", per edge "pieces", and
+/// "free cells"; the CGAL sweep itself is not interrupted): throws
+/// fast::BudgetExceeded.
+Slice compute_slice(const fast::Task& task, const HalfAngle& t, const fast::Budget& budget);
 
 /// A C-edge label: the sorted set of contacts, written "{L1,L2}".
 std::string cedge_label(const std::vector<fast::Contact>& contacts);

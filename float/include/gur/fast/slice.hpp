@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gur/fast/budget.hpp"
 #include "gur/fast/geometry.hpp"
 #include "gur/fast/task.hpp"
 
@@ -139,6 +140,10 @@ struct SliceOptions {
   /// `uncertain` and uncertain_decisions then count the boundary's decisions
   /// only (the full slice's uncertain_decisions − uncertain_cell_decisions).
   bool decompose_free = true;
+  /// A work budget (not owned; null: none), checked every 64 candidates of
+  /// the pair and piece stages and before the free cells: throws
+  /// BudgetExceeded (stages "candidate pairs", "pieces", "free cells").
+  const Budget* budget = nullptr;
 };
 
 /// The slice at orientation φ (cos and sin from libm, within kLibmRelative).
