@@ -15,7 +15,7 @@ partition's counts and seconds) and `gur partition FILE --float --json`
   n  exact_s  exact_pot  exact_polys  exact_roots  exact_slices  float_s
      float_pot  float_polys  float_roots  float_slices
 
-  partition_scaling.py --gur build/release/cli/gur [--sizes 10,20,40,100]
+  partition_scaling.py --gur build/release/gur [--sizes 10,20,40,100]
                        [--out DIR] [--max-seconds S] [--float-only]
                        [--write-tasks-only]
 
@@ -66,7 +66,7 @@ def run(cmd, timeout):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--gur", default="build/release/cli/gur")
+    ap.add_argument("--gur", default="build/release/gur")
     ap.add_argument("--sizes", default="10,20,40,100")
     ap.add_argument("--out", default="build/partition-scaling")
     ap.add_argument("--max-seconds", type=float, default=600.0,

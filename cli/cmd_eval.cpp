@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "budget_option.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 #include "eval_exact.hpp"
@@ -25,6 +26,7 @@ constexpr int kMaxIndent = 16;
 struct EvalOptions {
   std::string input = "-";
   int indent = 2;
+  double max_seconds = kNoMaxSeconds;
 };
 
 int answer(std::ostream& out, const gur::io::OrderedJson& j, int indent, int code) {
@@ -41,12 +43,15 @@ int run_eval(const EvalOptions& o) {
     text = read_file(o.input, ds);
   }
   if (!text) return answer(std::cout, gur::io::error_answer(ds), o.indent, kExitBadInput);
-  return eval_query_text(*text, o.indent, std::cout);
+  CommandBudget cb("gur eval", o.max_seconds);
+  cb.set_what(o.input == "-" ? "the query" : o.input);
+  return eval_query_text(*text, o.indent, std::cout, cb.budget());
 }
 
 }  // namespace
 
-int eval_query_text(std::string_view text, int indent, std::ostream& out) {
+int eval_query_text(std::string_view text, int indent, std::ostream& out,
+                    const gur::fast::Budget& budget) {
   std::vector<gur::fast::Diagnostic> ds;
   auto env = gur::io::parse_query(text, ds);
   if (!env) return answer(out, gur::io::error_answer(ds), indent, kExitBadInput);
@@ -61,7 +66,7 @@ int eval_query_text(std::string_view text, int indent, std::ostream& out) {
     case gur::io::QueryKind::slice:
     case gur::io::QueryKind::partition: {
       int code = kExitOk;
-      const gur::io::OrderedJson a = answer_exact_query(*env, code);
+      const gur::io::OrderedJson a = answer_exact_query(*env, code, budget);
       return answer(out, a, indent, code);
     }
   }
@@ -82,6 +87,10 @@ Command add_eval(CLI::App& parent) {
                       " spaces; -1 for one line")
       ->check(int_within(-1, kMaxIndent))
       ->capture_default_str();
+  cmd->add_option("--max-seconds", o->max_seconds,
+                  "Stop a slice or partition query after this many seconds of work (exit 1, an "
+                  "error answer with code budget_exceeded); default: no limit")
+      ->check(number_within(1e-3, 3.15e7));
   return {cmd, [o] { return run_eval(*o); }};
 }
 

@@ -61,7 +61,7 @@ int run_budgeted(const PartitionOptions& o, CommandBudget& cb) {
     cb.set_what("exact partition");
     const ex::Partition p = ex::compute_partition(task, cb.budget());
     if (o.json) {
-      const OJson a = partition_answer(task, p);
+      const OJson a = partition_answer(task, p, cb.budget());
       std::cout << OJson{{"partition", a}}.dump(2) << '\n';
       bool violations = false;
       for (const auto& [k, v] : a.at("check").items()) {

@@ -7,6 +7,8 @@
 #include <iosfwd>
 #include <string_view>
 
+#include "gur/fast/budget.hpp"
+
 namespace CLI {
 class App;
 }
@@ -28,7 +30,8 @@ Command add_partition(CLI::App& parent);
 Command add_certify(CLI::App& parent);  // exact builds only (GUR_HAVE_EXACT)
 
 /// gur eval's answer to one query text, written to `out` with `indent`;
-/// returns the exit code (0, or 2 for a bad query).
-int eval_query_text(std::string_view text, int indent, std::ostream& out);
+/// returns the exit code (0; 2 for a bad query; 1 when `budget` ran out).
+int eval_query_text(std::string_view text, int indent, std::ostream& out,
+                    const gur::fast::Budget& budget = {});
 
 }  // namespace gur::cli

@@ -33,7 +33,8 @@ OrderedJson refuse(std::string path, std::string code, std::string message, int&
 
 #ifndef GUR_HAVE_EXACT
 
-OrderedJson answer_exact_query(const gur::io::QueryEnvelope& env, int& exit_code) {
+OrderedJson answer_exact_query(const gur::io::QueryEnvelope& env, int& exit_code,
+                               const gur::fast::Budget&) {
   return refuse(env.body_path, "exact_unavailable",
                 "\"" + env.body_path +
                     "\" queries need the exact reference, and this gur was built with "
@@ -243,15 +244,17 @@ OrderedJson slice_answer(const gur::fast::Task& task, const ex::Slice& s,
   return out;
 }
 
-OrderedJson partition_answer(const gur::fast::Task& task, const ex::Partition& p) {
+OrderedJson partition_answer(const gur::fast::Task& task, const ex::Partition& p,
+                             const gur::fast::Budget& budget) {
   OrderedJson out = partition_json(p);
-  const gur::fast::Partition fl = gur::fast::compute_partition(task);
+  const gur::fast::Partition fl = gur::fast::compute_partition(task, budget);
   out["float"] = float_partition_json(fl);
   out["check"] = check_json(gur::compare::check_partition(task, p, fl));
   return out;
 }
 
-OrderedJson answer_exact_query(const gur::io::QueryEnvelope& env, int& exit_code) {
+OrderedJson answer_exact_query(const gur::io::QueryEnvelope& env, int& exit_code,
+                               const gur::fast::Budget& budget) {
   std::vector<Diagnostic> ds;
   exit_code = 0;
   try {
@@ -261,7 +264,7 @@ OrderedJson answer_exact_query(const gur::io::QueryEnvelope& env, int& exit_code
         exit_code = 2;
         return gur::io::error_answer(ds);
       }
-      return {{"slice", slice_answer(env.task, ex::compute_slice(env.task, t), env.body)}};
+      return {{"slice", slice_answer(env.task, ex::compute_slice(env.task, t, budget), env.body)}};
     }
     if (!env.body.is_object() || !env.body.empty()) {
       return refuse(
@@ -269,7 +272,15 @@ OrderedJson answer_exact_query(const gur::io::QueryEnvelope& env, int& exit_code
           "a partition query is {\"partition\": {}}, got " + gur::io::describe_value(env.body),
           exit_code);
     }
-    return {{"partition", partition_answer(env.task, ex::compute_partition(env.task))}};
+    return {
+        {"partition", partition_answer(env.task, ex::compute_partition(env.task, budget), budget)}};
+  } catch (const gur::fast::BudgetExceeded& e) {
+    OrderedJson a = refuse(env.body_path, "budget_exceeded",
+                           std::string("stopped by --max-seconds: ") + e.what() +
+                               "; nothing was answered (raise --max-seconds)",
+                           exit_code);
+    exit_code = 1;
+    return a;
   } catch (const std::invalid_argument& e) {
     return refuse(env.body_path, "invalid_task", e.what(), exit_code);
   }

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 
+#include "gur/fast/budget.hpp"
 #include "gur/fast/task.hpp"
 #include "gur/io/json.hpp"
 #include "gur/io/query.hpp"
@@ -19,7 +20,10 @@ inline constexpr std::size_t kMaxTChars = 2048;
 
 /// Answers a slice or partition query; sets `exit_code` (0, or 2 for a bad
 /// query or a build without the exact reference).
-gur::io::OrderedJson answer_exact_query(const gur::io::QueryEnvelope& env, int& exit_code);
+/// `budget` bounds the work (gur eval --max-seconds): when it runs out the
+/// answer is an error with code "budget_exceeded" and `exit_code` 1.
+gur::io::OrderedJson answer_exact_query(const gur::io::QueryEnvelope& env, int& exit_code,
+                                        const gur::fast::Budget& budget = {});
 
 }  // namespace gur::cli
 
@@ -40,7 +44,8 @@ gur::io::OrderedJson slice_answer(const gur::fast::Task& task, const gur::exact:
 
 /// The "partition" object of a partition answer: the exact partition, the
 /// float one ("float") and their cross-check ("check").
-gur::io::OrderedJson partition_answer(const gur::fast::Task& task, const gur::exact::Partition& p);
+gur::io::OrderedJson partition_answer(const gur::fast::Task& task, const gur::exact::Partition& p,
+                                      const gur::fast::Budget& budget = {});
 
 }  // namespace gur::cli
 #endif

@@ -38,6 +38,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "benchmarks"))
+from partition_scaling import comb_task  # noqa: E402  (the n-vertex comb of docs/cell-partition.md)
 EXAMPLE = os.path.join(ROOT, "examples", "peg-in-hole.json")
 CLI_DATA = os.path.join(ROOT, "tests", "cli", "data")
 
@@ -404,8 +406,32 @@ def scale_cases(exact, tmp):
         Case("scale", "eval --indent at the limit answers", ["eval", "--indent", "16"], 0,
              stdin=query("estimate", ESTIMATE), timeout=10),
     ]
+    comb = os.path.join(CLI_DATA, "peg-comb-40.json")
+    for scale in ["1e300", "1e-300", "1e200", "1e-200"]:
+        t = json.dumps(task(float(scale)))
+        out += [Case("scale", f"the peg scaled by {scale}: validate", ["validate", "-"], 0, stdin=t,
+                     timeout=10),
+                Case("scale", f"the peg scaled by {scale}: float partition",
+                     ["partition", "--float", "-"], 0, stdin=t, timeout=60),
+                Case("scale", f"the peg scaled by {scale}: describe", ["describe", "-"], 0,
+                     stdin=t, timeout=10)]
+    big = task()
+    big["static"][0]["vertices"][0] = [-1.7e308, -20]
+    out += [Case("scale", "a coordinate above 2^1020 is refused at its path", ["validate", "-"], 2,
+                 stdin=json.dumps(big), stderr=r"static\[0\]\.vertices\[0\]", timeout=10),
+            Case("scale", "partition --float --max-seconds 0.5 of a 100-vertex comb stops, exit 1",
+                 ["partition", "--float", "--max-seconds", "0.5", "-"], 1,
+                 stdin=json.dumps(comb_task(100)), stderr="stopped after", timeout=30)]
     if exact:
         out += [
+            Case("scale", "the peg scaled by 1e300: exact slice", ["slice", "--phi", "0.05", "-"], 0,
+                 stdin=json.dumps(task(1e300)), timeout=60),
+            Case("scale", "partition --max-seconds 2 of a 40-vertex comb stops with exit 1",
+                 ["partition", "--max-seconds", "2", comb], 1, stderr="stopped after", timeout=30),
+            Case("scale", "eval --max-seconds 2: a partition query of a 40-vertex comb stops",
+                 ["eval", "--max-seconds", "2", "--input", "-"], 1,
+                 stdin=query("partition", {}, json.load(open(comb))), stdout="budget_exceeded",
+                 timeout=30),
             Case("scale", "certify --cases -1 is refused at once", ["certify", "--cases=-1"], 2,
                  timeout=5),
             Case("scale", "certify --cases 2^64 is refused at once",
