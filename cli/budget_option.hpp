@@ -12,15 +12,16 @@
 #include <memory>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
+#include "common.hpp"
 #include "gur/fast/budget.hpp"
+#include "options.hpp"
 
 namespace gur::cli {
 
 /// The value of --max-seconds when not given: no limit.
 inline constexpr double kNoMaxSeconds = std::numeric_limits<double>::quiet_NaN();
-
-/// Whether --max-seconds is usable: not given, or positive and finite.
-inline bool max_seconds_ok(double s) { return std::isnan(s) || (s > 0 && std::isfinite(s)); }
 
 /// A budget for the whole command, `command` naming it in the lines
 /// ("gur partition"). `what` (shared, settable between stages) says which
@@ -87,5 +88,29 @@ class CommandBudget {
   std::shared_ptr<std::string> what_;
   gur::fast::Budget budget_;
 };
+
+/// Adds --max-seconds to a long command (a positive number of seconds, up
+/// to a year; unset: no limit).
+inline void add_max_seconds_option(CLI::App& cmd, double& max_seconds) {
+  cmd.add_option("--max-seconds", max_seconds,
+                 "Stop after this many seconds (wall clock) with exit 1 and a message saying "
+                 "where; default: no limit. Runs longer than 2 s write progress lines to "
+                 "standard error")
+      ->check(positive_at_most(3.15e7));
+}
+
+/// Runs `body(budget)` under a CommandBudget of `max_seconds`: a budget that
+/// runs out ends the command with its message and kExitFailed.
+template <typename Body>
+int run_with_budget(const char* command, double max_seconds, Body&& body) {
+  CommandBudget cb(command, max_seconds);
+  try {
+    return body(cb);
+  } catch (const gur::fast::BudgetExceeded& e) {
+    std::cout << std::flush;
+    std::cerr << cb.stopped(e) << '\n';
+    return kExitFailed;
+  }
+}
 
 }  // namespace gur::cli

@@ -87,10 +87,7 @@ Command add_eval(CLI::App& parent) {
                       " spaces; -1 for one line")
       ->check(int_within(-1, kMaxIndent))
       ->capture_default_str();
-  cmd->add_option("--max-seconds", o->max_seconds,
-                  "Stop a slice or partition query after this many seconds of work (exit 1, an "
-                  "error answer with code budget_exceeded); default: no limit")
-      ->check(number_within(1e-3, 3.15e7));
+  add_max_seconds_option(*cmd, o->max_seconds);
   return {cmd, [o] { return run_eval(*o); }};
 }
 

@@ -35,18 +35,8 @@ struct PartitionOptions {
 int run_budgeted(const PartitionOptions& o, CommandBudget& cb);
 
 int run_partition(const PartitionOptions& o) {
-  if (!max_seconds_ok(o.max_seconds)) {
-    std::cerr << "gur partition: --max-seconds must be a positive finite number of seconds\n";
-    return kExitBadInput;
-  }
-  CommandBudget cb("gur partition", o.max_seconds);
-  try {
-    return run_budgeted(o, cb);
-  } catch (const gur::fast::BudgetExceeded& e) {
-    std::cout << std::flush;
-    std::cerr << cb.stopped(e) << '\n';
-    return kExitFailed;
-  }
+  return run_with_budget("gur partition", o.max_seconds,
+                         [&](CommandBudget& cb) { return run_budgeted(o, cb); });
 }
 
 int run_budgeted(const PartitionOptions& o, CommandBudget& cb) {
@@ -143,10 +133,7 @@ Command add_partition(CLI::App& parent) {
                   "Task file (gur-task/1), - for standard input; default: the built-in "
                   "peg-in-hole");
   cmd->add_flag("--float", o->float_path, "The float partition only (no exact one, no check)");
-  cmd->add_option("--max-seconds", o->max_seconds,
-                  "Stop after this many seconds (wall clock) with exit 1 and a message saying "
-                  "where; default: no limit. Runs longer than 2 s write progress lines to "
-                  "standard error");
+  add_max_seconds_option(*cmd, o->max_seconds);
   add_json_flag(*cmd, o->json);
   return {cmd, [o] { return run_partition(*o); }};
 }

@@ -162,18 +162,8 @@ int write_svg(const SliceOptions& o, const gur::fast::Task& task, const SliceVie
 int run_budgeted(const SliceOptions& o, CommandBudget& cb);
 
 int run_slice(const SliceOptions& o) {
-  if (!max_seconds_ok(o.max_seconds)) {
-    std::cerr << "gur slice: --max-seconds must be a positive finite number of seconds\n";
-    return kExitBadInput;
-  }
-  CommandBudget cb("gur slice", o.max_seconds);
-  try {
-    return run_budgeted(o, cb);
-  } catch (const gur::fast::BudgetExceeded& e) {
-    std::cout << std::flush;
-    std::cerr << cb.stopped(e) << '\n';
-    return kExitFailed;
-  }
+  return run_with_budget("gur slice", o.max_seconds,
+                         [&](CommandBudget& cb) { return run_budgeted(o, cb); });
 }
 
 int run_budgeted(const SliceOptions& o, CommandBudget& cb) {
@@ -287,10 +277,7 @@ Command add_slice(CLI::App& parent) {
                   "deepest in a slot of C_contact)");
   cmd->add_flag("--float", o->float_path,
                 "Use the float path only (no exact slice, no certification)");
-  cmd->add_option("--max-seconds", o->max_seconds,
-                  "Stop after this many seconds (wall clock) with exit 1 and a message saying "
-                  "where; default: no limit. Runs longer than 2 s write progress lines to "
-                  "standard error");
+  add_max_seconds_option(*cmd, o->max_seconds);
   add_json_flag(*cmd, o->json);
   return {cmd, [o] { return run_slice(*o); }};
 }

@@ -160,4 +160,17 @@ CLI::Validator number_within(double lo, double hi) {
       strf("in [%g, %g]", lo, hi), "gur-number-within");
 }
 
+CLI::Validator positive_at_most(double hi) {
+  return CLI::Validator(
+      [hi](std::string& s) -> std::string {
+        double v = 0;
+        const NumberError e = gur::io::parse_number(s, v);
+        if (e != NumberError::none) return refusal(s, "a finite number", e);
+        if (!(v > 0.0 && v <= hi))
+          return strf("expected a positive number at most %g, got ", hi) + shown(s);
+        return {};
+      },
+      strf("in (0, %g]", hi), "gur-positive");
+}
+
 }  // namespace gur::cli

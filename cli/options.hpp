@@ -33,4 +33,7 @@ CLI::Validator int_within(std::int64_t lo, std::int64_t hi);
 /// A check of a floating-point option: within [lo, hi] (a JSON number).
 CLI::Validator number_within(double lo, double hi);
 
+/// A check of a floating-point option: positive and at most `hi`.
+CLI::Validator positive_at_most(double hi);
+
 }  // namespace gur::cli

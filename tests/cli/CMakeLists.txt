@@ -173,9 +173,9 @@ gur_cli_test("partition --float of the peg scaled by 1e300: the peg's, certified
   STDOUT "12 critical orientations, 68 C-items of the generic orientations .certified"
   ARGS partition --float ${data}/peg-scaled-1e300.json)
 gur_cli_test("partition refuses a negative --max-seconds" EXIT 2
-  STDERR "--max-seconds must be a positive finite number" ARGS partition --float --max-seconds -1)
+  STDERR "--max-seconds: expected a positive number" ARGS partition --float --max-seconds=-1)
 gur_cli_test("slice refuses --max-seconds 0" EXIT 2
-  STDERR "--max-seconds must be a positive finite number" ARGS slice --phi 0.05 --max-seconds 0)
+  STDERR "--max-seconds: expected a positive number" ARGS slice --phi 0.05 --max-seconds 0)
 gur_cli_test("partition --float --max-seconds stops with exit 1 and says where" EXIT 1
   STDERR "gur partition: stopped after [0-9.]+ s .--max-seconds 1e-09.: float partition: deadline reached during"
   ARGS partition --float --max-seconds 1e-9)
