@@ -199,6 +199,19 @@ EdgeObservation edge_observation(const ObservedContact& o) noexcept {
           pair_bound_of(sh, o.b, o.edge_err, o.v, o.vertex_err)};
 }
 
+EdgeObservation detail::edge_observation_radii(const ObservedContact& o, double eps_a,
+                                               double eps_b) noexcept {
+  if (o.input != InputStatus::ok) {
+    EdgeObservation obs;
+    obs.input = o.input;
+    return obs;
+  }
+  const PairShared sa = pair_shared(o.a, o.b, o.edge_err, o.v, o.vertex_err, eps_a, o.eps_v);
+  const PairShared sb = pair_shared(o.a, o.b, o.edge_err, o.v, o.vertex_err, eps_b, o.eps_v);
+  return {o.input, pair_bound_of(sa, o.a, o.edge_err, o.v, o.vertex_err),
+          pair_bound_of(sb, o.b, o.edge_err, o.v, o.vertex_err)};
+}
+
 bool BetaSet::contains(double beta) const noexcept {
   for (std::uint8_t i = 0; i < n; ++i) {
     if (iv[i].lo <= beta && beta <= iv[i].hi) return true;
@@ -424,6 +437,73 @@ RangeKind update_into(const BetaRange& old, const EdgeObservation& obs, BetaRang
   constrain(old.inner, obs.a, false, tmp);
   constrain(tmp, obs.b, false, out.inner);
   out.observations = old.observations + 1;
+  return out.kind();
+}
+
+// The dilated update. Let W = [lo − δ_φ, hi + δ_φ] around the hull [lo, hi]
+// of old's outer set: a β of old is in D(S) iff some β' ∈ S ∩ W lies within
+// δ_φ of it, so old ∩ D(S) = old ∩ D(S ∩ W).
+//   outer: T ⊇ S ∩ W' (W' ⊇ W, rounded outward), each interval of T dilated
+//          outward (next_down/next_up after each rounded operation) and
+//          overlapping ones merged: ⊇ D(S ∩ W); then ∩ old.outer;
+//   inner: T ⊆ S (constrain() on any set gives a subset of S), each interval
+//          dilated inward: ⊆ D(T) ⊆ D(S); then ∩ old.inner.
+// Both then go through reduce() as in constrain() (a superset, a subset).
+namespace {
+void dilate_into(const BetaSet& t, double dphi, bool outer, const BetaSet& old,
+                 BetaSet& out) noexcept {
+  RawInterval grown[kBetaCapacity];
+  std::size_t m = 0;
+  for (std::uint8_t k = 0; k < t.n; ++k) {
+    RawInterval b;
+    if (outer) {
+      b = {next_down(t.iv[k].lo - dphi), next_up(t.iv[k].hi + dphi)};
+    } else {
+      b = {next_up(t.iv[k].lo - dphi), next_down(t.iv[k].hi + dphi)};
+    }
+    if (!(b.lo <= b.hi)) continue;
+    if (m > 0 && grown[m - 1].hi >= b.lo) {
+      grown[m - 1].hi = std::max(grown[m - 1].hi, b.hi);
+    } else {
+      grown[m++] = b;
+    }
+  }
+  Scratch s;
+  intersect(old, grown, m, s);
+  reduce(s, outer, out);
+}
+}  // namespace
+
+RangeKind update_into_dilated(const BetaRange& old, const EdgeObservation& obs, double dphi,
+                              BetaRange& out) noexcept {
+  if (obs.input != InputStatus::ok) {
+    out = old;
+    return old.kind();
+  }
+  out.observations = old.observations + 1;
+  if (old.outer.empty()) {
+    out.outer = BetaSet{};
+    out.inner = BetaSet{};
+    return out.kind();
+  }
+  BetaSet window;
+  window.n = 1;
+  window.iv[0] = {next_down(old.outer.lo() - dphi), next_up(old.outer.hi() + dphi)};
+  BetaSet tmp;
+  BetaSet t;
+  // periodic() only generates the copies within [−4, 4]; a wider window
+  // (β_max + δ_φ > 4 − 2⁻⁴⁰, short edges and a large δ_φ) keeps the outer
+  // set as it is (a superset).
+  if (window.iv[0].lo < -4.0 || window.iv[0].hi > 4.0) {
+    out.outer = old.outer;
+  } else {
+    constrain(window, obs.a, true, tmp);
+    constrain(tmp, obs.b, true, t);
+    dilate_into(t, dphi, true, old.outer, out.outer);
+  }
+  constrain(window, obs.a, false, tmp);
+  constrain(tmp, obs.b, false, t);
+  dilate_into(t, dphi, false, old.inner, out.inner);
   return out.kind();
 }
 

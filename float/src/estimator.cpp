@@ -55,6 +55,8 @@ const char* to_string(EstimatorError e) noexcept {
       return "invalid_label";
     case EstimatorError::invalid_features:
       return "invalid_features";
+    case EstimatorError::invalid_sensing:
+      return "invalid_sensing";
   }
   return "none";
 }
@@ -102,6 +104,29 @@ GeometryError nominal_error(const ContactFeatures& f) noexcept {
   }
   if (exact && f.edge.d == d_exact) return {0.0, 0.0, 0.0};
   return contact_geometry_error(f);
+}
+
+// The bounds of V_v ∩ E(0) computed with a grown radius ε̃ ≥ ε* (the real
+// ε + ρ), ε̃ − ε* ≤ excess, whose excess already entered the placement error
+// of its disk. r* = min(ε_v, ε_e, (ε_v + ε_e − D)/2) and the normal width
+// are 1-Lipschitz in each radius, the centre ½-Lipschitz: each bound grows
+// by the excess, and the emptiness decision with two positive radii (the
+// sign of r*) is taken again with the grown bound. (With a zero radius the
+// decision compares D with ε_v + ε_e, and D's bound already holds the
+// excess.)
+void sensed_vertex_bounds(ContactVertex& v, double excess) noexcept {
+  v.radius.err = mr::up(v.radius.err + excess);
+  v.estimate.err = mr::up(v.estimate.err + excess);
+  v.normal_width.err = mr::up(v.normal_width.err + excess);
+  if (v.region.eps_v > 0.0 && v.region.eps_e > 0.0) {
+    if (v.radius.value > v.radius.err) {
+      v.kind = RegionKind::nonempty;
+    } else if (v.radius.value < -v.radius.err) {
+      v.kind = RegionKind::empty;
+    } else {
+      v.kind = RegionKind::uncertain;
+    }
+  }
 }
 
 // Per-observation members before any observation: zero values, +∞ bounds.
@@ -166,8 +191,47 @@ std::string out_of_range_message(const Task& task, const Contact& c) {
 
 }  // namespace
 
-EstimatorCreated ContactEstimator::create(const Task& task, const Contact& c) {
+namespace {
+
+// The invalid_sensing error, or none.
+bool refuse_sensing(const EstimatorOptions& options, EstimatorCreated& out) {
+  const SensingStatus st = validate(options.sensing);
+  if (st == SensingStatus::ok) return false;
+  out.error = EstimatorError::invalid_sensing;
+  out.message = std::string("sensing tolerance refused (") + to_string(st) +
+                "): delta_p and delta_phi must be finite, at least 0, delta_phi below pi/2";
+  return true;
+}
+
+// The grown disks of SPEC §6 (sensed_radius() for each feature of A).
+SensedRadii sensed_radii_of(const PreparedContact& p, const SensingTolerance& s) noexcept {
+  SensedRadii r;
+  r.eps_v = p.eps_v;
+  r.eps_a = r.eps_b = r.eps_e = p.eps_e;
+  if (is_zero(s)) return r;
+  r.active = true;
+  if (p.type == ContactType::B) {
+    const SensedRadius v = sensed_radius(p.eps_v, p.vertex, s);
+    r.eps_v = v.radius;
+    r.excess = v.excess;
+  } else {
+    const SensedRadius a = sensed_radius(p.eps_e, p.a_own, s);
+    const SensedRadius b = sensed_radius(p.eps_e, p.b_own, s);
+    r.eps_a = a.radius;
+    r.eps_b = b.radius;
+    r.eps_e = std::max(a.radius, b.radius);
+    r.excess = std::max(a.excess, b.excess);
+    r.delta_phi = s.delta_phi;
+  }
+  return r;
+}
+
+}  // namespace
+
+EstimatorCreated ContactEstimator::create(const Task& task, const Contact& c,
+                                          const EstimatorOptions& options) {
   EstimatorCreated out;
+  if (refuse_sensing(options, out)) return out;
   const std::vector<Diagnostic> ds = validate(task);
   for (const Diagnostic& d : ds) {
     if (d.severity == Severity::error) {
@@ -186,10 +250,11 @@ EstimatorCreated ContactEstimator::create(const Task& task, const Contact& c) {
     out.message = out_of_range_message(task, c);
     return out;
   }
-  return from_features(contact_features(task, c), c);
+  return from_features(contact_features(task, c), c, options);
 }
 
-EstimatorCreated ContactEstimator::create(const Task& task, std::string_view text) {
+EstimatorCreated ContactEstimator::create(const Task& task, std::string_view text,
+                                          const EstimatorOptions& options) {
   const std::optional<Contact> c = parse_label(text);
   if (!c) {
     EstimatorCreated out;
@@ -198,24 +263,28 @@ EstimatorCreated ContactEstimator::create(const Task& task, std::string_view tex
                   "\" does not parse (expected \"B:A.v<i>-B<k>.e<j>\" or \"A:A.e<i>-B<k>.v<j>\")";
     return out;
   }
-  return create(task, *c);
+  return create(task, *c, options);
 }
 
-EstimatorCreated ContactEstimator::from_features(const ContactFeatures& f, const Contact& c) {
+EstimatorCreated ContactEstimator::from_features(const ContactFeatures& f, const Contact& c,
+                                                 const EstimatorOptions& options) {
   EstimatorCreated out;
+  if (refuse_sensing(options, out)) return out;
   const PreparedContact p = prepare_contact(f);
   if (p.input != InputStatus::ok) {
     out.error = EstimatorError::invalid_features;
     out.message = "contact " + label(c) + ": its features are refused (" + to_string(p.input) + ")";
     return out;
   }
-  out.estimator.emplace(Key{}, c, f, p);
+  out.estimator.emplace(Key{}, c, f, p, options);
   return out;
 }
 
 ContactEstimator::ContactEstimator(Key, const Contact& c, const ContactFeatures& f,
-                                   const PreparedContact& p) noexcept
-    : contact_(c), features_(f), prepared_(p) {
+                                   const PreparedContact& p,
+                                   const EstimatorOptions& options) noexcept
+    : contact_(c), features_(f), prepared_(p), options_(options) {
+  sensed_ = sensed_radii_of(p, options.sensing);
   beta_max_ = gur::fast::beta_max(p.l0.value, p.eps_e, p.eps_te, p.l0.err);
   initial_.observations = 0;
   initial_.beta_range = BetaRange::initial(beta_max_);
@@ -253,16 +322,31 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, 
                            Memo& memo) const noexcept {
   s = StepDecisions{};
   const Rotation rot = std::isfinite(c.phi) ? Rotation::of(c.phi) : Rotation{};
-  const ObservedContact o = detail::observe_contact(prepared_, c, rot);
+  ObservedContact o = detail::observe_contact(prepared_, c, rot);
   s.input = o.input;
   if (o.input != InputStatus::ok) {
     s.status = EstimatorStatus::invalid_input;
     return;
   }
+  // SPEC §6: the grown disk of A's features (docs/estimator.md, "Sensing
+  // tolerance"). The rounding excess of a grown radius enters as a
+  // placement error of its disk: it covers every distance-based quantity
+  // (D, s, the pair bounds, the centre), and radius-based ones get it below.
+  const bool sensed = sensed_.active;
+  if (sensed) {
+    if (o.type == ContactType::B) {
+      o.eps_v = sensed_.eps_v;
+      o.vertex_err = mr::up(o.vertex_err + sensed_.excess);
+    } else {
+      o.eps_e = sensed_.eps_e;
+      o.edge_err = mr::up(o.edge_err + sensed_.excess);
+    }
+  }
 
   // The contact vertex (12)–(16).
   n.c_o = c;
   detail::contact_vertex_observed(o, n.vertex);
+  if (sensed && n.vertex.input == InputStatus::ok) sensed_vertex_bounds(n.vertex, sensed_.excess);
   s.region = n.vertex.kind;
   if (s.region == RegionKind::empty) {
     s.status = EstimatorStatus::inconsistent_vertex;
@@ -274,13 +358,23 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, 
   // When kept, R_β is the committed one with one more observation: n holds
   // it only when it came as a copy of the state (n_is_state); otherwise
   // s.range_kept tells the caller to commit it so.
-  if (pairs_keep_range(o, rot, memo)) {
+  const double eps_a = sensed ? sensed_.eps_a : o.eps_e;
+  const double eps_b = sensed ? sensed_.eps_b : o.eps_e;
+  if (pairs_keep_range(o, rot, eps_a, eps_b, memo)) {
     s.range_kept = true;
     if (n_is_state) n.beta_range.observations = state_.beta_range.observations + 1;
     s.range = state_.beta_range.kind();
     n.beta_e = detail::beta_e_observed(state_.beta_range);
-  } else {
+  } else if (!sensed) {
     s.range = detail::update_into(state_.beta_range, edge_observation(o), n.beta_range);
+    n.beta_e = detail::beta_e_observed(n.beta_range);
+  } else {
+    const EdgeObservation eo = o.type == ContactType::B
+                                   ? edge_observation(o)
+                                   : detail::edge_observation_radii(o, eps_a, eps_b);
+    s.range = sensed_.delta_phi > 0.0 ? detail::update_into_dilated(state_.beta_range, eo,
+                                                                    sensed_.delta_phi, n.beta_range)
+                                      : detail::update_into(state_.beta_range, eo, n.beta_range);
     n.beta_e = detail::beta_e_observed(n.beta_range);
   }
   if (s.range == RangeKind::empty) {
@@ -393,8 +487,8 @@ Vec2 ContactEstimator::estimated_normal(double beta, Memo& memo) const noexcept 
 // mr::up (kUpCoversRoundings), plus kEta for any underflow; |r̃| is taken as
 // the computed norm times (1 + 4u).
 // A NaN anywhere fails the comparison: no skip.
-bool ContactEstimator::pairs_keep_range(const ObservedContact& o, const Rotation& rot,
-                                        Memo& memo) const noexcept {
+bool ContactEstimator::pairs_keep_range(const ObservedContact& o, const Rotation& rot, double eps_a,
+                                        double eps_b, Memo& memo) const noexcept {
   const BetaSet& outer = state_.beta_range.outer;
   if (outer.empty()) return false;
   const double lo = outer.lo();
@@ -410,9 +504,9 @@ bool ContactEstimator::pairs_keep_range(const ObservedContact& o, const Rotation
     d = rot.apply(d);
     e_d = mr::up(e_d + kSqrt2 * cspace_bounds::kNormalA * cspace_bounds::kNormMax);
   }
-  const double s_low = (o.eps_e + o.eps_v) * (1.0 - 2.0 * u);
   constexpr double kG2 = 2.0 * u / (1.0 - 2.0 * u);
-  auto admits = [&](Vec2 end) noexcept {
+  auto admits = [&](Vec2 end, double eps_end) noexcept {
+    const double s_low = (eps_end + o.eps_v) * (1.0 - 2.0 * u);
     const Vec2 r = o.v - end;
     const double nr = unc::hyp(r.x, r.y) * (1.0 + kLibmRelative);
     const double rho = o.vertex_err + o.edge_err + u * nr;
@@ -421,7 +515,7 @@ bool ContactEstimator::pairs_keep_range(const ObservedContact& o, const Rotation
         mr::up(g + (e_d + kG2 * (1.0 + e_d)) * nr + rho + (nr + rho) * rad) + mr::kEta;
     return lhs <= s_low;
   };
-  return admits(o.a) && admits(o.b);
+  return admits(o.a, eps_a) && admits(o.b, eps_b);
 }
 
 EstimatorStep ContactEstimator::evaluate(const Config& c) const noexcept {

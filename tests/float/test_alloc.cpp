@@ -86,6 +86,10 @@ TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
   ContactEstimator face = make(t, kBottomV1);
   ContactEstimator first = make(t, kRightWall);
   ContactEstimator second = make(t, Contact{ContactType::A, 3, 1, 0});
+  // The same contacts under a sensing tolerance (SPEC §6): its path too.
+  const EstimatorOptions noisy{{2e-3, 5e-6}};
+  ContactEstimator bs = *ContactEstimator::create(t, kLeftWall, noisy).estimator;
+  ContactEstimator as = *ContactEstimator::create(t, kRightSide, noisy).estimator;
   const ContactIdentifier id = *ContactIdentifier::create(t).identifier;
   std::vector<ContactVerdict> verdicts(id.size());
   const Config good_b{-0.11, -1.0, 0.0};
@@ -106,6 +110,9 @@ TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
       sink += b.evaluate(c).state.beta_e.value;
     }
     statuses += static_cast<int>(face.observe({0.0, -15.0, -0.02}));
+    statuses += static_cast<int>(bs.observe(good_b)) + static_cast<int>(as.observe(good_a));
+    for (const Config& c : bad) statuses += static_cast<int>(as.observe(c));
+    sink += bs.evaluate(good_b).state.beta_e.value + as.evaluate(good_a).state.beta_e.value;
     for (const ContactEstimator* e : {&b, &a, &face}) {
       sink += e->beta_max().value.value + e->beta_m().value + e->beta_M().value +
               e->beta_e().value + e->vertex_estimate().p.x + e->vertex_estimate_T().h.value +
@@ -132,6 +139,8 @@ TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
     statuses += static_cast<int>(id.classify(3, {0.15, -2.0, 1e10}).verdict);
     b.reset();
     a.reset();
+    bs.reset();
+    as.reset();
     face.reset();
   }
   const std::size_t after = g_allocations.load();

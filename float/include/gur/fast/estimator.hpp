@@ -39,6 +39,22 @@
 // undecided; inconsistent_beta is therefore rare and only ever follows an
 // undecided region.
 //
+// Sensing tolerance (SPEC §6, docs/estimator.md "Sensing tolerance"): an
+// estimator built with EstimatorOptions{δ} takes each c_o to be within
+// δ = (δ_p, δ_φ) of the actual contact configuration. Its per-contact
+// constant ρ = δ_p + (|q₀| + ε)·δ_φ is computed once (sensed_radius()):
+//   type-B: the contact vertex's disk grows to ε_v + ρ_v, in V_v ∩ E(0) and
+//           in R_β alike;
+//   type-A: the endpoint disks grow to ε_e + ρ_a and ε_e + ρ_b in R_β, whose
+//           per-observation set is dilated by δ_φ before the intersection
+//           with [−β_max, β_max] (β_max itself is the manufacturing
+//           tolerance's, unchanged); E(0) in V_v ∩ E(0) is the stadium of
+//           radius ε_e + max(ρ_a, ρ_b), which contains SPEC §6's hull of the
+//           two grown disks (equal to it when ρ_a = ρ_b).
+// Every bound then also carries the rounding excess of the grown radii
+// (SensedRadii::excess). At δ = 0 no arithmetic on ρ is done at all: every
+// result is bit for bit that of an estimator built without options.
+//
 // Hot path: observe(), evaluate(), the accessors, CEdgeEstimator and
 // CArcEstimator are noexcept, allocate nothing (tests/float/test_alloc.cpp
 // counts) and are deterministic: the same inputs give a bit-identical state.
@@ -57,6 +73,7 @@
 #include "gur/fast/contact_vertex.hpp"
 #include "gur/fast/cspace.hpp"
 #include "gur/fast/geometry.hpp"
+#include "gur/fast/sensing.hpp"
 #include "gur/fast/task.hpp"
 #include "gur/fast/uncertainty.hpp"
 
@@ -90,10 +107,30 @@ enum class EstimatorError : std::uint8_t {
   contact_out_of_range,  ///< an index of the contact does not exist in the task
   invalid_label,         ///< the label does not parse (parse_label)
   invalid_features,      ///< the contact's features are refused (prepare_contact)
+  invalid_sensing,       ///< validate(options.sensing) is not ok
 };
 
-/// "none", "invalid_task", "contact_out_of_range", "invalid_label", "invalid_features".
+/// "none", "invalid_task", "contact_out_of_range", "invalid_label",
+/// "invalid_features", "invalid_sensing".
 const char* to_string(EstimatorError e) noexcept;
+
+/// How an estimator is built. δ = 0 (the default) is the paper's model.
+struct EstimatorOptions {
+  SensingTolerance sensing;
+};
+
+/// The disks of one contact under the sensing tolerance, fixed at
+/// construction (sensed_radius()): each radius ≥ the real ε + ρ of SPEC §6,
+/// by at most `excess`. At δ = 0: the task's radii, excess 0, active false.
+struct SensedRadii {
+  bool active = false;     ///< δ ≠ 0
+  double eps_v = 0.0;      ///< the contact vertex's disk (ε_v + ρ_v type-B, ε_v type-A)
+  double eps_a = 0.0;      ///< V_a's disk (ε_e type-B, ε_e + ρ_a type-A)
+  double eps_b = 0.0;      ///< V_b's disk (ε_e type-B, ε_e + ρ_b type-A)
+  double eps_e = 0.0;      ///< the E(0) radius of V_v ∩ E(0): max(eps_a, eps_b)
+  double excess = 0.0;     ///< the largest radius − (ε + ρ) of the grown disks
+  double delta_phi = 0.0;  ///< the dilation of the type-A R_β (0 for type-B)
+};
 
 /// Everything an estimator knows; trivially copyable. same_bits() compares
 /// two states bit for bit.
@@ -176,17 +213,21 @@ class ContactEstimator {
 
   /// The estimator of contact `c` of `task`. The task is validated
   /// (validate(); warnings are accepted); errors: invalid_task,
-  /// contact_out_of_range, invalid_features.
-  static EstimatorCreated create(const Task& task, const Contact& c);
+  /// contact_out_of_range, invalid_features, invalid_sensing (the options
+  /// are checked first).
+  static EstimatorCreated create(const Task& task, const Contact& c,
+                                 const EstimatorOptions& options = {});
   /// The same from a label ("B:A.v0-B0.e5"); invalid_label when it does not parse.
-  static EstimatorCreated create(const Task& task, std::string_view label);
+  static EstimatorCreated create(const Task& task, std::string_view label,
+                                 const EstimatorOptions& options = {});
   /// From features directly (no task to validate; `c` is only recorded as the
-  /// label). Error: invalid_features.
-  static EstimatorCreated from_features(const ContactFeatures& f, const Contact& c = {});
+  /// label). Errors: invalid_sensing, invalid_features.
+  static EstimatorCreated from_features(const ContactFeatures& f, const Contact& c = {},
+                                        const EstimatorOptions& options = {});
 
   /// Used by the factories (the Key keeps it private).
-  ContactEstimator(Key, const Contact& c, const ContactFeatures& f,
-                   const PreparedContact& p) noexcept;
+  ContactEstimator(Key, const Contact& c, const ContactFeatures& f, const PreparedContact& p,
+                   const EstimatorOptions& options) noexcept;
 
   /// Evaluates one observation and commits it when the status is ok; any
   /// other status leaves the state unchanged.
@@ -203,7 +244,12 @@ class ContactEstimator {
   ContactType type() const noexcept { return features_.type; }
   const ContactFeatures& features() const noexcept { return features_; }
   const PreparedContact& prepared() const noexcept { return prepared_; }
-  /// β_max (10)–(11) of the contact edge.
+  /// The options it was built with, and the disks they give.
+  const EstimatorOptions& options() const noexcept { return options_; }
+  const SensingTolerance& sensing() const noexcept { return options_.sensing; }
+  const SensedRadii& sensed_radii() const noexcept { return sensed_; }
+  /// β_max (10)–(11) of the contact edge (the manufacturing tolerance's:
+  /// the sensing tolerance does not change it).
   const BetaMax& beta_max() const noexcept { return beta_max_; }
   /// The nominal geometry and its bounds against the task's exact
   /// coordinates (0 for an axis-aligned edge).
@@ -283,12 +329,16 @@ class ContactEstimator {
   /// memo.geometry_normal_err then holds estimated_geometry_error(β).normal.
   Vec2 estimated_normal(double beta, Memo& memo) const noexcept;
   /// Whether both pairs of o certainly admit all of the committed R_β.
-  bool pairs_keep_range(const ObservedContact& o, const Rotation& rot, Memo& memo) const noexcept;
+  /// eps_a, eps_b: the radii of V_a's and V_b's disks.
+  bool pairs_keep_range(const ObservedContact& o, const Rotation& rot, double eps_a, double eps_b,
+                        Memo& memo) const noexcept;
 
   Contact contact_;
   ContactFeatures features_;
   PreparedContact prepared_;
   BetaMax beta_max_;
+  EstimatorOptions options_;
+  SensedRadii sensed_;
   EstimatorState initial_;
   EstimatorState state_;
   Memo memo_;
