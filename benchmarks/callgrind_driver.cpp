@@ -124,6 +124,21 @@ Run observe_default(const Contact& c, const std::vector<Config>& obs) {
   return r;
 }
 
+// The same under a sensing tolerance (SPEC §6) of a typical size at the
+// default task's scale (mm, rad): δ = (2 µm, 5 µrad).
+Run observe_sensed(const Contact& c, const std::vector<Config>& obs) {
+  EstimatorCreated made =
+      ContactEstimator::create(inputs().task, c, EstimatorOptions{SensingTolerance{2e-3, 5e-6}});
+  ContactEstimator e = *made.estimator;
+  Run r;
+  for (std::size_t b = 0; b < kBatches; ++b) {
+    e.reset();
+    r.check += static_cast<double>(gur_cg_observe(e, obs.data() + b * kBatch, kBatch));
+    r.calls += kBatch;
+  }
+  return r;
+}
+
 Run observe_random() {
   const RandomInputs in;
   std::vector<ContactEstimator> est;
@@ -203,6 +218,12 @@ const Operation kOperations[] = {
      [] { return observe_default(kLeftWall, inputs().wall); }},
     {"observe_typeA", "gur_cg_observe", "observe(), type-A (A's right side on w3), per call",
      [] { return observe_default(kRightSide, inputs().side); }},
+    {"observe_typeB_sensing", "gur_cg_observe",
+     "observe(), type-B, delta = (2 um, 5 urad), per call",
+     [] { return observe_sensed(kLeftWall, inputs().wall); }},
+    {"observe_typeA_sensing", "gur_cg_observe",
+     "observe(), type-A, delta = (2 um, 5 urad), per call",
+     [] { return observe_sensed(kRightSide, inputs().side); }},
     {"observe_random", "gur_cg_observe", "observe() on 64 random tasks, per call",
      [] { return observe_random(); }},
     {"insertion", "gur_cg_observe_many", "the insertion sequence, per observation",
