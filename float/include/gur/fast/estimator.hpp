@@ -38,6 +38,8 @@
 // only become empty through an observation whose region is itself empty or
 // undecided; inconsistent_beta is therefore rare and only ever follows an
 // undecided region.
+// (Under a sensing tolerance this holds for type-B and for type-A with equal
+// endpoint growths ρ_a = ρ_b; docs/estimator.md "R_β always contains 0".)
 //
 // Sensing tolerance (SPEC §6, docs/estimator.md "Sensing tolerance"): an
 // estimator built with EstimatorOptions{δ} takes each c_o to be within
