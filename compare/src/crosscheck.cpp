@@ -638,7 +638,8 @@ class Run {
               kind, kind_decided, tight_det);
       }
 
-      if (c_.physical && k < c_.physical->realized.size() && c_.physical->realized[k].ok) {
+      if (c_.physical && fa::is_zero(c_.sensing) && k < c_.physical->realized.size() &&
+          c_.physical->realized[k].ok) {
         physical(c_.physical->realized[k], fs, xs, f, co, f_ok && x_ok ? &*xr : nullptr, est);
       }
 
@@ -650,6 +651,82 @@ class Run {
     }
     step_ = -1;
     if (c_.cspace) citem(task, f, f2, f3, est, *est2, *est3);
+    if (c_.physical && !fa::is_zero(c_.sensing)) sensed_physical(f);
+  }
+
+  // Soundness under the sensing tolerance (SPEC §6): the float estimator
+  // built with δ, fed the readings within δ of the realized contacts; per
+  // observation the float halves of the soundness rows of physical() (the
+  // exact reference of §6 does not exist yet, docs/certification.md §5).
+  void sensed_physical(const fa::ContactFeatures& f) {
+    fa::EstimatorCreated made =
+        fa::ContactEstimator::create(c_.task, c_.contact, fa::EstimatorOptions{c_.sensing});
+    if (!made) {
+      fail(Quantity::reference,
+           "the float estimator refused the sensing tolerance: " + made.message);
+      return;
+    }
+    fa::ContactEstimator& est = *made.estimator;
+    const std::size_t n = std::min(c_.observations.size(), c_.physical->realized.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      step_ = static_cast<int>(k);
+      const fa::RealizedContact& rc = c_.physical->realized[k];
+      const fa::Config& co = c_.observations[k];
+      fa::EstimatorStep fs;
+      est.observe(co, fs);
+      if (!rc.ok || fs.input != fa::InputStatus::ok) continue;
+      const bool rejects = fs.status == fa::EstimatorStatus::inconsistent_vertex ||
+                           fs.status == fa::EstimatorStatus::inconsistent_beta;
+      soundness(Quantity::sound_status, !rejects, [&] {
+        return strf(
+                   "delta (%.17g, %.17g): a reading within delta of a realized contact was "
+                   "rejected: float ",
+                   c_.sensing.delta_p, c_.sensing.delta_phi) +
+               fa::to_string(fs.status);
+      });
+      const fa::Vec2 vw = rc.vertex_W;
+      const double place_err =
+          f.type == fa::ContactType::B
+              ? 0x1p-50 * (std::fabs(rc.c.x) + std::fabs(rc.c.y) + std::fabs(rc.vertex_own.x) +
+                           std::fabs(rc.vertex_own.y))
+              : 0.0;
+      // The reading is the rounding of a point within δ of c_a: beyond δ by
+      // at most u(|x_o| + |y_o|) in position and u|φ_o| in orientation,
+      // which moves a feature point q by u|φ_o||q| more (q: the contact
+      // vertex or, type-A, the farther edge endpoint).
+      const double q_own = f.type == fa::ContactType::B
+                               ? std::fabs(rc.vertex_own.x) + std::fabs(rc.vertex_own.y)
+                               : std::max(std::fabs(rc.edge_a.x) + std::fabs(rc.edge_a.y),
+                                          std::fabs(rc.edge_b.x) + std::fabs(rc.edge_b.y));
+      const double reading_err =
+          0x1p-50 * (std::fabs(co.x) + std::fabs(co.y) + (std::fabs(co.phi) + 1.0) * q_own);
+      fa::VertexRegion widened = fs.state.vertex.region;
+      const double allow_v = place_err + reading_err + std::fabs(rc.residual);
+      widened.eps_v += allow_v;
+      widened.eps_e += allow_v;
+      const fa::Membership fm = fa::contains(widened, vw);
+      soundness(Quantity::sound_vertex, fm != fa::Membership::outside, [&] {
+        return strf(
+            "delta (%.17g, %.17g): the actual vertex (%.17g, %.17g) is outside the "
+            "region: float %s",
+            c_.sensing.delta_p, c_.sensing.delta_phi, vw.x, vw.y, fa::to_string(fm));
+      });
+      if (fs.status != fa::EstimatorStatus::ok) continue;
+      const double beta = rc.beta;
+      const double allow_b =
+          0x1p-50 * (std::fabs(beta) + std::fabs(co.phi) + 1.0) + 0x1p-1000;  // and φ_o's rounding
+      bool f_in = false;
+      const fa::BetaSet& outer = est.beta_range().outer;
+      for (std::uint8_t i = 0; i < outer.n; ++i) {
+        f_in = f_in || (outer.iv[i].lo - allow_b <= beta && beta <= outer.iv[i].hi + allow_b);
+      }
+      soundness(Quantity::sound_beta, f_in, [&] {
+        return strf("delta (%.17g, %.17g): the actual beta %.17g is outside R_beta ",
+                    c_.sensing.delta_p, c_.sensing.delta_phi, beta) +
+               set(outer);
+      });
+    }
+    step_ = -1;
   }
 
   // Soundness of one realized observation: it is not rejected, the actual

@@ -511,6 +511,50 @@ fa::Config configuration_for(const fa::ContactFeatures& f, double phi, Vec2 p_ow
   return {c.x, c.y, phi};
 }
 
+namespace {
+
+// The sensing tolerance of a case (SPEC §6), from a stream of its own so
+// that every other draw of the case is what it was before δ existed: zero
+// (40 %), tiny (20 %: 10⁻¹² of the task's size and 10⁻¹³ rad), typical
+// (25 %: up to 10⁻⁴ of the size and 5·10⁻⁶ rad — a few µm and µrad for the
+// default task in mm) or so large that the regions stop shrinking (15 %:
+// 5–50 % of the size, 0.2–1.2 rad). A δ outside the float path's range
+// (scaled tasks) is dropped to zero.
+fa::SensingTolerance draw_sensing(std::uint64_t seed, std::uint64_t index, const fa::Task& t) {
+  std::mt19937_64 g(splitmix64(splitmix64(seed) ^ splitmix64(~index) ^ 0x5e25196d2f1b3a4dULL));
+  const double size = fa::characteristic_length(t.moving);
+  const double r = u01(g);
+  fa::SensingTolerance s;
+  if (r < 0.4) return s;
+  if (r < 0.6) {
+    s = {1e-12 * size * u01(g), 1e-13 * u01(g)};
+  } else if (r < 0.85) {
+    s = {1e-4 * size * u01(g), 5e-6 * u01(g)};
+  } else {
+    s = {size * uniform(g, 0.05, 0.5), uniform(g, 0.2, 1.2)};
+  }
+  if (fa::validate(s) != fa::SensingStatus::ok) return {};
+  return s;
+}
+
+// A physical case's readings moved anywhere within δ of the actual
+// configurations (the realized contacts), the boundary included in a third
+// of the draws (up to a relative 10⁻⁶, for the rounding of the reading).
+void move_within(const fa::SensingTolerance& s, std::uint64_t seed, std::uint64_t index, Case& c) {
+  std::mt19937_64 g(splitmix64(splitmix64(seed) ^ splitmix64(~index) ^ 0x3c6ef372fe94f82bULL));
+  constexpr double k = 1.0 - 1e-6;
+  for (fa::Config& o : c.observations) {
+    const double rad = (chance(g, 1.0 / 3.0) ? 1.0 : u01(g)) * s.delta_p * k;
+    const double a = uniform(g, -std::numbers::pi, std::numbers::pi);
+    const double dphi =
+        (chance(g, 1.0 / 3.0) ? (chance(g, 0.5) ? 1.0 : -1.0) : uniform(g, -1.0, 1.0)) *
+        s.delta_phi * k;
+    o = {o.x + rad * std::cos(a), o.y + rad * std::sin(a), o.phi + dphi};
+  }
+}
+
+}  // namespace
+
 Case generate(Generator gen, std::uint64_t seed, std::uint64_t index) {
   std::mt19937_64 g = case_rng(seed, index);
   Case c;
@@ -544,6 +588,8 @@ Case generate(Generator gen, std::uint64_t seed, std::uint64_t index) {
   c.generator = std::string(generator_name(gen));
   c.seed = seed;
   c.index = index;
+  c.sensing = draw_sensing(seed, index, c.task);
+  if (c.physical && !fa::is_zero(c.sensing)) move_within(c.sensing, seed, index, c);
   return c;
 }
 

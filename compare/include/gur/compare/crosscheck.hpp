@@ -26,6 +26,7 @@
 #include "gur/exact/numbers.hpp"
 #include "gur/fast/actual.hpp"
 #include "gur/fast/geometry.hpp"
+#include "gur/fast/sensing.hpp"
 #include "gur/fast/task.hpp"
 
 namespace gur::compare {
@@ -147,6 +148,13 @@ struct Case {
   std::vector<fast::Config> observations;
   std::optional<CSpaceExtras> cspace;
   std::optional<Physical> physical;
+  /// The sensing tolerance δ of SPEC §6 the case draws (docs/certification.md
+  /// §5–§6). δ = 0: the case is checked as without it. δ ≠ 0: the
+  /// cross-check of the δ = 0 path runs on the same readings (without the
+  /// physical soundness rows: a reading within δ of a contact is not one),
+  /// and the soundness rows are checked for the float estimator built with
+  /// δ, against the actual vertex and β of the realized contacts.
+  fast::SensingTolerance sensing;
 };
 
 /// Counts of one quantity.
