@@ -7,6 +7,7 @@
 
 #include "contact_edge_internal.hpp"
 #include "gur/fast/cspace.hpp"
+#include "gur/fast/midrad.hpp"
 #include "uncertainty_internal.hpp"
 
 namespace gur::fast {
@@ -199,15 +200,24 @@ EdgeObservation edge_observation(const ObservedContact& o) noexcept {
           pair_bound_of(sh, o.b, o.edge_err, o.v, o.vertex_err)};
 }
 
-EdgeObservation detail::edge_observation_radii(const ObservedContact& o, double eps_a,
-                                               double eps_b) noexcept {
+// The radii's error enters S = ε_end + ε_v as its bound: every use of S
+// (the pair's kind through |r| − S, ξ through S/|r|) then carries it.
+EdgeObservation edge_observation(const ObservedContact& o, double eps_a, double eps_b,
+                                 double radius_err) noexcept {
   if (o.input != InputStatus::ok) {
     EdgeObservation obs;
     obs.input = o.input;
     return obs;
   }
-  const PairShared sa = pair_shared(o.a, o.b, o.edge_err, o.v, o.vertex_err, eps_a, o.eps_v);
-  const PairShared sb = pair_shared(o.a, o.b, o.edge_err, o.v, o.vertex_err, eps_b, o.eps_v);
+  PairShared sa = pair_shared(o.a, o.b, o.edge_err, o.v, o.vertex_err, eps_a, o.eps_v);
+  PairShared sb = pair_shared(o.a, o.b, o.edge_err, o.v, o.vertex_err, eps_b, o.eps_v);
+  const bool err_ok = radius_err >= 0.0 && std::isfinite(radius_err);
+  sa.ok = sa.ok && err_ok;
+  sb.ok = sb.ok && err_ok;
+  if (radius_err > 0.0) {
+    sa.S.err = mr::up(sa.S.err + radius_err);
+    sb.S.err = mr::up(sb.S.err + radius_err);
+  }
   return {o.input, pair_bound_of(sa, o.a, o.edge_err, o.v, o.vertex_err),
           pair_bound_of(sb, o.b, o.edge_err, o.v, o.vertex_err)};
 }

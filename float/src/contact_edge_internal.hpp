@@ -11,13 +11,6 @@ namespace gur::fast::detail {
 /// operations as update(), without building the RangeUpdate.
 RangeKind update_into(const BetaRange& old, const EdgeObservation& obs, BetaRange& out) noexcept;
 
-/// The two pairs of o with their own endpoint radii (SPEC §6, type-A: the
-/// endpoint disks D(V_a, eps_a) and D(V_b, eps_b) in place of o.eps_e); the
-/// same operations as edge_observation() otherwise, which it equals bit for
-/// bit when eps_a == eps_b == o.eps_e.
-EdgeObservation edge_observation_radii(const ObservedContact& o, double eps_a,
-                                       double eps_b) noexcept;
-
 /// The update of SPEC §6 for type-A under a sensing tolerance δ_φ = dphi > 0:
 /// out = old ∩ D(S), S = the β' admitted by both pairs of obs and D(S) =
 /// {β : [β − dphi, β + dphi] meets S}, the dilation of the intersection (not

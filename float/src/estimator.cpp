@@ -369,9 +369,7 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, 
     s.range = detail::update_into(state_.beta_range, edge_observation(o), n.beta_range);
     n.beta_e = detail::beta_e_observed(n.beta_range);
   } else {
-    const EdgeObservation eo = o.type == ContactType::B
-                                   ? edge_observation(o)
-                                   : detail::edge_observation_radii(o, eps_a, eps_b);
+    const EdgeObservation eo = edge_observation(o, eps_a, eps_b, sensed_.excess);
     s.range = sensed_.delta_phi > 0.0 ? detail::update_into_dilated(state_.beta_range, eo,
                                                                     sensed_.delta_phi, n.beta_range)
                                       : detail::update_into(state_.beta_range, eo, n.beta_range);

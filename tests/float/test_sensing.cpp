@@ -14,17 +14,20 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <rapidcheck/catch.h>
 
 #include "gur/fast/actual.hpp"
+#include "gur/fast/contact_edge.hpp"
 #include "gur/fast/contact_vertex.hpp"
 #include "gur/fast/estimator.hpp"
 #include "gur/fast/sensing.hpp"
@@ -373,4 +376,37 @@ TEST_CASE("sensing: a delta so large that nothing shrinks gives the whole V_v^de
     ++unchanged;
   }
   CHECK(unchanged >= 4);
+}
+
+TEST_CASE(
+    "sensing: edge_observation with the radii of the observation and no error is "
+    "edge_observation bit for bit, and a radius error only widens",
+    "[sensing]") {
+  const Task t = default_task();
+  std::mt19937_64 g(3);
+  for (const Contact& c : enumerate_contacts(t)) {
+    const PreparedContact p = prepare_contact(contact_features(t, c));
+    for (int i = 0; i < 20; ++i) {
+      const Config co{(2 * u01(g) - 1) * 30, (2 * u01(g) - 1) * 30, (2 * u01(g) - 1) * M_PI};
+      const ObservedContact o = observe_contact(p, co);
+      const EdgeObservation a = edge_observation(o);
+      const EdgeObservation b = edge_observation(o, o.eps_e, o.eps_e, 0.0);
+      for (const auto& [x, y] : {std::pair{a.a, b.a}, std::pair{a.b, b.b}}) {
+        CHECK(x.kind == y.kind);
+        CHECK(std::bit_cast<std::uint64_t>(x.outer_lo) == std::bit_cast<std::uint64_t>(y.outer_lo));
+        CHECK(std::bit_cast<std::uint64_t>(x.outer_hi) == std::bit_cast<std::uint64_t>(y.outer_hi));
+        CHECK(std::bit_cast<std::uint64_t>(x.inner_lo) == std::bit_cast<std::uint64_t>(y.inner_lo));
+        CHECK(std::bit_cast<std::uint64_t>(x.xi.err) == std::bit_cast<std::uint64_t>(y.xi.err));
+      }
+      const EdgeObservation w = edge_observation(o, o.eps_e, o.eps_e, 1e-6);
+      for (const auto& [x, y] : {std::pair{a.a, w.a}, std::pair{a.b, w.b}}) {
+        CHECK(y.xi.err >= x.xi.err);
+        CHECK(y.r_norm.value == x.r_norm.value);
+        if (!y.outer_all && !x.outer_all) {
+          CHECK(y.outer_lo <= x.outer_lo);
+          CHECK(y.outer_hi >= x.outer_hi);
+        }
+      }
+    }
+  }
 }

@@ -79,6 +79,14 @@ PairBound pair_bound(Vec2 edge_a, Vec2 edge_b, Vec2 end, double edge_err, Vec2 v
 /// Both pairs of one observation.
 EdgeObservation edge_observation(const ObservedContact& o) noexcept;
 
+/// Both pairs of one observation with disks of their own radii (SPEC §6's
+/// grown disks): D(V_a, eps_a) and D(V_b, eps_b) in place of o.eps_e, o.eps_v
+/// as in o, each radius known within radius_err ≥ 0 of the real one (the
+/// bound of S = ε_end + ε_v carries it). With eps_a == eps_b == o.eps_e and
+/// radius_err == 0 it is edge_observation(o) bit for bit.
+EdgeObservation edge_observation(const ObservedContact& o, double eps_a, double eps_b,
+                                 double radius_err) noexcept;
+
 /// A closed interval of deviations (radians).
 struct BetaInterval {
   double lo = 0.0;
