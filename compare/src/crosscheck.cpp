@@ -14,12 +14,14 @@
 #include "gur/exact/contact_vertex.hpp"
 #include "gur/exact/cspace.hpp"
 #include "gur/exact/estimator.hpp"
+#include "gur/exact/sensing.hpp"
 #include "gur/exact/uncertainty.hpp"
 #include "gur/fast/beta_max.hpp"
 #include "gur/fast/contact_edge.hpp"
 #include "gur/fast/contact_vertex.hpp"
 #include "gur/fast/cspace.hpp"
 #include "gur/fast/estimator.hpp"
+#include "gur/fast/midrad.hpp"
 #include "gur/fast/uncertainty.hpp"
 #include "rotation.hpp"
 
@@ -138,6 +140,9 @@ class Run {
   unsigned bits_;
   bool explain_;
   int step_ = -1;
+  /// The case's type-B contact is certified under its sensing tolerance
+  /// against ex::sensed_features() (set by body()).
+  bool sensed_certified_ = false;
 
   // --- Recording -----------------------------------------------------------
 
@@ -446,11 +451,32 @@ class Run {
       fail(Quantity::reference, "the contact is out of range of the task");
       return;
     }
-    const fa::ContactFeatures f = fa::contact_features(task, c_.contact);
-    fa::EstimatorCreated created = fa::ContactEstimator::create(task, c_.contact);
+    fa::ContactFeatures f = fa::contact_features(task, c_.contact);
+    // Under a sensing tolerance, a type-B contact is certified against the
+    // exact reference at the grown radius (docs/certification.md §5):
+    // ex::sensed_features() puts ε_v at the upper end ε_hi of the enclosure
+    // of ε_v + ρ_v, and the float path's bounds hold for every radius in
+    // [ε̃ − excess, ε̃] ∋ ε_hi (docs/estimator.md, "Sensing tolerance").
+    // Otherwise (type-A, or ε_hi above the float radius) the δ = 0 path is
+    // certified and soundness under δ is checked on the float path alone.
+    sensed_certified_ = false;
+    fa::EstimatorOptions options;
+    if (!fa::is_zero(c_.sensing) && c_.contact.type == fa::ContactType::B) {
+      options.sensing = c_.sensing;
+    }
+    fa::EstimatorCreated created = fa::ContactEstimator::create(task, c_.contact, options);
     if (!created) {
       fail(Quantity::reference, "the float estimator refused the task: " + created.message);
       return;
+    }
+    if (created.estimator->sensed_radii().active) {
+      const fa::ContactFeatures g = ex::sensed_features(f, c_.sensing, bits_);
+      if (g.vertex.eps <= created.estimator->sensed_radii().eps_v) {
+        f = g;
+        sensed_certified_ = true;
+      } else {
+        created = fa::ContactEstimator::create(task, c_.contact);
+      }
     }
     fa::ContactEstimator& est = *created.estimator;
     beta_max(est.beta_max(), ex::beta_max(f.edge, bits_));
@@ -522,7 +548,17 @@ class Run {
 
       // This observation's contact vertex and pair bounds.
       vertex(fs.state.vertex, xv, co);
-      const fa::EdgeObservation fe = fa::edge_observation(fa::observe_contact(est.prepared(), co));
+      fa::ObservedContact fo = fa::observe_contact(est.prepared(), co);
+      fa::EdgeObservation fe;
+      if (sensed_certified_ && fo.input == fa::InputStatus::ok) {
+        // The observation as the estimator grows it (estimator.cpp).
+        const fa::SensedRadii& sr = est.sensed_radii();
+        fo.eps_v = sr.eps_v;
+        fo.vertex_err = fa::mr::up(fo.vertex_err + sr.excess);
+        fe = fa::edge_observation(fo, sr.eps_a, sr.eps_b, sr.excess);
+      } else {
+        fe = fa::edge_observation(fo);
+      }
       const ex::EdgeObservation xe = ex::edge_observation(f, co, bits_);
       pair(fe.a, xe.a, xe.decided_at_phi);
       pair(fe.b, xe.b, xe.decided_at_phi);
@@ -638,8 +674,8 @@ class Run {
               kind, kind_decided, tight_det);
       }
 
-      if (c_.physical && fa::is_zero(c_.sensing) && k < c_.physical->realized.size() &&
-          c_.physical->realized[k].ok) {
+      if (c_.physical && (fa::is_zero(c_.sensing) || sensed_certified_) &&
+          k < c_.physical->realized.size() && c_.physical->realized[k].ok) {
         physical(c_.physical->realized[k], fs, xs, f, co, f_ok && x_ok ? &*xr : nullptr, est);
       }
 
@@ -651,7 +687,7 @@ class Run {
     }
     step_ = -1;
     if (c_.cspace) citem(task, f, f2, f3, est, *est2, *est3);
-    if (c_.physical && !fa::is_zero(c_.sensing)) sensed_physical(f);
+    if (c_.physical && !fa::is_zero(c_.sensing) && !sensed_certified_) sensed_physical(f);
   }
 
   // Soundness under the sensing tolerance (SPEC §6): the float estimator
@@ -751,8 +787,17 @@ class Run {
             ? 0x1p-50 * (std::fabs(co.x) + std::fabs(co.y) + std::fabs(rc.vertex_own.x) +
                          std::fabs(rc.vertex_own.y))
             : 0.0;
-    const double allow_v = place_err + std::fabs(rc.residual);
-    const fa::Membership fm = fa::contains(fs.state.vertex.region, vw);
+    double allow_v = place_err + std::fabs(rc.residual);
+    fa::VertexRegion region = fs.state.vertex.region;
+    if (sensed_certified_) {
+      // The reading within δ of c_a, rounded: see sensed_physical().
+      allow_v += 0x1p-50 * (std::fabs(co.x) + std::fabs(co.y) +
+                            (std::fabs(co.phi) + 1.0) *
+                                (std::fabs(rc.vertex_own.x) + std::fabs(rc.vertex_own.y)));
+      region.eps_v += allow_v;
+      region.eps_e += allow_v;
+    }
+    const fa::Membership fm = fa::contains(region, vw);
     const ex::RegionMembership xm = ex::region_contains(f, co, vw, bits_);
     soundness(Quantity::sound_vertex, fm != fa::Membership::outside && !(xm.margin.hi < -allow_v),
               [&] {
@@ -764,7 +809,9 @@ class Run {
               });
     if (xr == nullptr) return;
     const double beta = rc.beta;
-    const double allow_b = 0x1p-50 * std::fabs(beta) + 0x1p-1000;
+    const double allow_b = sensed_certified_
+                               ? 0x1p-50 * (std::fabs(beta) + std::fabs(co.phi) + 1.0) + 0x1p-1000
+                               : 0x1p-50 * std::fabs(beta) + 0x1p-1000;
     bool f_in = false, x_in = false;
     const fa::BetaSet& outer = est.beta_range().outer;
     for (std::uint8_t i = 0; i < outer.n; ++i) {

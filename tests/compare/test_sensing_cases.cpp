@@ -11,11 +11,13 @@
 
 #include "gur/compare/crosscheck.hpp"
 #include "gur/compare/generators.hpp"
+#include "gur/exact/sensing.hpp"
 #include "gur/fast/actual.hpp"
 #include "gur/fast/estimator.hpp"
 #include "gur/fast/sensing.hpp"
 
 namespace cmp = gur::compare;
+namespace ex = gur::exact;
 namespace fa = gur::fast;
 
 TEST_CASE(
@@ -25,6 +27,7 @@ TEST_CASE(
   std::array<int, cmp::kGeneratorCount> sensed{};
   int zero = 0, large = 0, physical_sensed = 0;
   std::uint64_t sound_checks = 0;
+  int certified_b = 0;
   for (std::uint64_t i = 0; i < 600; ++i) {
     const cmp::Case c = cmp::generate(7, i);
     REQUIRE(fa::validate(c.sensing) == fa::SensingStatus::ok);
@@ -49,6 +52,17 @@ TEST_CASE(
     const cmp::CaseResult r = cmp::cross_check(c);
     INFO("case " << i);
     CHECK_FALSE(r.failed());
+    // A type-B contact is certified at the grown radius: its region and
+    // pair bounds were compared with the exact reference's.
+    if (c.contact.type == fa::ContactType::B) {
+      const fa::ContactFeatures f = fa::contact_features(c.task, c.contact);
+      const fa::EstimatorCreated e =
+          fa::ContactEstimator::create(c.task, c.contact, fa::EstimatorOptions{c.sensing});
+      REQUIRE(e);
+      // The certified path's condition: ε_hi ≤ the float radius.
+      CHECK(ex::sensed_features(f, c.sensing).vertex.eps <= e.estimator->sensed_radii().eps_v);
+      certified_b += r.tally[static_cast<std::size_t>(cmp::Quantity::vertex_estimate)].checks > 0;
+    }
     for (const cmp::Quantity q :
          {cmp::Quantity::sound_status, cmp::Quantity::sound_vertex, cmp::Quantity::sound_beta}) {
       sound_checks += r.tally[static_cast<std::size_t>(q)].checks;
@@ -62,6 +76,7 @@ TEST_CASE(
   CHECK(large > 20);
   CHECK(physical_sensed > 40);
   CHECK(sound_checks > 100);
+  CHECK(certified_b > 5);
 }
 
 TEST_CASE("sensing cases: the same case index gives the same delta and readings", "[sensing]") {
