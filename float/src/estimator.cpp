@@ -18,6 +18,7 @@
 #include "cspace_internal.hpp"
 #include "gur/fast/midrad.hpp"
 #include "gur/fast/validate.hpp"
+#include "sensing_internal.hpp"
 #include "uncertainty_detail.hpp"
 #include "uncertainty_internal.hpp"
 
@@ -106,29 +107,6 @@ GeometryError nominal_error(const ContactFeatures& f) noexcept {
   return contact_geometry_error(f);
 }
 
-// The bounds of V_v ∩ E(0) computed with a grown radius ε̃ ≥ ε* (the real
-// ε + ρ), ε̃ − ε* ≤ excess, whose excess already entered the placement error
-// of its disk. r* = min(ε_v, ε_e, (ε_v + ε_e − D)/2) and the normal width
-// are 1-Lipschitz in each radius, the centre ½-Lipschitz: each bound grows
-// by the excess, and the emptiness decision with two positive radii (the
-// sign of r*) is taken again with the grown bound. (With a zero radius the
-// decision compares D with ε_v + ε_e, and D's bound already holds the
-// excess.)
-void sensed_vertex_bounds(ContactVertex& v, double excess) noexcept {
-  v.radius.err = mr::up(v.radius.err + excess);
-  v.estimate.err = mr::up(v.estimate.err + excess);
-  v.normal_width.err = mr::up(v.normal_width.err + excess);
-  if (v.region.eps_v > 0.0 && v.region.eps_e > 0.0) {
-    if (v.radius.value > v.radius.err) {
-      v.kind = RegionKind::nonempty;
-    } else if (v.radius.value < -v.radius.err) {
-      v.kind = RegionKind::empty;
-    } else {
-      v.kind = RegionKind::uncertain;
-    }
-  }
-}
-
 // Per-observation members before any observation: zero values, +∞ bounds.
 ContactVertex unobserved_vertex() noexcept {
   ContactVertex v;
@@ -203,29 +181,6 @@ bool refuse_sensing(const EstimatorOptions& options, EstimatorCreated& out) {
   return true;
 }
 
-// The grown disks of SPEC §6 (sensed_radius() for each feature of A).
-SensedRadii sensed_radii_of(const PreparedContact& p, const SensingTolerance& s) noexcept {
-  SensedRadii r;
-  r.eps_v = p.eps_v;
-  r.eps_a = r.eps_b = r.eps_e = p.eps_e;
-  if (is_zero(s)) return r;
-  r.active = true;
-  if (p.type == ContactType::B) {
-    const SensedRadius v = sensed_radius(p.eps_v, p.vertex, s);
-    r.eps_v = v.radius;
-    r.excess = v.excess;
-  } else {
-    const SensedRadius a = sensed_radius(p.eps_e, p.a_own, s);
-    const SensedRadius b = sensed_radius(p.eps_e, p.b_own, s);
-    r.eps_a = a.radius;
-    r.eps_b = b.radius;
-    r.eps_e = std::max(a.radius, b.radius);
-    r.excess = std::max(a.excess, b.excess);
-    r.delta_phi = s.delta_phi;
-  }
-  return r;
-}
-
 }  // namespace
 
 EstimatorCreated ContactEstimator::create(const Task& task, const Contact& c,
@@ -284,7 +239,7 @@ ContactEstimator::ContactEstimator(Key, const Contact& c, const ContactFeatures&
                                    const PreparedContact& p,
                                    const EstimatorOptions& options) noexcept
     : contact_(c), features_(f), prepared_(p), options_(options) {
-  sensed_ = sensed_radii_of(p, options.sensing);
+  sensed_ = detail::sensed_radii_of(p, options.sensing);
   beta_max_ = gur::fast::beta_max(p.l0.value, p.eps_e, p.eps_te, p.l0.err);
   initial_.observations = 0;
   initial_.beta_range = BetaRange::initial(beta_max_);
@@ -333,20 +288,14 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, 
   // placement error of its disk: it covers every distance-based quantity
   // (D, s, the pair bounds, the centre), and radius-based ones get it below.
   const bool sensed = sensed_.active;
-  if (sensed) {
-    if (o.type == ContactType::B) {
-      o.eps_v = sensed_.eps_v;
-      o.vertex_err = mr::up(o.vertex_err + sensed_.excess);
-    } else {
-      o.eps_e = sensed_.eps_e;
-      o.edge_err = mr::up(o.edge_err + sensed_.excess);
-    }
-  }
+  if (sensed) detail::grow(o, sensed_);
 
   // The contact vertex (12)–(16).
   n.c_o = c;
   detail::contact_vertex_observed(o, n.vertex);
-  if (sensed && n.vertex.input == InputStatus::ok) sensed_vertex_bounds(n.vertex, sensed_.excess);
+  if (sensed && n.vertex.input == InputStatus::ok) {
+    detail::sensed_vertex_bounds(n.vertex, sensed_.excess);
+  }
   s.region = n.vertex.kind;
   if (s.region == RegionKind::empty) {
     s.status = EstimatorStatus::inconsistent_vertex;

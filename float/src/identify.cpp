@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "contact_edge_internal.hpp"
 #include "gur/fast/angle.hpp"
 #include "gur/fast/validate.hpp"
+#include "sensing_internal.hpp"
 #include "uncertainty_detail.hpp"
 
 namespace gur::fast {
@@ -148,8 +150,15 @@ std::string edge_name(const Contact& c) {
   return s;
 }
 
-IdentifierCreated ContactIdentifier::create(const Task& task) {
+IdentifierCreated ContactIdentifier::create(const Task& task, const EstimatorOptions& options) {
   IdentifierCreated out;
+  const SensingStatus sst = validate(options.sensing);
+  if (sst != SensingStatus::ok) {
+    out.error = EstimatorError::invalid_sensing;
+    out.message = std::string("sensing tolerance refused (") + to_string(sst) +
+                  "): delta_p and delta_phi must be finite, at least 0, delta_phi below pi/2";
+    return out;
+  }
   for (const Diagnostic& d : validate(task)) {
     if (d.severity == Severity::error) {
       out.error = EstimatorError::invalid_task;
@@ -158,6 +167,7 @@ IdentifierCreated ContactIdentifier::create(const Task& task) {
     }
   }
   ContactIdentifier id;
+  id.sensing_ = options.sensing;
   id.contacts_ = enumerate_contacts(task);
   id.entries_.reserve(id.contacts_.size());
   for (const Contact& c : id.contacts_) {
@@ -195,6 +205,7 @@ IdentifierCreated ContactIdentifier::create(const Task& task) {
     e.b_in_lo = lower(bm_in);
     e.y = reduce_pm_pi(reduce_pm_pi(theta_out - f.edge.psi) + kHalfPi);
     e.phi_sign = c.type == ContactType::B ? 1.0 : -1.0;
+    e.sensed = detail::sensed_radii_of(e.prepared, options.sensing);
     id.entries_.push_back(e);
   }
   out.identifier.emplace(std::move(id));
@@ -224,12 +235,15 @@ ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c,
   const Entry& e = entries_[index];
   v.contact = e.contact;
   v.beta_max = upper(e.beta_max);
-  const ObservedContact o = detail::observe_contact(e.prepared, c, rot);
+  ObservedContact o = detail::observe_contact(e.prepared, c, rot);
   if (o.input != InputStatus::ok) return v;
+  const SensedRadii& sr = e.sensed;
+  if (sr.active) detail::grow(o, sr);  // SPEC §6 (docs/estimator.md)
 
   // 1. V_v ∩ E(0).
   ContactVertex cv;
   detail::contact_vertex_observed(o, cv);
+  if (sr.active && cv.input == InputStatus::ok) detail::sensed_vertex_bounds(cv, sr.excess);
   v.region = cv.kind;
   v.distance = cv.distance;
   v.radius_sum = o.eps_v + o.eps_e;
@@ -244,15 +258,26 @@ ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c,
       cv.kind == RegionKind::uncertain ? ContactTest::vertex_region : ContactTest::none;
 
   // 2. R_β of this observation alone.
-  const EdgeObservation eo = edge_observation(o);
-  const RangeUpdate ru = update(e.initial, eo);
+  const EdgeObservation eo =
+      sr.active ? edge_observation(o, sr.eps_a, sr.eps_b, sr.excess) : edge_observation(o);
+  // update(), or under δ_φ (type-A) the dilated update.
+  auto update_of = [&sr](const BetaRange& old, const EdgeObservation& obs) noexcept {
+    if (sr.delta_phi > 0.0) {
+      RangeUpdate r;
+      r.input = obs.input;
+      r.kind = detail::update_into_dilated(old, obs, sr.delta_phi, r.range);
+      return r;
+    }
+    return update(old, obs);
+  };
+  const RangeUpdate ru = update_of(e.initial, eo);
   v.range = ru.kind;
   if (ru.kind == RangeKind::empty) {
     // By how much: the lines meeting the three disks without the β_max cap.
     BetaMax unbounded;
     unbounded.kind = BetaMaxCase::unbounded;
     unbounded.value = {kPi, 1.3e-16};
-    const RangeUpdate wide = update(BetaRange::initial(unbounded), eo);
+    const RangeUpdate wide = update_of(BetaRange::initial(unbounded), eo);
     double nearest = kInfinity;
     for (std::uint8_t k = 0; k < wide.range.outer.n; ++k) {
       nearest =
@@ -287,7 +312,10 @@ ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c,
     const double hi = x + e.b_out;
     const double lo_in = x + e.alpha - e.b_in_lo - kPi;
     const double hi_in = x + e.b_out_lo;
-    const double slack = kAngleSlack + e_phi;
+    // Under δ the actual φ is within δ_φ of φ_o: x within δ_φ more.
+    const double slack = sensing_.delta_phi > 0.0
+                             ? std::nextafter(kAngleSlack + e_phi + sensing_.delta_phi, kInfinity)
+                             : kAngleSlack + e_phi;
     // The copy nearest to 0, for the report.
     const double mid = 0.5 * (lo + hi);
     const double shift = -kTwoPi * std::nearbyint(mid / kTwoPi);

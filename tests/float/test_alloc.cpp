@@ -91,6 +91,7 @@ TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
   ContactEstimator bs = *ContactEstimator::create(t, kLeftWall, noisy).estimator;
   ContactEstimator as = *ContactEstimator::create(t, kRightSide, noisy).estimator;
   const ContactIdentifier id = *ContactIdentifier::create(t).identifier;
+  const ContactIdentifier id_s = *ContactIdentifier::create(t, noisy).identifier;
   std::vector<ContactVerdict> verdicts(id.size());
   const Config good_b{-0.11, -1.0, 0.0};
   const Config good_a{0.15, -2.0, -0.001};
@@ -133,6 +134,7 @@ TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
             arc.item().face.edge_d + arc.arc().arc.alpha_start.value;
     // Identification, the non-allocating entry point and one contact.
     const IdentifySummary s = id.identify(good_b, verdicts);
+    sink += static_cast<double>(id_s.identify(good_a, verdicts).compatible);
     sink += static_cast<double>(s.compatible) + id.classify(3, good_a).amount;
     // The exact reduction of an input angle, also inside identification.
     sink += reduce_two_pi(1e300).value + reduce_two_pi(-1e10).err;

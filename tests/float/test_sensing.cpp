@@ -30,6 +30,7 @@
 #include "gur/fast/contact_edge.hpp"
 #include "gur/fast/contact_vertex.hpp"
 #include "gur/fast/estimator.hpp"
+#include "gur/fast/identify.hpp"
 #include "gur/fast/sensing.hpp"
 #include "gur/fast/task.hpp"
 #include "task_gen.hpp"
@@ -409,4 +410,74 @@ TEST_CASE(
       }
     }
   }
+}
+
+namespace {
+
+// A physically realized actual contact (the vertex strictly inside the
+// actual edge, the wedge on the free side), as tests/float/test_identify.cpp.
+bool realize_free(const Task& t, const Task& actual, const Contact& c, std::mt19937_64& g,
+                  RealizedContact& out) {
+  for (int k = 0; k < 24; ++k) {
+    const double phi = k < 12 ? (2 * u01(g) - 1) * 0.2 : (2 * u01(g) - 1) * M_PI;
+    out = realize_contact(t, actual, c, phi, 0.02 + 0.96 * u01(g));
+    if (out.ok && out.free_side) return true;
+  }
+  return false;
+}
+
+bool same_verdict(const ContactVerdict& a, const ContactVerdict& b) {
+  auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  return a.contact == b.contact && a.verdict == b.verdict && a.test == b.test &&
+         bits(a.amount) == bits(b.amount) && bits(a.threshold) == bits(b.threshold) &&
+         a.region == b.region && bits(a.distance.value) == bits(b.distance.value) &&
+         bits(a.distance.err) == bits(b.distance.err) && a.range == b.range &&
+         bits(a.range_hull.lo) == bits(b.range_hull.lo) &&
+         bits(a.range_hull.hi) == bits(b.range_hull.hi) && a.free_side == b.free_side &&
+         bits(a.required.lo) == bits(b.required.lo) && bits(a.required.hi) == bits(b.required.hi);
+}
+
+}  // namespace
+
+TEST_CASE("sensing: identification refuses a bad delta and is today's at delta = 0", "[sensing]") {
+  const Task t = default_task();
+  const IdentifierCreated bad = ContactIdentifier::create(t, EstimatorOptions{{0.0, 2.0}});
+  CHECK_FALSE(bad);
+  CHECK(bad.error == EstimatorError::invalid_sensing);
+  const ContactIdentifier a = *ContactIdentifier::create(t).identifier;
+  const ContactIdentifier b =
+      *ContactIdentifier::create(t, EstimatorOptions{{-0.0, 0.0}}).identifier;
+  std::mt19937_64 g(9);
+  for (int i = 0; i < 300; ++i) {
+    const Config c{(2 * u01(g) - 1) * 12, -20 * u01(g), (2 * u01(g) - 1) * 0.3};
+    const std::vector<ContactVerdict> va = a.identify(c);
+    const std::vector<ContactVerdict> vb = b.identify(c);
+    REQUIRE(va.size() == vb.size());
+    for (std::size_t k = 0; k < va.size(); ++k) REQUIRE(same_verdict(va[k], vb[k]));
+  }
+}
+
+TEST_CASE("sensing: identification never excludes the actual contact read within delta",
+          "[sensing][identify]") {
+  rc::prop(
+      "with readings anywhere within delta of a physically realized actual contact, "
+      "identification built with delta never excludes that contact",
+      [](std::uint64_t seed) {
+        const Task t = *rc::gen::arbitrary<bool>() ? default_task() : *gur::testing::valid_task();
+        std::mt19937_64 g(seed);
+        const ActualTask a = draw_actual_task(t, g);
+        const std::vector<Contact> all = enumerate_contacts(t);
+        const Contact c = all[g() % all.size()];
+        RealizedContact r;
+        RC_PRE(realize_free(t, a.task, c, g, r));
+        const ContactFeatures f = contact_features(t, c);
+        RC_PRE(f.vertex.eps > 0.0 || f.edge.eps > 0.0);
+        const SensingTolerance s = draw_sensing(g, *rc::gen::inRange(1, 4));
+        const ContactIdentifier id = *ContactIdentifier::create(t, EstimatorOptions{s}).identifier;
+        const Config co = within(r.c, s, g);
+        for (const ContactVerdict& x : id.identify(co)) {
+          RC_LOG() << explain(x) << "\n";
+          if (x.contact == c) RC_ASSERT(x.verdict != Compatibility::excluded);
+        }
+      });
 }

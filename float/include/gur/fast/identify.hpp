@@ -34,6 +34,13 @@
 // the actual vertex on the interior of the actual edge, A locally on the
 // free side — is never excluded (tests/float/test_identify*.cpp).
 //
+// Under a sensing tolerance δ (SPEC §6; create(task, EstimatorOptions{δ})),
+// the first two tests use the estimator's grown disks (docs/estimator.md,
+// "Sensing tolerance": V_v^δ, the grown endpoint disks, R_β dilated by δ_φ
+// for type-A), and the free-side test widens its angular slack by δ_φ (the
+// wedge and the contact edge turn with φ). δ = 0 is today's identification
+// bit for bit.
+//
 // identify(c_o, span) is noexcept and allocates nothing; the ContactIdentifier
 // is built once per task (it validates the task and allocates).
 #pragma once
@@ -138,9 +145,11 @@ struct IdentifierCreated;
 /// The identification of a task's basic contacts, prepared once.
 class ContactIdentifier {
  public:
-  /// Validates the task (errors: invalid_task) and prepares every basic
-  /// contact (enumerate_contacts order).
-  static IdentifierCreated create(const Task& task);
+  /// Validates the options (invalid_sensing) and the task (invalid_task)
+  /// and prepares every basic contact (enumerate_contacts order).
+  static IdentifierCreated create(const Task& task, const EstimatorOptions& options = {});
+  /// The sensing tolerance it was built with.
+  const SensingTolerance& sensing() const noexcept { return sensing_; }
 
   /// The basic contacts, in enumerate_contacts(task) order.
   std::span<const Contact> contacts() const noexcept { return contacts_; }
@@ -176,6 +185,8 @@ class ContactIdentifier {
     /// +1 for type-B (the vertex polygon A turns with φ), −1 for type-A
     /// (the edge polygon A turns).
     double phi_sign = 1.0;
+    /// The grown disks under the sensing tolerance (inactive at δ = 0).
+    SensedRadii sensed;
   };
   std::span<const Entry> entries() const noexcept { return entries_; }
 
@@ -185,6 +196,7 @@ class ContactIdentifier {
 
   std::vector<Contact> contacts_;
   std::vector<Entry> entries_;
+  SensingTolerance sensing_;
 };
 
 struct IdentifierCreated {
