@@ -324,7 +324,10 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("sensing: soundness under noise on the default task, every kind of delta", "[sensing]") {
+TEST_CASE(
+    "sensing: on the default task readings within delta of actual contacts are never "
+    "rejected and keep the actual vertex and beta in the regions, every kind of delta",
+    "[sensing]") {
   const Task def = default_task();
   for (int kind = 0; kind < 4; ++kind) {
     int failures = 0;
@@ -343,7 +346,10 @@ TEST_CASE("sensing: soundness under noise on the default task, every kind of del
   }
 }
 
-TEST_CASE("sensing: soundness under noise on random tasks", "[sensing]") {
+TEST_CASE(
+    "sensing: on random tasks readings within delta of actual contacts are never rejected "
+    "and keep the actual vertex and beta in the regions",
+    "[sensing]") {
   rc::prop(
       "readings anywhere within delta of actual contacts are never rejected as inconsistent; "
       "the actual vertex stays in the region and the actual beta in R_beta; observe() is "
@@ -356,8 +362,10 @@ TEST_CASE("sensing: soundness under noise on random tasks", "[sensing]") {
       });
 }
 
-TEST_CASE("sensing: a delta so large that nothing shrinks gives the whole V_v^delta and R_beta",
-          "[sensing]") {
+TEST_CASE(
+    "sensing: a delta_phi so large that nothing shrinks leaves a type-A R_beta at "
+    "[-beta_max, beta_max]",
+    "[sensing]") {
   // δ_φ large on a type-A contact: every β of [−β_max, β_max] is within δ_φ
   // of a deviation the disks admit, so R_β stays [−β_max, β_max].
   const Task t = default_task();
