@@ -86,7 +86,12 @@ TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
   ContactEstimator face = make(t, kBottomV1);
   ContactEstimator first = make(t, kRightWall);
   ContactEstimator second = make(t, Contact{ContactType::A, 3, 1, 0});
+  // The same contacts under a sensing tolerance (SPEC §6): its path too.
+  const EstimatorOptions noisy{{2e-3, 5e-6}};
+  ContactEstimator bs = *ContactEstimator::create(t, kLeftWall, noisy).estimator;
+  ContactEstimator as = *ContactEstimator::create(t, kRightSide, noisy).estimator;
   const ContactIdentifier id = *ContactIdentifier::create(t).identifier;
+  const ContactIdentifier id_s = *ContactIdentifier::create(t, noisy).identifier;
   std::vector<ContactVerdict> verdicts(id.size());
   const Config good_b{-0.11, -1.0, 0.0};
   const Config good_a{0.15, -2.0, -0.001};
@@ -106,6 +111,9 @@ TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
       sink += b.evaluate(c).state.beta_e.value;
     }
     statuses += static_cast<int>(face.observe({0.0, -15.0, -0.02}));
+    statuses += static_cast<int>(bs.observe(good_b)) + static_cast<int>(as.observe(good_a));
+    for (const Config& c : bad) statuses += static_cast<int>(as.observe(c));
+    sink += bs.evaluate(good_b).state.beta_e.value + as.evaluate(good_a).state.beta_e.value;
     for (const ContactEstimator* e : {&b, &a, &face}) {
       sink += e->beta_max().value.value + e->beta_m().value + e->beta_M().value +
               e->beta_e().value + e->vertex_estimate().p.x + e->vertex_estimate_T().h.value +
@@ -126,12 +134,15 @@ TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
             arc.item().face.edge_d + arc.arc().arc.alpha_start.value;
     // Identification, the non-allocating entry point and one contact.
     const IdentifySummary s = id.identify(good_b, verdicts);
+    sink += static_cast<double>(id_s.identify(good_a, verdicts).compatible);
     sink += static_cast<double>(s.compatible) + id.classify(3, good_a).amount;
     // The exact reduction of an input angle, also inside identification.
     sink += reduce_two_pi(1e300).value + reduce_two_pi(-1e10).err;
     statuses += static_cast<int>(id.classify(3, {0.15, -2.0, 1e10}).verdict);
     b.reset();
     a.reset();
+    bs.reset();
+    as.reset();
     face.reset();
   }
   const std::size_t after = g_allocations.load();
