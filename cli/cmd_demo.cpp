@@ -10,6 +10,9 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <numbers>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "commands.hpp"
@@ -17,6 +20,7 @@
 #include "format.hpp"
 #include "gur/fast/actual.hpp"
 #include "gur/fast/estimator.hpp"
+#include "gur/io/query.hpp"
 #include "options.hpp"
 
 namespace gur::cli {
@@ -33,7 +37,30 @@ using gur::fast::Vec2;
 struct DemoOptions {
   std::uint64_t seed = 1;
   int steps = 8;
+  std::string sensing;
   bool json = false;
+};
+
+// Reading errors within a sensing tolerance δ (docs/spec.md §6): a position
+// offset uniform in the disk of radius δ_p and an angle offset uniform in
+// [−δ_φ, δ_φ], from a generator seeded by --seed, so that a run is a
+// function of its options.
+class ReadingNoise {
+ public:
+  ReadingNoise(gur::fast::SensingTolerance d, std::uint64_t seed)
+      : d_(d), rng_(seed ^ 0x5e45'1e9a'0d3c'c0deULL) {}
+  Config read(const Config& actual) {
+    if (gur::fast::is_zero(d_)) return actual;
+    const double r = d_.delta_p * std::sqrt(uniform());
+    const double a = 2.0 * std::numbers::pi * uniform();
+    const double dphi = d_.delta_phi * (2.0 * uniform() - 1.0);
+    return {actual.x + r * std::cos(a), actual.y + r * std::sin(a), actual.phi + dphi};
+  }
+
+ private:
+  double uniform() { return static_cast<double>(rng_() >> 11) * 0x1p-53; }
+  gur::fast::SensingTolerance d_;
+  std::mt19937_64 rng_;
 };
 
 // One contact followed during the insertion: which basic contact, and how
@@ -103,10 +130,11 @@ double mean(const std::vector<StepRecord>& s, double StepRecord::*f, std::size_t
 }
 
 TrackRecord run_track(const Task& nominal, const Task& actual, const Track& tr, int steps,
+                      const gur::fast::SensingTolerance& sensing, ReadingNoise& noise,
                       int& step_counter) {
   TrackRecord rec;
   rec.track = &tr;
-  auto created = ContactEstimator::create(nominal, tr.contact);
+  auto created = ContactEstimator::create(nominal, tr.contact, {sensing});
   ContactEstimator& est = *created.estimator;
   rec.beta_max = est.beta_max().value.value;
   rec.beta_actual = gur::fast::actual_beta(nominal, actual, tr.contact);
@@ -119,7 +147,9 @@ TrackRecord run_track(const Task& nominal, const Task& actual, const Track& tr, 
         gur::fast::realize_contact(nominal, actual, tr.contact, tilt(step_counter), t);
     StepRecord r;
     r.step = ++step_counter;
-    r.c = real.c;
+    // What the robot reads: the actual configuration within δ.
+    const Config reading = noise.read(real.c);
+    r.c = reading;
     // Prediction: how far the observed contact is from the C-face the
     // estimator would have commanded before this observation.
     r.predict_nominal =
@@ -131,11 +161,11 @@ TrackRecord run_track(const Task& nominal, const Task& actual, const Track& tr, 
     // The nominal contact vertex placed at the observation, against the actual one.
     const Vec2 v_nominal =
         tr.contact.type == ContactType::B
-            ? gur::fast::place(real.c, nominal.moving.vertices[tr.contact.vertex])
+            ? gur::fast::place(reading, nominal.moving.vertices[tr.contact.vertex])
             : nominal.statics[tr.contact.object].vertices[tr.contact.vertex];
     r.vertex_err_nominal = gur::fast::norm(v_nominal - real.vertex_W);
 
-    const auto status = est.observe(real.c);
+    const auto status = est.observe(reading);
     r.status = gur::fast::to_string(status);
     const auto& range = est.beta_range();
     r.beta_width = range.outer.empty() ? 0.0 : range.outer.hi() - range.outer.lo();
@@ -157,6 +187,22 @@ int run_demo(const DemoOptions& o) {
     std::cerr << "gur demo: --steps must be between 1 and 10000, got " << o.steps << '\n';
     return kExitBadInput;
   }
+  gur::fast::SensingTolerance sensing;
+  if (!o.sensing.empty()) {
+    std::vector<double> dp;
+    if (!parse_number_list(o.sensing, 2, dp)) {
+      std::cerr << "gur demo: --sensing expects DELTA_P,DELTA_PHI (mm and radians), got \""
+                << o.sensing << "\"\n";
+      return kExitBadInput;
+    }
+    sensing = {dp[0], dp[1]};
+    std::string key;
+    if (const std::string why = gur::io::sensing_refusal(sensing, key); !why.empty()) {
+      std::cerr << "gur demo: --sensing (" << key << "): " << why << '\n';
+      return kExitBadInput;
+    }
+  }
+  ReadingNoise noise(sensing, o.seed);
   const Task nominal = gur::fast::default_task();
   const gur::fast::ActualTask actual = gur::fast::draw_actual_task(nominal, o.seed);
   const auto check = gur::fast::check_tolerances(nominal, actual.task);
@@ -164,7 +210,7 @@ int run_demo(const DemoOptions& o) {
   std::vector<TrackRecord> records;
   int counter = 0;
   for (const Track& tr : kTracks)
-    records.push_back(run_track(nominal, actual.task, tr, o.steps, counter));
+    records.push_back(run_track(nominal, actual.task, tr, o.steps, sensing, noise, counter));
 
   bool all_sound = true;
   for (const auto& r : records) {
@@ -197,6 +243,8 @@ int run_demo(const DemoOptions& o) {
                         {"steps", steps}});
     }
     std::cout << OJson{{"seed", o.seed},
+                       {"sensing",
+                        {{"delta_p", sensing.delta_p}, {"delta_phi", sensing.delta_phi}}},
                        {"actual_vertex_ratio", check.vertex_ratio},
                        {"actual_length_ratio", check.length_ratio},
                        {"tracks", tracks},
@@ -214,6 +262,12 @@ int run_demo(const DemoOptions& o) {
       100 * check.vertex_ratio, 100 * check.length_ratio);
   std::cout << "units: lengths in mm, angles in mrad; 'nominal' = no estimation, 'est' = "
                "gur's estimate\n";
+  if (!gur::fast::is_zero(sensing)) {
+    std::cout << strf(
+        "readings within the sensing tolerance delta_p = %g mm, delta_phi = %g mrad of the actual "
+        "configuration (uniform; the estimators take that tolerance)\n",
+        sensing.delta_p, 1e3 * sensing.delta_phi);
+  }
   for (const auto& r : records) {
     std::cout << "\n[" << r.track->phase << "] " << gur::fast::label(r.track->contact) << ": "
               << r.track->what << "\n";
@@ -275,6 +329,10 @@ Command add_demo(CLI::App& parent) {
   cmd->add_option("--steps", o->steps, "Observations per contact")
       ->check(int_within(1, 10000))
       ->capture_default_str();
+  cmd->add_option("--sensing", o->sensing,
+                  "Read each configuration with an error within the sensing tolerance "
+                  "DELTA_P,DELTA_PHI (mm, radians below pi/2; docs/spec.md section 6), which the "
+                  "estimators take; soundness is still checked at every step. Default 0,0");
   add_json_flag(*cmd, o->json);
   return {cmd, [o] { return run_demo(*o); }};
 }

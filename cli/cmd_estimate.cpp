@@ -15,6 +15,7 @@
 #include "gur/io/json.hpp"
 #include "gur/io/query.hpp"
 #include "gur/io/text.hpp"
+#include "options.hpp"
 
 namespace gur::cli {
 
@@ -27,6 +28,7 @@ struct EstimateOptions {
   std::string task;
   std::string contact;
   std::string observations;
+  std::string sensing;
   bool json = false;
 };
 
@@ -64,8 +66,21 @@ int run_estimate(const EstimateOptions& o) {
     contact_json = o.contact;  // try it as a label
   }
   gur::io::Json body = {{"contact", contact_json}, {"observations", gur::io::Json::array()}};
+  if (!o.sensing.empty()) {
+    std::vector<double> dp;
+    if (!parse_number_list(o.sensing, 2, dp)) {
+      std::cerr
+          << "gur estimate: --sensing expects DELTA_P,DELTA_PHI (a length and radians), got \""
+          << o.sensing << "\"\n";
+      return kExitBadInput;
+    }
+    body["sensing"] = {{"delta_p", dp[0]}, {"delta_phi", dp[1]}};
+  }
   const auto q0 = gur::io::estimate_query_from_json(body, loaded->task, ds, "");
-  for (Diagnostic& d : ds) d.path = d.path == "contact" ? "--contact" : d.path;
+  for (Diagnostic& d : ds) {
+    if (d.path == "contact") d.path = "--contact";
+    if (d.path.rfind("sensing", 0) == 0) d.path = "--sensing (" + d.path.substr(8) + ")";
+  }
   auto obs = read_observations(o.observations, ds);
   if (!q0 || !obs) {
     print_diagnostics(std::cerr, "gur estimate", ds);
@@ -88,6 +103,14 @@ int run_estimate(const EstimateOptions& o) {
             << ") of task \"" << loaded->task.name
             << "\"; beta_max = " << cell(a["beta_max"], "%.6g") << " rad ("
             << a["beta_max_case"].get<std::string>() << ")\n";
+  const auto& sensing = a["sensing"];
+  if (q.sensing.delta_p != 0.0 || q.sensing.delta_phi != 0.0) {
+    std::cout << "sensing tolerance: delta_p = " << cell(sensing["delta_p"], "%.6g")
+              << ", delta_phi = " << cell(sensing["delta_phi"], "%.6g")
+              << " rad; grown disks: contact vertex " << cell(sensing["vertex_eps"], "%.6g")
+              << ", edge endpoints " << cell(sensing["endpoint_eps"][0], "%.6g") << " and "
+              << cell(sensing["endpoint_eps"][1], "%.6g") << "\n";
+  }
   std::cout << strf("%5s %-20s %11s %11s %11s %11s %11s %11s %11s %9s %11s %11s\n", "step",
                     "status", "x", "y", "phi", "beta_m", "beta_M", "beta_e", "vertex_x", "vertex_y",
                     "radius", "d_f");
@@ -108,6 +131,7 @@ int run_estimate(const EstimateOptions& o) {
   const auto& steps = a["steps"];
   std::size_t accepted = steps.empty() ? 0 : steps.back()["accepted"].get<std::size_t>();
   std::cout << accepted << " of " << steps.size() << " observations accepted\n";
+  if (sensing.contains("note")) std::cout << sensing["note"].get<std::string>() << '\n';
   return kExitOk;
 }
 
@@ -128,6 +152,10 @@ Command add_estimate(CLI::App& parent) {
                   "CSV file of observed configurations, one x,y,phi per line (phi in radians; "
                   "'#' comments and an x,y,phi header allowed)")
       ->required();
+  cmd->add_option("--sensing", o->sensing,
+                  "The sensing tolerance DELTA_P,DELTA_PHI (docs/spec.md section 6): each reading "
+                  "within DELTA_P (task units) and DELTA_PHI (radians, below pi/2) of the actual "
+                  "configuration; default 0,0 (exact readings)");
   add_json_flag(*cmd, o->json);
   return {cmd, [o] { return run_estimate(*o); }};
 }

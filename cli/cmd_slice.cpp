@@ -21,6 +21,7 @@
 #include "format.hpp"
 #include "gur/fast/slice.hpp"
 #include "gur/io/text.hpp"
+#include "options.hpp"
 #include "output.hpp"
 #include "slice_view.hpp"
 
@@ -105,31 +106,12 @@ std::string status_of(const gur::compare::SliceReport& r, const gur::fast::Slice
 }
 #endif
 
-// "a,b,…" as exactly n finite numbers (JSON's number grammar,
-// gur::io::parse_number).
-bool parse_numbers(const std::string& text, std::size_t n, std::vector<double>& out) {
-  out.clear();
-  std::size_t pos = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', pos);
-    const std::string_view item = std::string_view(text).substr(
-        pos, comma == std::string::npos ? std::string::npos : comma - pos);
-    double v = 0;
-    if (out.size() == n || gur::io::parse_number(item, v) != gur::io::NumberError::none) {
-      return false;
-    }
-    out.push_back(v);
-    if (comma == std::string::npos) return out.size() == n;
-    pos = comma + 1;
-  }
-}
-
 // The drawing options from --view and --at; false (with a message) when
 // either is malformed.
 bool draw_options(const SliceOptions& o, DrawOptions& d) {
   std::vector<double> xs;
   if (!o.view.empty()) {
-    if (!parse_numbers(o.view, 4, xs) || !(xs[2] > xs[0]) || !(xs[3] > xs[1])) {
+    if (!parse_number_list(o.view, 4, xs) || !(xs[2] > xs[0]) || !(xs[3] > xs[1])) {
       std::cerr << "gur slice: --view expects x0,y0,x1,y1 with x0 < x1 and y0 < y1, got \""
                 << o.view << "\"\n";
       return false;
@@ -138,7 +120,7 @@ bool draw_options(const SliceOptions& o, DrawOptions& d) {
     d.view_x0 = xs[0], d.view_y0 = xs[1], d.view_x1 = xs[2], d.view_y1 = xs[3];
   }
   if (!o.at.empty()) {
-    if (!parse_numbers(o.at, 2, xs)) {
+    if (!parse_number_list(o.at, 2, xs)) {
       std::cerr << "gur slice: --at expects x,y, got \"" << o.at << "\"\n";
       return false;
     }

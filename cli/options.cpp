@@ -104,6 +104,21 @@ void harden(CLI::App& app) {
 
 void harden_options(CLI::App& app) { harden(app); }
 
+bool parse_number_list(std::string_view text, std::size_t n, std::vector<double>& out) {
+  out.clear();
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', pos);
+    const std::string_view item =
+        text.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos);
+    double v = 0;
+    if (out.size() == n || gur::io::parse_number(item, v) != NumberError::none) return false;
+    out.push_back(v);
+    if (comma == std::string_view::npos) return out.size() == n;
+    pos = comma + 1;
+  }
+}
+
 CLI::Validator at_most(std::uint64_t max) {
   return CLI::Validator(
       [max](std::string& s) -> std::string {

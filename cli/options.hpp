@@ -5,7 +5,10 @@
 // floats, a long-double rounding), and takes an empty value as 0.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <string_view>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -22,6 +25,10 @@ namespace gur::cli {
 /// handed to CLI11 as its exact hexadecimal form. Call after every option
 /// was declared.
 void harden_options(CLI::App& app);
+
+/// "a,b,…" as exactly n JSON numbers (gur::io::parse_number) separated by
+/// commas, nothing more: the value of --view, --at, --sensing.
+bool parse_number_list(std::string_view text, std::size_t n, std::vector<double>& out);
 
 /// A check of an unsigned option: at most `max`, and within [lo, hi].
 CLI::Validator at_most(std::uint64_t max);

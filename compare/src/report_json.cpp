@@ -395,7 +395,8 @@ std::optional<Report> report_from_json(std::string_view text, std::string& error
 }
 
 std::string case_to_query(const Case& c, int indent) {
-  return gur::io::estimate_query_to_json(c.task, {c.contact, c.observations}).dump(indent);
+  return gur::io::estimate_query_to_json(c.task, {c.contact, c.observations, c.sensing})
+      .dump(indent);
 }
 
 std::string slice_case_to_query(const SliceCampaignCase& c, int indent) {
@@ -497,6 +498,7 @@ std::optional<Case> case_from_query(std::string_view text, std::string& error) {
   c.task = env->task;
   c.contact = q->contact;
   c.observations = q->observations;
+  c.sensing = q->sensing;
   return c;
 }
 

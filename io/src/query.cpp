@@ -109,8 +109,13 @@ std::optional<EstimateQuery> estimate_query_from_json(const Json& body, const gu
         "expected an object {\"contact\": …, \"observations\": […]}, got " + describe_value(body));
     return std::nullopt;
   }
-  check_object(body, base, {"contact", "observations"}, out);
+  check_object(body, base, {"contact", "observations", "sensing"}, out);
   EstimateQuery q;
+  if (body.contains("sensing")) {
+    if (const auto s = sensing_from_json(body.at("sensing"), out, path_key(base, "sensing"))) {
+      q.sensing = *s;
+    }
+  }
   if (!body.contains("contact")) {
     error(out, base, "missing_key", "missing required key \"contact\"");
   } else {
@@ -161,6 +166,61 @@ std::optional<EstimateQuery> estimate_query_from_json(const Json& body, const gu
   return q;
 }
 
+std::string sensing_refusal(const gur::fast::SensingTolerance& s, std::string& key) {
+  using gur::fast::SensingStatus;
+  const SensingStatus st = gur::fast::validate(s);
+  const bool p_bad =
+      !std::isfinite(s.delta_p) || s.delta_p < 0.0 || !gur::fast::in_observation_range(s.delta_p);
+  key = p_bad ? "delta_p" : "delta_phi";
+  switch (st) {
+    case SensingStatus::ok:
+      return {};
+    case SensingStatus::not_finite:
+      return "not a finite number";
+    case SensingStatus::negative:
+      return "negative: a sensing tolerance is a distance or an angle >= 0";
+    case SensingStatus::angle_too_large:
+      key = "delta_phi";
+      return "delta_phi must be below pi/2 (SPEC 6)";
+    case SensingStatus::out_of_range:
+      return "a non-zero value outside the observation range [2^-400, 2^500]";
+  }
+  return "refused";
+}
+
+std::optional<gur::fast::SensingTolerance> sensing_from_json(const Json& j,
+                                                             std::vector<Diagnostic>& out,
+                                                             const std::string& base) {
+  if (!j.is_object()) {
+    error(out, base, "wrong_type",
+          "expected {\"delta_p\": length, \"delta_phi\": radians}, got " + describe_value(j));
+    return std::nullopt;
+  }
+  const std::size_t before = out.size();
+  check_object(j, base, {"delta_p", "delta_phi"}, out);
+  gur::fast::SensingTolerance s;
+  for (const char* key : {"delta_p", "delta_phi"}) {
+    const std::string path = path_key(base, key);
+    if (!j.contains(key)) {
+      error(out, base, "missing_key", std::string("missing required key \"") + key + "\"");
+      continue;
+    }
+    const Json& v = j.at(key);
+    if (!v.is_number()) {
+      error(out, path, "wrong_type", "expected a number, got " + describe_value(v));
+      continue;
+    }
+    (std::string_view(key) == "delta_p" ? s.delta_p : s.delta_phi) = v.get<double>();
+  }
+  if (out.size() != before) return std::nullopt;
+  std::string key;
+  if (const std::string why = sensing_refusal(s, key); !why.empty()) {
+    error(out, path_key(base, key), "invalid_sensing", why);
+    return std::nullopt;
+  }
+  return s;
+}
+
 OrderedJson estimate_query_to_json(const gur::fast::Task& task, const EstimateQuery& q) {
   OrderedJson obs = OrderedJson::array();
   for (const gur::fast::Config& c : q.observations) obs.push_back({c.x, c.y, c.phi});
@@ -176,14 +236,17 @@ OrderedJson estimate_query_to_json(const gur::fast::Task& task, const EstimateQu
     ordered["object"] = q.contact.object;
     ordered["vertex"] = q.contact.vertex;
   }
-  return {{"task", OrderedJson::parse(task_to_json(task).dump())},
-          {"estimate", {{"contact", ordered}, {"observations", obs}}}};
+  OrderedJson body = {{"contact", ordered}, {"observations", obs}};
+  if (!gur::fast::is_zero(q.sensing)) {
+    body["sensing"] = {{"delta_p", q.sensing.delta_p}, {"delta_phi", q.sensing.delta_phi}};
+  }
+  return {{"task", OrderedJson::parse(task_to_json(task).dump())}, {"estimate", body}};
 }
 
 OrderedJson answer_estimate(const gur::fast::Task& task, const EstimateQuery& q) {
   using gur::fast::ContactEstimator;
   using gur::fast::ContactType;
-  auto created = ContactEstimator::create(task, q.contact);
+  auto created = ContactEstimator::create(task, q.contact, {q.sensing});
   if (!created) {
     return error_answer({{Severity::error, "estimate.contact", gur::fast::to_string(created.error),
                           created.message}});
@@ -193,8 +256,22 @@ OrderedJson answer_estimate(const gur::fast::Task& task, const EstimateQuery& q)
   const gur::fast::BetaMax& bm = est.beta_max();
 
   OrderedJson steps = OrderedJson::array();
+  // Whether some observation reduced anything: R_β below [−β_max, β_max],
+  // or the contact vertex region below its disk (the estimate off the
+  // nominal vertex: E(0) cut the disk).
+  bool reduced = false;
+  bool accepted = false;
   for (const gur::fast::Config& c : q.observations) {
     const auto status = est.observe(c);
+    if (status == gur::fast::EstimatorStatus::ok) {
+      accepted = true;
+      const auto& r = est.beta_range().outer;
+      const double bmax = bm.value.value;
+      const bool beta_full = !r.empty() && r.lo() <= -bmax && r.hi() >= bmax;
+      const bool vertex_full =
+          est.has_estimate() && est.vertex().estimate_case == gur::fast::EstimateCase::at_vertex;
+      reduced = reduced || !beta_full || !vertex_full;
+    }
     OrderedJson s;
     s["status"] = gur::fast::to_string(status);
     s["observation"] = {c.x, c.y, c.phi};
@@ -250,6 +327,23 @@ OrderedJson answer_estimate(const gur::fast::Task& task, const EstimateQuery& q)
   answer["beta_max_case"] = gur::fast::to_string(bm.kind);
   answer["beta_max_err"] = num(bm.value.err);
   answer["steps"] = std::move(steps);
+  const gur::fast::SensedRadii& sr = est.sensed_radii();
+  OrderedJson sensing = {{"delta_p", num(q.sensing.delta_p)},
+                         {"delta_phi", num(q.sensing.delta_phi)},
+                         {"vertex_eps", num(sr.active ? sr.eps_v : est.features().vertex.eps)},
+                         {"endpoint_eps",
+                          {num(sr.active ? sr.eps_a : est.features().edge.eps),
+                           num(sr.active ? sr.eps_b : est.features().edge.eps)}},
+                         {"nothing_shrinks", accepted && !reduced}};
+  if (accepted && !reduced) {
+    sensing["note"] = gur::fast::is_zero(q.sensing)
+                          ? "no accepted observation reduced R_beta or the contact vertex region"
+                          : "no accepted observation reduced R_beta or the contact vertex region: "
+                            "under this sensing tolerance the grown disks cover the whole "
+                            "manufacturing tolerance, so the readings are consistent but tell "
+                            "nothing new";
+  }
+  answer["sensing"] = std::move(sensing);
   return answer;
 }
 

@@ -129,6 +129,15 @@ def option_cases(exact, tmp):
             out.append(Case("options", f"{' '.join(pre)} {opt}={v} (out of range)",
                             pre + [f"{opt}={v}"], 2, stdin=stdin, stderr=re.escape(opt),
                             timeout=20))
+    obs = os.path.join(CLI_DATA, "observations.csv")
+    for v in ["", "1", "1,2,3", "-1,0", "0,-1", "0,1.5708", "nan,0", "0x1,0", "1e999,0", "1e-300,0",
+              "0,", ",0"]:
+        out.append(Case("options", f"estimate --sensing={v!r}",
+                        ["estimate", "--task", EXAMPLE, "--contact", "B:A.v0-B0.e5",
+                         "--observations", obs, f"--sensing={v}"], 2, stderr="--sensing",
+                        timeout=20))
+        out.append(Case("options", f"demo --sensing={v!r}", ["demo", f"--sensing={v}"], 2,
+                        stderr="--sensing", timeout=20))
     # The separate-argument form of a negative count.
     out.append(Case("options", "demo --steps -1 (two arguments)", ["demo", "--steps", "-1"], 2,
                     timeout=20))

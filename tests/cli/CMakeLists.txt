@@ -96,6 +96,25 @@ gur_cli_test("estimate names the bad CSV line" EXIT 2 STDERR "observations-bad\\
 gur_cli_test("estimate refuses an out-of-range contact" EXIT 2 STDERR "--contact.*out of range|does not exist"
   ARGS estimate --task ${example} --contact B:A.v9-B0.e5 --observations ${data}/observations.csv)
 
+# the sensing tolerance (docs/spec.md section 6)
+gur_cli_test("eval takes a sensing tolerance and reports the grown disks" EXIT 0
+  STDOUT ".sensing.:[{].delta_p.:0\\.002,.delta_phi.:1e-05,.vertex_eps.:0\\.0520505[0-9]*,.endpoint_eps.:.0\\.05,0\\.05.,.nothing_shrinks.:false"
+  ARGS eval --indent -1 --input ${data}/estimate-sensing.json)
+gur_cli_test("eval says when a sensing tolerance is so large that nothing shrinks" EXIT 0
+  STDOUT ".nothing_shrinks.:true,.note.:.no accepted observation reduced"
+  ARGS eval --indent -1 --input ${data}/estimate-sensing-saturated.json)
+gur_cli_test("eval refuses delta_phi of pi/2 or more at its path" EXIT 2
+  STDOUT ".path.:.estimate\\.sensing\\.delta_phi.*invalid_sensing"
+  ARGS eval --indent -1 --input ${data}/estimate-sensing-bad.json)
+gur_cli_test("estimate --sensing prints the grown disks" EXIT 0
+  STDOUT "sensing tolerance: delta_p = 0\\.002, delta_phi = 1e-05 rad; grown disks: contact vertex 0\\.0520505"
+  ARGS estimate --task ${example} --contact B:A.v0-B0.e5 --observations ${data}/observations.csv --sensing 0.002,1e-5)
+gur_cli_test("estimate --sensing refuses a negative delta naming it" EXIT 2
+  STDERR "--sensing .delta_p.: negative"
+  ARGS estimate --task ${example} --contact B:A.v0-B0.e5 --observations ${data}/observations.csv --sensing=-1,0)
+gur_cli_test("estimate --sensing refuses a malformed value" EXIT 2 STDERR "--sensing expects"
+  ARGS estimate --task ${example} --contact B:A.v0-B0.e5 --observations ${data}/observations.csv --sensing 0.002)
+
 # demo (the README's main job)
 gur_cli_test("demo --help" EXIT 0 STDOUT "--seed.*--steps" ARGS demo --help)
 gur_cli_test("demo shows the uncertainty shrinking, soundly" EXIT 0
@@ -107,6 +126,13 @@ endforeach()
 gur_cli_test("demo --json" EXIT 0 STDOUT ".seed.: 4.*.tracks.*.beta_width.*.cface_error_modified.*.sound.: true"
   ARGS demo --json --seed 4)
 gur_cli_test("demo refuses a bad --steps" EXIT 2 STDERR "--steps" ARGS demo --steps 0)
+foreach(seed 1 2 3)
+  gur_cli_test("demo --sensing is sound for seed ${seed}" EXIT 0
+    STDOUT "readings within the sensing tolerance delta_p = 0.002 mm.*soundness: every"
+    ARGS demo --seed ${seed} --steps 12 --sensing 0.002,2e-5)
+endforeach()
+gur_cli_test("demo --sensing refuses delta_phi of pi/2" EXIT 2 STDERR "--sensing .delta_phi."
+  ARGS demo --sensing 0,1.5708)
 
 # eval: the exact queries
 if(TARGET gur_exact)

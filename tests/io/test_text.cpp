@@ -9,7 +9,9 @@
 #include <limits>
 #include <string>
 
+#include "gur/fast/task.hpp"
 #include "gur/io/json.hpp"
+#include "gur/io/query.hpp"
 #include "gur/io/text.hpp"
 
 using gur::io::NumberError;
@@ -160,11 +162,11 @@ TEST_CASE("a task's name and units refuse control characters but tab and line fe
   };
   INFO(with_name("peg\tin\nhole \xC3\xA9").second);
   CHECK(with_name("peg\tin\nhole \xC3\xA9").first);
-  for (const std::string bad : {std::string("a\x1b[31m"), std::string("bell\x07"),
-                                std::string("cr\r"), std::string("del\x7f"),
-                                std::string("csi\xC2\x9B"
-                                            "2J"),
-                                std::string("nul\0x", 5)}) {
+  for (const std::string& bad : {std::string("a\x1b[31m"), std::string("bell\x07"),
+                                 std::string("cr\r"), std::string("del\x7f"),
+                                 std::string("csi\xC2\x9B"
+                                             "2J"),
+                                 std::string("nul\0x", 5)}) {
     INFO(bad);
     const auto [ok, code] = with_name(bad);
     CHECK_FALSE(ok);
@@ -172,4 +174,43 @@ TEST_CASE("a task's name and units refuse control characters but tab and line fe
   }
   CHECK(with_name(std::string(gur::io::kMaxLabelBytes, 'a')).first);
   CHECK(with_name(std::string(gur::io::kMaxLabelBytes + 1, 'a')).second == "too_large");
+}
+
+TEST_CASE("an estimate query's sensing tolerance round-trips and is refused at its path",
+          "[io][query]") {
+  const gur::fast::Task task = gur::fast::default_task();
+  gur::io::EstimateQuery q;
+  q.contact = *gur::fast::parse_label("B:A.v0-B0.e5");
+  q.observations = {{-0.23, -5, 0}};
+  q.sensing = {0.002, 1e-5};
+  const std::string text = gur::io::estimate_query_to_json(task, q).dump();
+  std::vector<gur::fast::Diagnostic> ds;
+  const auto env = gur::io::parse_query(text, ds);
+  REQUIRE(env.has_value());
+  const auto back = gur::io::estimate_query_from_json(env->body, env->task, ds, env->body_path);
+  REQUIRE(back.has_value());
+  CHECK(back->sensing == q.sensing);
+  // δ = 0 writes no "sensing" (the queries of before are unchanged).
+  q.sensing = {};
+  CHECK(gur::io::estimate_query_to_json(task, q).dump().find("sensing") == std::string::npos);
+
+  const auto refused = [&](const char* sensing) {
+    std::vector<gur::fast::Diagnostic> d;
+    const auto j = gur::io::Json::parse(std::string(R"({"contact": "B:A.v0-B0.e5",
+      "observations": [], "sensing": )") +
+                                        sensing + "}");
+    CHECK_FALSE(gur::io::estimate_query_from_json(j, task, d, "estimate").has_value());
+    return d.empty() ? std::string() : d.front().path + " " + d.front().code;
+  };
+  CHECK(refused(R"({"delta_p": -1, "delta_phi": 0})") ==
+        "estimate.sensing.delta_p invalid_sensing");
+  CHECK(refused(R"({"delta_p": 0, "delta_phi": 1.5708})") ==
+        "estimate.sensing.delta_phi invalid_sensing");
+  CHECK(refused(R"({"delta_p": 0})") == "estimate.sensing missing_key");
+  CHECK(refused(R"({"delta_p": 0, "delta_phi": 0, "delta": 1})") ==
+        "estimate.sensing.delta unknown_key");
+  CHECK(refused(R"({"delta_p": "1", "delta_phi": 0})") == "estimate.sensing.delta_p wrong_type");
+  CHECK(refused(R"([0, 0])") == "estimate.sensing wrong_type");
+  CHECK(refused(R"({"delta_p": 1e-300, "delta_phi": 0})") ==
+        "estimate.sensing.delta_p invalid_sensing");
 }

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "gur/fast/geometry.hpp"
+#include "gur/fast/sensing.hpp"
 #include "gur/fast/task.hpp"
 #include "gur/fast/validate.hpp"
 
@@ -51,11 +52,24 @@ struct QueryEnvelope {
 std::optional<QueryEnvelope> parse_query(std::string_view text,
                                          std::vector<gur::fast::Diagnostic>& out);
 
-/// The body of an "estimate" query.
+/// The body of an "estimate" query. `sensing`: the optional
+/// "sensing": {"delta_p": …, "delta_phi": …} (SPEC §6; absent: both 0).
 struct EstimateQuery {
   gur::fast::Contact contact;
   std::vector<gur::fast::Config> observations;
+  gur::fast::SensingTolerance sensing;
 };
+
+/// Reads a sensing tolerance {"delta_p": number, "delta_phi": number} at
+/// `base` (both keys required, no other), validated (gur::fast::validate:
+/// not negative, δ_φ < π/2, within the observation range); errors name the
+/// offending key.
+std::optional<gur::fast::SensingTolerance> sensing_from_json(
+    const nlohmann::json& j, std::vector<gur::fast::Diagnostic>& out, const std::string& base);
+
+/// The refusal of a sensing tolerance, for messages ("" when ok), and the
+/// key it concerns ("delta_p" or "delta_phi").
+std::string sensing_refusal(const gur::fast::SensingTolerance& s, std::string& key);
 std::optional<EstimateQuery> estimate_query_from_json(const nlohmann::json& body,
                                                       const gur::fast::Task& task,
                                                       std::vector<gur::fast::Diagnostic>& out,
