@@ -513,13 +513,12 @@ using namespace detail;
 // Public functions
 // ---------------------------------------------------------------------------
 
-namespace {
+namespace detail {
 
-PairBound pair_bound(const Obs& o, const Q2& end, mpfr_prec_t p) {
+PairBound pair_bound(const Obs& o, const Q2& end, const Q& rho, mpfr_prec_t p) {
   PairBound out;
   const Q2 e = o.b - o.a;
   const Q2 r = o.v - end;
-  const Q rho = o.eps_e + o.eps_v;
   const Q r2 = norm2(r);
   const Ival& eta = o.eta;
   const Ival rn = widen(sqrt(Ival(r2, p)), eta);
@@ -560,7 +559,7 @@ PairBound pair_bound(const Obs& o, const Q2& end, mpfr_prec_t p) {
   return out;
 }
 
-}  // namespace
+}  // namespace detail
 
 EdgeObservation edge_observation(const fast::ContactFeatures& f, const fast::Config& c_o,
                                  unsigned bits) {
@@ -569,10 +568,10 @@ EdgeObservation edge_observation(const fast::ContactFeatures& f, const fast::Con
   out.input = o.input;
   if (o.input != InputStatus::ok) return out;
   out.orientation = orientation(c_o.phi, bits);
-  out.a = pair_bound(o, o.a, o.prec);
-  out.b = pair_bound(o, o.b, o.prec);
+  const Q rho = o.eps_e + o.eps_v;
+  out.a = pair_bound(o, o.a, rho, o.prec);
+  out.b = pair_bound(o, o.b, rho, o.prec);
   if (!o.rot.exact) {
-    const Q rho = o.eps_e + o.eps_v;
     auto clear = [&](const Q2& end) {
       const Ival m = sqrt(Ival(norm2(o.v - end), o.prec)) - Ival(rho, o.prec);
       return (abs(m) - o.eta).positive();

@@ -101,6 +101,10 @@ class RangeState {
   Q2 sample_at_angle(const Ival& lo_excl, const Ival& hi_excl, int toward) const;
 };
 
+/// The pair constraint of (end, V) for the disk radii summing to rho, at φ_o
+/// (enclosures widened for the vertex displacement η).
+PairBound pair_bound(const Obs& o, const Q2& end, const Q& rho, mpfr_prec_t p);
+
 }  // namespace detail
 }  // namespace online
 }  // namespace gur::exact
