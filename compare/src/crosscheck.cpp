@@ -339,7 +339,9 @@ class Run {
     return t + "}";
   }
 
-  void range(const fa::BetaRange& fr, const ex::BetaRange& xr) {
+  // `verify`: the reference checked its ends against the definition (the
+  // δ = 0 reference does; the dilated one of SPEC §6 does not, sensing.hpp).
+  void range(const fa::BetaRange& fr, const ex::BetaRange& xr, bool verify = true) {
     decision(Quantity::range_kind, fr.kind() == fa::RangeKind::uncertain, xr.decided_at_phi,
              fa::to_string(fr.kind()), ex::to_string(xr.kind));
     if (xr.kind == ex::RangeKind::empty || fr.kind() == fa::RangeKind::empty) return;
@@ -349,7 +351,7 @@ class Run {
     value(Quantity::beta_M, fr.beta_M(), xr.beta_M);
     value(Quantity::beta_e, fr.beta_e(), xr.beta_e);
     value(Quantity::range_width, fr.width(), xr.width);
-    reference(xr.verified, "R_beta ends against the definition");
+    if (verify) reference(xr.verified, "R_beta ends against the definition");
   }
 
   void edge(const fa::EstimatedEdge& fe, const ex::EstimatedEdge& xe) {
@@ -687,7 +689,83 @@ class Run {
     }
     step_ = -1;
     if (c_.cspace) citem(task, f, f2, f3, est, *est2, *est3);
+    if (!fa::is_zero(c_.sensing) && f.type == fa::ContactType::A) sensed_range_a(f);
     if (c_.physical && !fa::is_zero(c_.sensing) && !sensed_certified_) sensed_physical(f);
+  }
+
+  // Type-A under the sensing tolerance (SPEC §6): the float estimator built
+  // with δ against ex::beta_range(ex::sensed_edge(f, δ)), the exact R_β of §6
+  // at the endpoint radii ε_a, ε_b one double above ε_e + ρ_a, ε_e + ρ_b
+  // (the float bounds hold for every radius in [ε̃ − excess, ε̃], which holds
+  // them), dilated by δ_φ. Per observation: the two pairs, and R_β after the
+  // observation wherever the float computed it (its region not certainly
+  // empty), along the observations the float accepted. The vertex region
+  // is certified in the float's model, the stadium of the larger radius
+  // (a superset of §6's hull of the two grown disks): against
+  // ex::contact_vertex with ε_e = max(ε_a, ε_b) (within [ε̃ − excess, ε̃]
+  // of the float's radius); with it and the exact β_e, the estimated edge
+  // (29)–(30). The modified C-face and the C-space objects under δ are not
+  // compared (docs/certification.md §5).
+  void sensed_range_a(const fa::ContactFeatures& f) {
+    fa::EstimatorCreated made =
+        fa::ContactEstimator::create(c_.task, c_.contact, fa::EstimatorOptions{c_.sensing});
+    if (!made) {
+      fail(Quantity::reference,
+           "the float estimator refused the sensing tolerance: " + made.message);
+      return;
+    }
+    fa::ContactEstimator& est = *made.estimator;
+    const fa::SensedRadii& sr = est.sensed_radii();
+    const ex::SensedEdge se = ex::sensed_edge(f, c_.sensing, bits_);
+    if (!sr.active || !se.active || se.eps_a > sr.eps_a || se.eps_b > sr.eps_b) {
+      fail(Quantity::reference,
+           strf("the exact grown radii (%.17g, %.17g) exceed the float's (%.17g, %.17g)", se.eps_a,
+                se.eps_b, sr.eps_a, sr.eps_b));
+      return;
+    }
+    // The float region's model: the stadium of the larger grown radius.
+    fa::ContactFeatures sup = f;
+    sup.edge.eps = std::max(se.eps_a, se.eps_b);
+    if (sup.edge.eps > sr.eps_e) {
+      fail(Quantity::reference,
+           strf("the exact region radius %.17g exceeds the float's %.17g", sup.edge.eps, sr.eps_e));
+      return;
+    }
+    std::vector<fa::Config> accepted;
+    for (std::size_t k = 0; k < c_.observations.size(); ++k) {
+      step_ = static_cast<int>(k);
+      const fa::Config& co = c_.observations[k];
+      fa::EstimatorStep fs;
+      est.observe(co, fs);
+      if (fs.input != fa::InputStatus::ok) continue;  // the δ = 0 pass certified the input
+      const ex::ContactVertex xv = ex::contact_vertex(sup, co, bits_);
+      if (xv.input != ex::InputStatus::ok) {
+        fail(Quantity::reference, "the reference refused the grown region's features");
+        return;
+      }
+      vertex(fs.state.vertex, xv, co);
+      fa::ObservedContact fo = fa::observe_contact(est.prepared(), co);
+      if (fo.input == fa::InputStatus::ok) {
+        // The observation as the estimator grows it (estimator.cpp).
+        fo.eps_e = sr.eps_e;
+        fo.edge_err = fa::mr::up(fo.edge_err + sr.excess);
+        const fa::EdgeObservation fe = fa::edge_observation(fo, sr.eps_a, sr.eps_b, sr.excess);
+        const ex::EdgeObservation xe = ex::edge_observation(se, co, bits_);
+        pair(fe.a, xe.a, xe.decided_at_phi);
+        pair(fe.b, xe.b, xe.decided_at_phi);
+      }
+      if (fs.region == fa::RegionKind::empty) continue;  // R_β not computed
+      std::vector<fa::Config> trial = accepted;
+      trial.push_back(co);
+      const ex::BetaRange xr = ex::beta_range(se, trial, bits_);
+      const bool ok = fs.status == fa::EstimatorStatus::ok;
+      range(ok ? est.beta_range() : fs.state.beta_range, xr, false);
+      if (ok && xv.kind != ex::RegionKind::empty && xr.kind == ex::RangeKind::nonempty) {
+        edge(est.edge(), ex::estimated_edge(f, co, xr.beta_e, xv.estimate, bits_));
+      }
+      if (ok) accepted.push_back(co);
+    }
+    step_ = -1;
   }
 
   // Soundness under the sensing tolerance (SPEC §6): the float estimator

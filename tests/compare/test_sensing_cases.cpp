@@ -91,3 +91,42 @@ TEST_CASE("sensing cases: the same case index gives the same delta and readings"
     }
   }
 }
+
+TEST_CASE(
+    "sensing cases: a type-A contact under delta has its pairs and R_beta certified against "
+    "the exact reference of SPEC §6 and its region against the larger radius's stadium, "
+    "besides the delta = 0 pass",
+    "[crosscheck][sensing]") {
+  auto checks = [](const cmp::CaseResult& r, cmp::Quantity q) {
+    return r.tally[static_cast<std::size_t>(q)].checks;
+  };
+  int cases = 0, more = 0;
+  std::uint64_t extra_outer = 0, extra_pairs = 0, extra_vertex = 0, extra_edge = 0;
+  for (std::uint64_t i = 0; i < 3000 && cases < 30; ++i) {
+    const cmp::Case c = cmp::generate(7, i);
+    if (fa::is_zero(c.sensing) || c.contact.type != fa::ContactType::A) continue;
+    ++cases;
+    cmp::Case c0 = c;
+    c0.sensing = {};
+    c0.physical.reset();
+    cmp::Case c1 = c;
+    c1.physical.reset();
+    const cmp::CaseResult r = cmp::cross_check(c1);
+    const cmp::CaseResult r0 = cmp::cross_check(c0);
+    INFO("case " << i);
+    CHECK_FALSE(r.failed());
+    CHECK(checks(r, cmp::Quantity::range_outer) >= checks(r0, cmp::Quantity::range_outer));
+    more += checks(r, cmp::Quantity::range_outer) > checks(r0, cmp::Quantity::range_outer);
+    extra_outer += checks(r, cmp::Quantity::range_outer) - checks(r0, cmp::Quantity::range_outer);
+    extra_pairs += checks(r, cmp::Quantity::pair_xi) - checks(r0, cmp::Quantity::pair_xi);
+    extra_vertex +=
+        checks(r, cmp::Quantity::vertex_estimate) - checks(r0, cmp::Quantity::vertex_estimate);
+    extra_edge += checks(r, cmp::Quantity::edge_psi_T) - checks(r0, cmp::Quantity::edge_psi_T);
+  }
+  CHECK(cases == 30);
+  CHECK(more > 20);
+  CHECK(extra_outer > 30);
+  CHECK(extra_pairs > 30);
+  CHECK(extra_vertex > 30);
+  CHECK(extra_edge > 20);
+}
