@@ -138,8 +138,9 @@ TEST_CASE("exact sensing: type-A R_beta under delta, a hand-worked case with the
   CHECK(holds(w.intervals[0].hi, 2.0 * std::asin(1.0 / 32), 1e-16));
 }
 
-TEST_CASE("exact sensing: the dilation method at delta = 0 is the exact R_beta; dilated sets grow",
-          "[exact][sensing]") {
+TEST_CASE(
+    "exact sensing: the dilation method at delta = 0 is the exact R_beta, and dilated sets grow",
+    "[exact][sensing]") {
   std::mt19937_64 g(11);
   auto u01 = [&] { return static_cast<double>(g() >> 11) * 0x1p-53; };
   int nonempty = 0;
