@@ -3,7 +3,8 @@
 // (zero, tiny, typical, large) from a stream of its own; a physical case
 // with δ ≠ 0 reads each realized contact anywhere within δ (the boundary
 // included) and is checked for soundness by the float estimator built with
-// δ, never failing; the 1 µm case that shows why δ is needed.
+// δ, never failing; a type-A case under δ certified against the exact
+// reference of SPEC §6 besides its δ = 0 pass.
 #include <catch2/catch.hpp>
 
 #include <cmath>

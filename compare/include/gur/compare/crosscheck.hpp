@@ -153,7 +153,10 @@ struct Case {
   /// cross-check of the δ = 0 path runs on the same readings (without the
   /// physical soundness rows: a reading within δ of a contact is not one),
   /// and the soundness rows are checked for the float estimator built with
-  /// δ, against the actual vertex and β of the realized contacts.
+  /// δ, against the actual vertex and β of the realized contacts. A type-B
+  /// contact is certified under δ at the grown radius; a type-A one also
+  /// has its pairs and R_β certified against the exact §6 reference and its
+  /// region and estimated edge in the float's model.
   fast::SensingTolerance sensing;
 };
 
