@@ -223,9 +223,12 @@ if(TARGET gur_exact)
   gur_cli_test("slice --max-seconds stops the exact slice with exit 1" EXIT 1
     STDERR "gur slice: stopped after [0-9.]+ s .--max-seconds 1e-09.: exact slice: deadline reached during candidates"
     ARGS slice --phi 0.05 --max-seconds 1e-9)
-  gur_cli_test("partition of a 40-vertex comb: progress lines after 2 s, then stopped at 3 s" EXIT 1
-    STDERR "gur partition: exact partition: [a-z -]+ .candidate contacts. [0-9]+/[0-9]+, [2-3]\\.[0-9] s.*gur partition: stopped after 3\\.[0-9] s .--max-seconds 3.: exact partition: deadline reached during"
-    ARGS partition ${data}/peg-comb-40.json --max-seconds 3)
+  # --max-seconds 6 leaves a stage boundary between 2 s and the deadline
+  # under AddressSanitizer too (its first check there comes after ~4 s); the
+  # times themselves are not asserted (timing goals live in benchmarks).
+  gur_cli_test("partition of a 40-vertex comb: a progress line after 2 s, then stopped by --max-seconds" EXIT 1
+    STDERR "gur partition: exact partition: [a-z -]+ .candidate contacts. [0-9]+/[0-9]+, [0-9.]+ s.*gur partition: stopped after [0-9.]+ s .--max-seconds 6.: exact partition: deadline reached during"
+    ARGS partition ${data}/peg-comb-40.json --max-seconds 6)
 endif()
 
 # certify: the slice and partition cross-check (docs/certification.md §7)
