@@ -693,6 +693,18 @@ class Run {
     if (c_.physical && !fa::is_zero(c_.sensing) && !sensed_certified_) sensed_physical(f);
   }
 
+  // The float estimator of the case under its sensing tolerance, or none
+  // (a reference failure recorded) when it refuses the tolerance.
+  std::optional<fa::ContactEstimator> sensed_estimator() {
+    fa::EstimatorCreated made =
+        fa::ContactEstimator::create(c_.task, c_.contact, fa::EstimatorOptions{c_.sensing});
+    if (!made) {
+      fail(Quantity::reference,
+           "the float estimator refused the sensing tolerance: " + made.message);
+    }
+    return std::move(made.estimator);
+  }
+
   // Type-A under the sensing tolerance (SPEC §6): the float estimator built
   // with δ against ex::beta_range(ex::sensed_edge(f, δ)), the exact R_β of §6
   // at the endpoint radii ε_a, ε_b one double above ε_e + ρ_a, ε_e + ρ_b
@@ -707,14 +719,9 @@ class Run {
   // (29)–(30). The modified C-face and the C-space objects under δ are not
   // compared (docs/certification.md §5).
   void sensed_range_a(const fa::ContactFeatures& f) {
-    fa::EstimatorCreated made =
-        fa::ContactEstimator::create(c_.task, c_.contact, fa::EstimatorOptions{c_.sensing});
-    if (!made) {
-      fail(Quantity::reference,
-           "the float estimator refused the sensing tolerance: " + made.message);
-      return;
-    }
-    fa::ContactEstimator& est = *made.estimator;
+    std::optional<fa::ContactEstimator> made = sensed_estimator();
+    if (!made) return;
+    fa::ContactEstimator& est = *made;
     const fa::SensedRadii& sr = est.sensed_radii();
     const ex::SensedEdge se = ex::sensed_edge(f, c_.sensing, bits_);
     if (!sr.active || !se.active || se.eps_a > sr.eps_a || se.eps_b > sr.eps_b) {
@@ -771,16 +778,12 @@ class Run {
   // Soundness under the sensing tolerance (SPEC §6): the float estimator
   // built with δ, fed the readings within δ of the realized contacts; per
   // observation the float halves of the soundness rows of physical() (the
-  // exact reference of §6 does not exist yet, docs/certification.md §5).
+  // exact rows under δ are sensed_range_a()'s and the type-B ones',
+  // docs/certification.md §5).
   void sensed_physical(const fa::ContactFeatures& f) {
-    fa::EstimatorCreated made =
-        fa::ContactEstimator::create(c_.task, c_.contact, fa::EstimatorOptions{c_.sensing});
-    if (!made) {
-      fail(Quantity::reference,
-           "the float estimator refused the sensing tolerance: " + made.message);
-      return;
-    }
-    fa::ContactEstimator& est = *made.estimator;
+    std::optional<fa::ContactEstimator> made = sensed_estimator();
+    if (!made) return;
+    fa::ContactEstimator& est = *made;
     const std::size_t n = std::min(c_.observations.size(), c_.physical->realized.size());
     for (std::size_t k = 0; k < n; ++k) {
       step_ = static_cast<int>(k);
