@@ -40,6 +40,7 @@ include(GurCompileOptions)
 include(GNUInstallDirs)
 
 add_subdirectory(float)
+add_subdirectory(motion)
 
 find_package(nlohmann_json 3.10 QUIET)
 if(nlohmann_json_FOUND)

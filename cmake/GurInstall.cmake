@@ -27,6 +27,8 @@ endfunction()
 
 gur_install_component(fast gur_fast ${PROJECT_SOURCE_DIR}/float/include)
 set(GUR_INSTALLED_COMPONENTS fast)
+gur_install_component(motion gur_motion ${PROJECT_SOURCE_DIR}/motion/include)
+list(APPEND GUR_INSTALLED_COMPONENTS motion)
 if(TARGET gur_io)
   gur_install_component(io gur_io ${PROJECT_SOURCE_DIR}/io/include)
   list(APPEND GUR_INSTALLED_COMPONENTS io)

@@ -1,0 +1,15 @@
+#include "gur/motion/plan.hpp"
+
+namespace gur::motion {
+
+const char* to_string(SegmentKind k) noexcept {
+  switch (k) {
+    case SegmentKind::free:
+      return "free";
+    case SegmentKind::carc:
+      return "carc";
+  }
+  return "free";
+}
+
+}  // namespace gur::motion
