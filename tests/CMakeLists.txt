@@ -35,6 +35,13 @@ function(gur_add_suite name dir)
 endfunction()
 
 gur_add_suite(gur_fast_tests float gur::fast)
+gur_add_suite(gur_motion_tests motion gur::motion gur::fast)
+# The no-allocation tests count through one replaced global allocator.
+foreach(suite gur_fast_tests gur_motion_tests)
+  if(TARGET ${suite})
+    target_sources(${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/counting_allocator.cpp)
+  endif()
+endforeach()
 if(TARGET gur_io)
   gur_add_suite(gur_io_tests io gur::io gur::fast)
 endif()

@@ -3,10 +3,8 @@
 // accessor, the C-edge and C-arc objects and identification's span entry
 // point.
 //
-// This translation unit replaces the global operator new and delete for the
-// whole gur_fast_tests program. The replacement only counts and forwards to
-// malloc/free (aligned forms to aligned_alloc/free), so every other test
-// behaves as with the default allocator.
+// The counting allocator is tests/support/counting_allocator.cpp, linked
+// into the whole gur_fast_tests program.
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -20,62 +18,19 @@
 #include "gur/fast/estimator.hpp"
 #include "gur/fast/identify.hpp"
 #include "gur/fast/task.hpp"
+#include "counting_allocator.hpp"
 #include "test_estimator_util.hpp"
-
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-
-void* counted(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-
-void* counted_aligned(std::size_t n, std::align_val_t al) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const std::size_t a = static_cast<std::size_t>(al);
-  const std::size_t size = (n + a - 1) / a * a;  // aligned_alloc wants a multiple
-  if (void* p = std::aligned_alloc(a, size == 0 ? a : size)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t n) { return counted(n); }
-void* operator new[](std::size_t n) { return counted(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  try {
-    return counted(n);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  try {
-    return counted(n);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new(std::size_t n, std::align_val_t a) { return counted_aligned(n, a); }
-void* operator new[](std::size_t n, std::align_val_t a) { return counted_aligned(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 using namespace gur::fast;
 using namespace estimator_test;
 
 TEST_CASE("the counting allocator counts", "[alloc]") {
-  const std::size_t before = g_allocations.load();
-  std::vector<int>* v = new std::vector<int>(100);
-  const std::size_t after = g_allocations.load();
-  delete v;
-  CHECK(after - before == 2);  // the vector object and its buffer
+  // A direct call of the global function (a new-expression may be elided).
+  const std::size_t before = gur_test::allocations();
+  void* p = ::operator new(64);
+  const std::size_t after = gur_test::allocations();
+  ::operator delete(p);
+  CHECK(after - before == 1);
 }
 
 TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
@@ -99,7 +54,7 @@ TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
   double sink = 0.0;
   int statuses = 0;
 
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = gur_test::allocations();
   for (int round = 0; round < 3; ++round) {
     statuses += static_cast<int>(b.observe(good_b));
     statuses += static_cast<int>(a.observe(good_a));
@@ -145,7 +100,7 @@ TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
     as.reset();
     face.reset();
   }
-  const std::size_t after = g_allocations.load();
+  const std::size_t after = gur_test::allocations();
 
   CHECK(after - before == 0);
   CHECK(statuses > 0);
@@ -170,7 +125,7 @@ TEST_CASE("long realized sequences allocate nothing, whether a pair narrows R_be
     }
     REQUIRE(obs.size() > 100);
     int narrowed = 0, kept = 0, accepted = 0;
-    const std::size_t before = g_allocations.load();
+    const std::size_t before = gur_test::allocations();
     for (const Config& co : obs) {
       const BetaSet old = e.beta_range().outer;
       accepted += e.observe(co) == EstimatorStatus::ok;
@@ -180,7 +135,7 @@ TEST_CASE("long realized sequences allocate nothing, whether a pair narrows R_be
         ++narrowed;
       }
     }
-    const std::size_t after = g_allocations.load();
+    const std::size_t after = gur_test::allocations();
     CHECK(after - before == 0);
     CHECK(accepted > 100);
     CHECK(narrowed > 0);

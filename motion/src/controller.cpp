@@ -1,0 +1,508 @@
+// The compliant-motion controller (motion/include/gur/motion/controller.hpp;
+// docs/execution.md, "The controller").
+#include "gur/motion/controller.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include "gur/fast/cspace.hpp"
+#include "gur/fast/validate.hpp"
+
+namespace gur::motion {
+
+namespace {
+
+using fast::Config;
+using fast::Contact;
+using fast::Vec2;
+
+constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
+bool finite(double v) noexcept { return std::isfinite(v); }
+bool finite(const Config& c) noexcept { return finite(c.x) && finite(c.y) && finite(c.phi); }
+bool finite(const Wrench& w) noexcept { return finite(w.fx) && finite(w.fy) && finite(w.tau); }
+
+using fast::cross;
+using fast::dot;
+
+/// A configuration difference in (x, y, L·φ).
+struct Vec3 {
+  double x = 0.0, y = 0.0, z = 0.0;
+};
+Vec3 scaled_delta(const Config& from, const Config& to, double L) noexcept {
+  return {to.x - from.x, to.y - from.y, L * (to.phi - from.phi)};
+}
+double norm(const Vec3& v) noexcept { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+double dot(const Vec3& a, const Vec3& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+/// Whether identification leaves a contact possible.
+bool possible(fast::Compatibility c) noexcept { return c != fast::Compatibility::excluded; }
+
+}  // namespace
+
+const char* to_string(ControlStatus s) noexcept {
+  switch (s) {
+    case ControlStatus::running: return "running";
+    case ControlStatus::switched: return "switched";
+    case ControlStatus::goal_reached: return "goal_reached";
+    case ControlStatus::unplanned_contact: return "unplanned_contact";
+    case ControlStatus::missed_transition: return "missed_transition";
+    case ControlStatus::lost_contact: return "lost_contact";
+    case ControlStatus::force_exceeded: return "force_exceeded";
+    case ControlStatus::timeout: return "timeout";
+    case ControlStatus::invalid_input: return "invalid_input";
+  }
+  return "invalid_input";
+}
+
+const char* to_string(ControllerError e) noexcept {
+  switch (e) {
+    case ControllerError::none: return "none";
+    case ControllerError::invalid_task: return "invalid_task";
+    case ControllerError::invalid_options: return "invalid_options";
+    case ControllerError::invalid_plan: return "invalid_plan";
+    case ControllerError::invalid_sensing: return "invalid_sensing";
+  }
+  return "invalid_options";
+}
+
+Wrench desired_wrench(Vec2 n, Vec2 p, Vec2 origin, const Config& motion, double f,
+                      double mu) noexcept {
+  const Vec2 r = p - origin;
+  // The contact point's velocity under the motion: v + φ̇ × r.
+  const Vec2 v{motion.x - motion.phi * r.y, motion.y + motion.phi * r.x};
+  const Vec2 tangent{-n.y, n.x};
+  const double slide = dot(v, tangent);
+  const double size = std::abs(motion.x) + std::abs(motion.y) + std::abs(motion.phi) * (std::abs(r.x) + std::abs(r.y));
+  Vec2 dir = n;
+  if (std::abs(slide) > 1e-12 * size && mu != 0.0) {
+    const double s = slide > 0.0 ? 1.0 : -1.0;
+    dir = n - (mu * s) * tangent;
+  }
+  const Vec2 force = f * dir;
+  return {force.x, force.y, cross(r, force)};
+}
+
+// ---------------------------------------------------------------------------
+// The controller's data
+// ---------------------------------------------------------------------------
+
+struct SegmentData {
+  SegmentKind kind = SegmentKind::free;
+  std::vector<std::size_t> face;        ///< estimators of the C-item's contacts
+  std::vector<std::size_t> ends;        ///< contacts that end it: edge_to and the next segment's, minus face
+  std::vector<std::size_t> next;        ///< the next segment's contacts
+  std::vector<std::size_t> candidates;  ///< face ∪ ends (what is classified)
+  std::size_t first = kNone;            ///< C-edge contacts of the C-arc (CArcEstimator)
+  std::size_t second = kNone;
+  std::optional<fast::CArcEstimator> arc;
+  Vec3 direction;  ///< unit n_i → n_g in (x, y, L·φ)
+  double span = 0.0;
+  bool last = false;
+};
+
+struct Controller::Impl {
+  fast::Task task;
+  Plan plan;
+  ControllerOptions opt;
+  double L = 1.0;
+  std::optional<fast::ContactIdentifier> identifier;
+  std::vector<Contact> contacts;
+  std::vector<std::size_t> identifier_index;  ///< per estimator: its index in identifier->contacts()
+  std::vector<fast::ContactEstimator> estimators;
+  std::vector<SegmentData> segments;
+  std::vector<fast::Compatibility> verdict;  ///< per estimator, this cycle
+
+  // --- state
+  std::uint32_t k = 0;
+  ControlStatus final_status = ControlStatus::running;
+  bool started = false;
+  double t0 = 0.0;
+  double t_prev = 0.0;
+  std::array<double, 3> integral{};
+  std::array<double, 3> previous{};
+  bool has_previous = false;
+  bool arc_dirty = true;
+
+  std::size_t index_of(const Contact& c) const noexcept {
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+      if (contacts[i] == c) return i;
+    }
+    return kNone;
+  }
+
+  void reset() noexcept {
+    for (auto& e : estimators) e.reset();
+    k = 0;
+    final_status = ControlStatus::running;
+    started = false;
+    t0 = t_prev = 0.0;
+    reset_pid();
+    arc_dirty = true;
+  }
+  void reset_pid() noexcept {
+    integral = {};
+    previous = {};
+    has_previous = false;
+  }
+
+  Command step(const Config& c, const Wrench& f, double t) noexcept;
+  void classify(const SegmentData& s, const Config& c) noexcept;
+  ControlStatus decide(const SegmentData& s, const Config& c, const Wrench& f, bool loaded) const noexcept;
+  bool carries_load(std::size_t i, const SegmentData& s, const Config& c, const Wrench& f) const noexcept;
+  Vec2 face_normal(std::size_t i, double phi) const noexcept;
+  Vec2 contact_point(std::size_t i, const Config& c) const noexcept;
+  void command(SegmentData& s, const Config& c, const Wrench& f, double dt, Command& out) noexcept;
+  Config tangent(SegmentData& s, const Config& c) noexcept;
+  Command finish(Command cmd, ControlStatus status) noexcept {
+    final_status = status;
+    cmd.status = status;
+    cmd.velocity = {};
+    cmd.tangential = {};
+    cmd.compliant = {};
+    cmd.segment = k;
+    return cmd;
+  }
+};
+
+// ---------------------------------------------------------------------------
+// Construction
+// ---------------------------------------------------------------------------
+
+namespace {
+
+ControllerCreated failure(ControllerError e, std::string message) {
+  ControllerCreated r;
+  r.error = e;
+  r.message = std::move(message);
+  return r;
+}
+
+/// The first option that is out of its range, or an empty string.
+std::string check_options(const ControllerOptions& o) {
+  struct Rule {
+    const char* name;
+    double value;
+    bool zero_ok;
+  };
+  const Rule rules[] = {
+      {"length", o.length, true},   {"speed", o.speed, false},
+      {"force", o.force, true},     {"mu", o.mu, true},
+      {"force_max", o.force_max, false}, {"contact_force", o.contact_force, false},
+      {"kp", o.kp, true},           {"ki", o.ki, true},
+      {"kd", o.kd, true},           {"kx", o.kx, true},
+      {"ky", o.ky, true},           {"kphi", o.kphi, true},
+      {"goal_tolerance", o.goal_tolerance, false}, {"overshoot", o.overshoot, true},
+      {"time_limit", o.time_limit, false},
+  };
+  for (const Rule& r : rules) {
+    if (!std::isfinite(r.value) || r.value < 0.0 || (!r.zero_ok && r.value == 0.0)) {
+      return std::string(r.name) + " must be finite and " + (r.zero_ok ? "≥ 0" : "> 0");
+    }
+  }
+  if (o.contact_force >= o.force_max) return "contact_force must be below force_max";
+  return {};
+}
+
+void append_unique(std::vector<std::size_t>& v, std::size_t i) {
+  if (i != kNone && std::find(v.begin(), v.end(), i) == v.end()) v.push_back(i);
+}
+
+}  // namespace
+
+ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan,
+                                     const ControllerOptions& options) {
+  if (std::string m = check_options(options); !m.empty()) {
+    return failure(ControllerError::invalid_options, m);
+  }
+  if (fast::validate(options.sensing) != fast::SensingStatus::ok) {
+    return failure(ControllerError::invalid_sensing, "the sensing tolerance is refused");
+  }
+  if (plan.segments.empty()) return failure(ControllerError::invalid_plan, "the plan has no segments");
+  auto impl = std::make_unique<Impl>();
+  impl->task = nominal;
+  impl->plan = plan;
+  impl->opt = options;
+  impl->L = options.length > 0.0 ? options.length : fast::characteristic_length(nominal.moving);
+  if (!(impl->L > 0.0)) return failure(ControllerError::invalid_task, "the moving polygon has no extent");
+
+  auto identifier = fast::ContactIdentifier::create(nominal, fast::EstimatorOptions{options.sensing});
+  if (!identifier) return failure(ControllerError::invalid_task, identifier.message);
+  impl->identifier.emplace(std::move(*identifier.identifier));
+
+  // Every distinct contact the plan names, in order of first appearance.
+  for (std::size_t s = 0; s < plan.segments.size(); ++s) {
+    const Segment& seg = plan.segments[s];
+    const std::string where = "segment " + std::to_string(s) + ": ";
+    if (seg.kind == SegmentKind::carc && seg.contacts.empty()) {
+      return failure(ControllerError::invalid_plan, where + "a carc needs the contacts of its C-item");
+    }
+    if (seg.kind == SegmentKind::free && !seg.contacts.empty()) {
+      return failure(ControllerError::invalid_plan, where + "a free segment has no contacts");
+    }
+    if (!finite(seg.n_i) || !finite(seg.n_g)) {
+      return failure(ControllerError::invalid_plan, where + "n_i and n_g must be finite");
+    }
+    for (const auto* list : {&seg.contacts, &seg.edge_from, &seg.edge_to}) {
+      for (const Contact& c : *list) {
+        if (!fast::in_range(nominal, c)) {
+          return failure(ControllerError::invalid_plan, where + "contact " + fast::label(c) + " is not in the task");
+        }
+        if (impl->index_of(c) == kNone) impl->contacts.push_back(c);
+      }
+    }
+  }
+  const auto all = impl->identifier->contacts();
+  impl->estimators.reserve(impl->contacts.size());  // CArcEstimator holds their addresses
+  for (const Contact& c : impl->contacts) {
+    auto e = fast::ContactEstimator::create(nominal, c, fast::EstimatorOptions{options.sensing});
+    if (!e) return failure(ControllerError::invalid_plan, fast::label(c) + ": " + e.message);
+    impl->estimators.push_back(*e.estimator);
+    impl->identifier_index.push_back(
+        static_cast<std::size_t>(std::find(all.begin(), all.end(), c) - all.begin()));
+  }
+  impl->verdict.assign(impl->contacts.size(), fast::Compatibility::uncertain);
+
+  const std::size_t n = plan.segments.size();
+  impl->segments.resize(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    const Segment& seg = plan.segments[s];
+    SegmentData& d = impl->segments[s];
+    d.kind = seg.kind;
+    d.last = s + 1 == n;
+    for (const Contact& c : seg.contacts) append_unique(d.face, impl->index_of(c));
+    auto not_face = [&](std::size_t i) { return std::find(d.face.begin(), d.face.end(), i) == d.face.end(); };
+    for (const Contact& c : seg.edge_to) {
+      if (std::size_t i = impl->index_of(c); not_face(i)) append_unique(d.ends, i);
+    }
+    if (!d.last) {
+      for (const Contact& c : plan.segments[s + 1].contacts) {
+        std::size_t i = impl->index_of(c);
+        append_unique(d.next, i);
+        if (not_face(i)) append_unique(d.ends, i);
+      }
+    }
+    d.candidates = d.face;
+    for (std::size_t i : d.ends) append_unique(d.candidates, i);
+    const Vec3 delta = scaled_delta(seg.n_i, seg.n_g, impl->L);
+    d.span = norm(delta);
+    if (d.span > 0.0) d.direction = {delta.x / d.span, delta.y / d.span, delta.z / d.span};
+    if (seg.kind == SegmentKind::free && !(d.span > 0.0)) {
+      return failure(ControllerError::invalid_plan, "segment " + std::to_string(s) + ": a free segment needs n_i ≠ n_g");
+    }
+    if (seg.kind == SegmentKind::carc) {
+      for (const Contact& c : seg.edge_from) {
+        if (std::size_t i = impl->index_of(c); not_face(i) && d.first == kNone) d.first = i;
+      }
+      for (const Contact& c : seg.edge_to) {
+        if (std::size_t i = impl->index_of(c); not_face(i) && d.second == kNone) d.second = i;
+      }
+      const bool translation = seg.n_i.phi == seg.n_g.phi;
+      if ((d.first == kNone || d.second == kNone) && !translation) {
+        return failure(ControllerError::invalid_plan,
+                       "segment " + std::to_string(s) +
+                           ": a rotating C-arc needs the contacts of both C-edges that bound its C-item");
+      }
+    }
+  }
+  for (SegmentData& d : impl->segments) {
+    if (d.kind == SegmentKind::carc && d.first != kNone && d.second != kNone) {
+      const std::size_t s = static_cast<std::size_t>(&d - impl->segments.data());
+      d.arc.emplace(impl->estimators[d.face.front()], impl->estimators[d.first],
+                    impl->estimators[d.second], plan.segments[s].n_i, plan.segments[s].n_g, impl->L);
+    }
+  }
+  ControllerCreated r;
+  r.controller.reset(new Controller(std::move(impl)));
+  return r;
+}
+
+Controller::Controller(std::unique_ptr<Impl> impl) noexcept : impl_(std::move(impl)) {}
+Controller::~Controller() = default;
+
+void Controller::reset() noexcept { impl_->reset(); }
+const Plan& Controller::plan() const noexcept { return impl_->plan; }
+const ControllerOptions& Controller::options() const noexcept { return impl_->opt; }
+std::uint32_t Controller::segment() const noexcept { return impl_->k; }
+ControlStatus Controller::status() const noexcept { return impl_->final_status; }
+const std::vector<Contact>& Controller::contacts() const noexcept { return impl_->contacts; }
+const fast::ContactEstimator* Controller::estimator(const Contact& c) const noexcept {
+  const std::size_t i = impl_->index_of(c);
+  return i == kNone ? nullptr : &impl_->estimators[i];
+}
+
+Command Controller::step(const Config& c_o, const Wrench& f_m, double t) noexcept {
+  return impl_->step(c_o, f_m, t);
+}
+
+// ---------------------------------------------------------------------------
+// One cycle
+// ---------------------------------------------------------------------------
+
+void Controller::Impl::classify(const SegmentData& s, const Config& c) noexcept {
+  for (std::size_t i : s.candidates) {
+    verdict[i] = identifier->classify(identifier_index[i], c).verdict;
+  }
+}
+
+Vec2 Controller::Impl::face_normal(std::size_t i, double phi) const noexcept {
+  const fast::CFace f = estimators[i].cface_at(phi);
+  return f.normal;
+}
+
+Vec2 Controller::Impl::contact_point(std::size_t i, const Config& c) const noexcept {
+  const fast::ContactGeometry& g = estimators[i].geometry();
+  return g.type == fast::ContactType::B ? fast::place(c, g.vertex) : g.vertex;
+}
+
+bool Controller::Impl::carries_load(std::size_t i, const SegmentData& s, const Config& c,
+                                    const Wrench& f) const noexcept {
+  const Vec2 force{f.fx, f.fy};
+  const Vec2 n = face_normal(i, c.phi);
+  double pressed = 0.0;  // the load along the current contacts' normals
+  for (std::size_t j : s.face) pressed += std::max(0.0, dot(force, face_normal(j, c.phi)));
+  return dot(force, n) > opt.mu * pressed + opt.contact_force;
+}
+
+ControlStatus Controller::Impl::decide(const SegmentData& s, const Config& c, const Wrench& f,
+                                       bool loaded) const noexcept {
+  const Segment& seg = plan.segments[k];
+  const bool near_goal = s.last && norm(scaled_delta(c, seg.n_g, L)) <= opt.goal_tolerance;
+  const ControlStatus done = s.last ? ControlStatus::goal_reached : ControlStatus::switched;
+  auto any_possible = [&](const std::vector<std::size_t>& v) {
+    return std::any_of(v.begin(), v.end(), [&](std::size_t i) { return possible(verdict[i]); });
+  };
+  if (s.kind == SegmentKind::free) {
+    if (loaded) {
+      if (any_possible(s.next)) return ControlStatus::switched;
+      return ControlStatus::unplanned_contact;
+    }
+  } else {
+    const bool current = any_possible(s.face);
+    if (!current) {
+      if (any_possible(s.ends)) return done;
+      if (near_goal) return ControlStatus::goal_reached;
+      return loaded ? ControlStatus::unplanned_contact : ControlStatus::lost_contact;
+    }
+    if (loaded) {
+      for (std::size_t i : s.ends) {
+        if (possible(verdict[i]) && carries_load(i, s, c, f)) return done;
+      }
+    }
+  }
+  if (near_goal) return ControlStatus::goal_reached;
+  const double progress = dot(scaled_delta(seg.n_i, c, L), s.direction);
+  if (progress > s.span + opt.overshoot) return ControlStatus::missed_transition;
+  return ControlStatus::running;
+}
+
+Config Controller::Impl::tangent(SegmentData& s, const Config& c) noexcept {
+  const Segment& seg = plan.segments[k];
+  if (s.kind == SegmentKind::free) return {s.direction.x, s.direction.y, s.direction.z / L};
+  if (s.arc) {
+    if (arc_dirty) s.arc->update();
+    arc_dirty = false;
+    const fast::Tangent t = s.arc->tangent(c);
+    if (t.status == fast::CStatus::ok) return {t.x, t.y, t.phi};
+  }
+  // A translation along the (modified) C-face, signed towards n_g.
+  const Vec2 n = face_normal(s.face.front(), seg.n_i.phi);
+  Vec2 d{-n.y, n.x};
+  if (dot(d, Vec2{seg.n_g.x - seg.n_i.x, seg.n_g.y - seg.n_i.y}) < 0.0) d = -d;
+  return {d.x, d.y, 0.0};
+}
+
+void Controller::Impl::command(SegmentData& s, const Config& c, const Wrench& f, double dt,
+                               Command& out) noexcept {
+  const Config vt = tangent(s, c);
+  out.tangential = {opt.speed * vt.x, opt.speed * vt.y, opt.speed * vt.phi};
+  Wrench fd;
+  if (s.kind == SegmentKind::carc) {
+    const double share = opt.force / static_cast<double>(s.face.size());
+    double tau_lo = fast::kInfinity, tau_hi = -fast::kInfinity;
+    for (std::size_t i : s.face) {
+      const Wrench w = desired_wrench(face_normal(i, c.phi), contact_point(i, c), c.position(),
+                                      out.tangential, share, opt.mu);
+      fd.fx += w.fx;
+      fd.fy += w.fy;
+      fd.tau += w.tau;
+      const double whole = w.tau * static_cast<double>(s.face.size());  // all of f_d on contact i
+      tau_lo = std::min(tau_lo, whole);
+      tau_hi = std::max(tau_hi, whole);
+    }
+    // Several contacts hold together (an edge against an edge): any split of
+    // f_d between them is an equilibrium, so the torque is not prescribed:
+    // it follows the measured one within the range the contacts can produce.
+    if (s.face.size() > 1) fd.tau = std::clamp(f.tau, tau_lo, tau_hi);
+  }
+  out.desired = fd;
+  // PID on F_d − F_m, the torque as τ/L (a force).
+  const std::array<double, 3> e{fd.fx - f.fx, fd.fy - f.fy, (fd.tau - f.tau) / L};
+  std::array<double, 3> u{};
+  for (std::size_t j = 0; j < 3; ++j) {
+    integral[j] += e[j] * dt;
+    const double de = has_previous && dt > 0.0 ? (e[j] - previous[j]) / dt : 0.0;
+    u[j] = opt.kp * e[j] + opt.ki * integral[j] + opt.kd * de;
+    previous[j] = e[j];
+  }
+  has_previous = true;
+  // In free space F_d = 0: only a reaction moves A back, and the integrator
+  // does not wind up on noise.
+  if (s.kind == SegmentKind::free) integral = {};
+  out.compliant = {-opt.kx * u[0], -opt.ky * u[1], -opt.kphi * u[2]};
+  out.velocity = {out.tangential.x + out.compliant.x, out.tangential.y + out.compliant.y,
+                  out.tangential.phi + out.compliant.phi};
+}
+
+Command Controller::Impl::step(const Config& c, const Wrench& f, double t) noexcept {
+  Command cmd;
+  cmd.segment = k;
+  if (final_status != ControlStatus::running) {
+    cmd.status = final_status;
+    return cmd;
+  }
+  if (!finite(c) || !finite(f) || !finite(t) || (started && t < t_prev)) {
+    return finish(cmd, ControlStatus::invalid_input);
+  }
+  if (!started) {
+    started = true;
+    t0 = t_prev = t;
+  }
+  const double dt = t - t_prev;
+  t_prev = t;
+  const double magnitude = std::hypot(f.fx, f.fy);
+  if (magnitude > opt.force_max) return finish(cmd, ControlStatus::force_exceeded);
+  if (t - t0 > opt.time_limit) return finish(cmd, ControlStatus::timeout);
+  cmd.loaded = magnitude >= opt.contact_force;
+
+  SegmentData* s = &segments[k];
+  classify(*s, c);
+  if (opt.estimation && cmd.loaded && s->kind == SegmentKind::carc) {
+    for (std::size_t i : s->face) {
+      if (verdict[i] != fast::Compatibility::compatible) continue;
+      if (estimators[i].observe(c) == fast::EstimatorStatus::ok) {
+        ++cmd.observed;
+        arc_dirty = true;
+      } else {
+        ++cmd.refused;
+      }
+    }
+  }
+  const ControlStatus d = decide(*s, c, f, cmd.loaded);
+  if (d == ControlStatus::switched) {
+    ++k;
+    s = &segments[k];
+    reset_pid();
+    arc_dirty = true;
+    cmd.segment = k;
+  } else if (d != ControlStatus::running) {
+    return finish(cmd, d);
+  }
+  command(*s, c, f, dt, cmd);
+  cmd.status = d;
+  return cmd;
+}
+
+}  // namespace gur::motion
