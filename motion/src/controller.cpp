@@ -151,6 +151,7 @@ struct Controller::Impl {
   Command step(const Config& c, const Wrench& f, double t) noexcept;
   void classify(const SegmentData& s, const Config& c) noexcept;
   ControlStatus decide(const SegmentData& s, const Config& c, const Wrench& f, bool loaded) const noexcept;
+  bool bears_load(const SegmentData& s, std::size_t i, const Config& c, const Wrench& f) const noexcept;
   bool carries_load(std::size_t i, const SegmentData& s, const Config& c, const Wrench& f) const noexcept;
   Vec2 face_normal(std::size_t i, double phi) const noexcept;
   Vec2 contact_point(std::size_t i, const Config& c) const noexcept;
@@ -195,6 +196,7 @@ std::string check_options(const ControllerOptions& o) {
       {"kd", o.kd, true},           {"kx", o.kx, true},
       {"ky", o.ky, true},           {"kphi", o.kphi, true},
       {"goal_tolerance", o.goal_tolerance, false}, {"overshoot", o.overshoot, true},
+      {"pressure_tolerance", o.pressure_tolerance, true},
       {"time_limit", o.time_limit, false},
   };
   for (const Rule& r : rules) {
@@ -357,6 +359,38 @@ Vec2 Controller::Impl::contact_point(std::size_t i, const Config& c) const noexc
   return g.type == fast::ContactType::B ? fast::place(c, g.vertex) : g.vertex;
 }
 
+bool Controller::Impl::bears_load(const SegmentData& s, std::size_t i, const Config& c,
+                                  const Wrench& f) const noexcept {
+  if (s.face.size() < 2) return true;
+  // The wrench's line of action, {q : (q − o) × F = τ}, meets the line of
+  // the face's contact points at the centre of pressure, parameter u along
+  // it; a contact bears load when the centre of pressure is at its point, or
+  // strictly between the contact points (then all of them bear it).
+  const Vec2 force{f.fx, f.fy};
+  const Vec2 o = c.position();
+  double lo = fast::kInfinity, hi = -fast::kInfinity;
+  const Vec2 a = contact_point(s.face.front(), c);
+  Vec2 far = a;
+  for (std::size_t j : s.face) {
+    const Vec2 p = contact_point(j, c);
+    if (fast::norm(p - a) > fast::norm(far - a)) far = p;
+  }
+  const Vec2 d = far - a;
+  const double span = fast::norm(d);
+  const double den = cross(d, force);
+  if (!(span > 0.0) || std::abs(den) <= 1e-12 * span * fast::norm(force)) return false;
+  const double u = (f.tau - cross(a - o, force)) / den;
+  double ui = 0.0;
+  for (std::size_t j : s.face) {
+    const double uj = dot(contact_point(j, c) - a, d) / (span * span);
+    lo = std::min(lo, uj);
+    hi = std::max(hi, uj);
+    if (j == i) ui = uj;
+  }
+  const double tol = opt.pressure_tolerance;
+  return std::abs(u - ui) <= tol || (u > lo + tol && u < hi - tol);
+}
+
 bool Controller::Impl::carries_load(std::size_t i, const SegmentData& s, const Config& c,
                                     const Wrench& f) const noexcept {
   const Vec2 force{f.fx, f.fy};
@@ -481,7 +515,7 @@ Command Controller::Impl::step(const Config& c, const Wrench& f, double t) noexc
   classify(*s, c);
   if (opt.estimation && cmd.loaded && s->kind == SegmentKind::carc) {
     for (std::size_t i : s->face) {
-      if (verdict[i] != fast::Compatibility::compatible) continue;
+      if (verdict[i] != fast::Compatibility::compatible || !bears_load(*s, i, c, f)) continue;
       if (estimators[i].observe(c) == fast::EstimatorStatus::ok) {
         ++cmd.observed;
         arc_dirty = true;

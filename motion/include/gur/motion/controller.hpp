@@ -16,9 +16,11 @@
 //      makes possible here — the current segment's, the contacts of the
 //      C-edge it ends at, and the next segment's — with
 //      ContactIdentifier::classify() (never the whole task);
-//   3. with estimation on, feeds every planned contact that is compatible
-//      with c_o while A is loaded (|F_m| ≥ the contact threshold) to its
-//      estimator (observe(c_o));
+//   3. with estimation on, feeds every contact of the current C-arc that is
+//      compatible with c_o and bears load (A is loaded, |F_m| ≥ the contact
+//      threshold, and for several contacts holding together the centre of
+//      pressure of F_m is at this one, or between them) to its estimator
+//      (observe(c_o));
 //   4. decides the segment: a free segment ends when A is loaded and one of
 //      the next segment's contacts is compatible; a C-arc ends when a
 //      contact of the C-edge it ends at, or of the next segment, is
@@ -112,6 +114,15 @@ struct ControllerOptions {
   /// How far past its n_g (along n_i → n_g, in (x, y, L·φ)) a segment may
   /// run before missed_transition.
   double overshoot = 1.0;
+  /// Where several basic contacts hold together (an edge against an edge),
+  /// which of them bear the load is read from the measured wrench: its
+  /// centre of pressure on the line of their contact points, as a fraction
+  /// of the distance between the outermost two. A contact is observed only
+  /// when the centre of pressure is within this fraction of its point, or
+  /// farther than it inside the span (all bear load): an actual edge tilted
+  /// within its tolerance touches at one end only, and an observation of the
+  /// contact that does not hold would be unsound.
+  double pressure_tolerance = 0.05;
   /// The time limit from the first step(), s.
   double time_limit = 30.0;
 };
