@@ -226,6 +226,27 @@ ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c) c
   return classify(index, c, std::isfinite(c.phi) ? Rotation::of(c.phi) : Rotation{});
 }
 
+Compatibility ContactIdentifier::region_verdict(std::size_t index, const Config& c) const noexcept {
+  if (index >= entries_.size() || !std::isfinite(c.phi)) return Compatibility::uncertain;
+  const Entry& e = entries_[index];
+  ObservedContact o = detail::observe_contact(e.prepared, c, Rotation::of(c.phi));
+  if (o.input != InputStatus::ok) return Compatibility::uncertain;
+  const SensedRadii& sr = e.sensed;
+  if (sr.active) detail::grow(o, sr);
+  // The same stage as classify()'s test 1.
+  ContactVertex cv;
+  detail::contact_vertex_observed(o, cv);
+  if (sr.active && cv.input == InputStatus::ok) detail::sensed_vertex_bounds(cv, sr.excess);
+  switch (cv.kind) {
+    case RegionKind::empty:
+      return Compatibility::excluded;
+    case RegionKind::uncertain:
+      return Compatibility::uncertain;
+    default:
+      return Compatibility::compatible;
+  }
+}
+
 // classify() with the rotation of φ_o given (rot = Rotation::of(c.phi)):
 // identify() rotates once for every contact. Identical results.
 ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c,

@@ -94,7 +94,6 @@ struct SegmentData {
   std::vector<std::size_t> face;        ///< estimators of the C-item's contacts
   std::vector<std::size_t> ends;        ///< contacts that end it: edge_to and the next segment's, minus face
   std::vector<std::size_t> next;        ///< the next segment's contacts
-  std::vector<std::size_t> candidates;  ///< face ∪ ends (what is classified)
   std::size_t first = kNone;            ///< C-edge contacts of the C-arc (CArcEstimator)
   std::size_t second = kNone;
   std::optional<fast::CArcEstimator> arc;
@@ -113,7 +112,14 @@ struct Controller::Impl {
   std::vector<std::size_t> identifier_index;  ///< per estimator: its index in identifier->contacts()
   std::vector<fast::ContactEstimator> estimators;
   std::vector<SegmentData> segments;
-  std::vector<fast::Compatibility> verdict;  ///< per estimator, this cycle
+  /// Per estimator, this cycle: the verdict and the C-face normal at c_o's
+  /// φ, each computed when first needed (valid when its stamp is `cycle`).
+  mutable std::vector<fast::Compatibility> verdict;
+  mutable std::vector<std::uint64_t> verdict_stamp;
+  mutable std::vector<Vec2> normal;
+  mutable std::vector<std::uint64_t> normal_stamp;
+  std::uint64_t cycle = 0;
+  Config current;  ///< c_o of this cycle
 
   // --- state
   std::uint32_t k = 0;
@@ -149,7 +155,7 @@ struct Controller::Impl {
   }
 
   Command step(const Config& c, const Wrench& f, double t) noexcept;
-  void classify(const SegmentData& s, const Config& c) noexcept;
+  fast::Compatibility verdict_of(std::size_t i) const noexcept;
   ControlStatus decide(const SegmentData& s, const Config& c, const Wrench& f, bool loaded) const noexcept;
   bool bears_load(const SegmentData& s, std::size_t i, const Config& c, const Wrench& f) const noexcept;
   bool carries_load(std::size_t i, const SegmentData& s, const Config& c, const Wrench& f) const noexcept;
@@ -266,6 +272,9 @@ ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan
         static_cast<std::size_t>(std::find(all.begin(), all.end(), c) - all.begin()));
   }
   impl->verdict.assign(impl->contacts.size(), fast::Compatibility::uncertain);
+  impl->verdict_stamp.assign(impl->contacts.size(), 0);
+  impl->normal.assign(impl->contacts.size(), Vec2{});
+  impl->normal_stamp.assign(impl->contacts.size(), 0);
 
   const std::size_t n = plan.segments.size();
   impl->segments.resize(n);
@@ -286,8 +295,6 @@ ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan
         if (not_face(i)) append_unique(d.ends, i);
       }
     }
-    d.candidates = d.face;
-    for (std::size_t i : d.ends) append_unique(d.candidates, i);
     const Vec3 delta = scaled_delta(seg.n_i, seg.n_g, impl->L);
     d.span = norm(delta);
     if (d.span > 0.0) d.direction = {delta.x / d.span, delta.y / d.span, delta.z / d.span};
@@ -343,15 +350,21 @@ Command Controller::step(const Config& c_o, const Wrench& f_m, double t) noexcep
 // One cycle
 // ---------------------------------------------------------------------------
 
-void Controller::Impl::classify(const SegmentData& s, const Config& c) noexcept {
-  for (std::size_t i : s.candidates) {
-    verdict[i] = identifier->classify(identifier_index[i], c).verdict;
+fast::Compatibility Controller::Impl::verdict_of(std::size_t i) const noexcept {
+  if (verdict_stamp[i] != cycle) {
+    verdict[i] = identifier->region_verdict(identifier_index[i], current);
+    verdict_stamp[i] = cycle;
   }
+  return verdict[i];
 }
 
 Vec2 Controller::Impl::face_normal(std::size_t i, double phi) const noexcept {
-  const fast::CFace f = estimators[i].cface_at(phi);
-  return f.normal;
+  if (phi != current.phi) return estimators[i].cface_at(phi).normal;
+  if (normal_stamp[i] != cycle) {
+    normal[i] = estimators[i].cface_at(phi).normal;
+    normal_stamp[i] = cycle;
+  }
+  return normal[i];
 }
 
 Vec2 Controller::Impl::contact_point(std::size_t i, const Config& c) const noexcept {
@@ -406,7 +419,7 @@ ControlStatus Controller::Impl::decide(const SegmentData& s, const Config& c, co
   const bool near_goal = s.last && norm(scaled_delta(c, seg.n_g, L)) <= opt.goal_tolerance;
   const ControlStatus done = s.last ? ControlStatus::goal_reached : ControlStatus::switched;
   auto any_possible = [&](const std::vector<std::size_t>& v) {
-    return std::any_of(v.begin(), v.end(), [&](std::size_t i) { return possible(verdict[i]); });
+    return std::any_of(v.begin(), v.end(), [&](std::size_t i) { return possible(verdict_of(i)); });
   };
   if (s.kind == SegmentKind::free) {
     if (loaded) {
@@ -422,7 +435,7 @@ ControlStatus Controller::Impl::decide(const SegmentData& s, const Config& c, co
     }
     if (loaded) {
       for (std::size_t i : s.ends) {
-        if (possible(verdict[i]) && carries_load(i, s, c, f)) return done;
+        if (carries_load(i, s, c, f) && possible(verdict_of(i))) return done;
       }
     }
   }
@@ -512,10 +525,11 @@ Command Controller::Impl::step(const Config& c, const Wrench& f, double t) noexc
   cmd.loaded = magnitude >= opt.contact_force;
 
   SegmentData* s = &segments[k];
-  classify(*s, c);
+  current = c;
+  ++cycle;  // the verdicts and normals of the last cycle are stale
   if (opt.estimation && cmd.loaded && s->kind == SegmentKind::carc) {
     for (std::size_t i : s->face) {
-      if (verdict[i] != fast::Compatibility::compatible || !bears_load(*s, i, c, f)) continue;
+      if (verdict_of(i) != fast::Compatibility::compatible || !bears_load(*s, i, c, f)) continue;
       if (estimators[i].observe(c) == fast::EstimatorStatus::ok) {
         ++cmd.observed;
         arc_dirty = true;
@@ -523,6 +537,10 @@ Command Controller::Impl::step(const Config& c, const Wrench& f, double t) noexc
         ++cmd.refused;
       }
     }
+  }
+  if (cmd.observed > 0) {
+    // The estimates moved: the normals of this cycle are recomputed.
+    std::fill(normal_stamp.begin(), normal_stamp.end(), 0);
   }
   const ControlStatus d = decide(*s, c, f, cmd.loaded);
   if (d == ControlStatus::switched) {

@@ -325,3 +325,30 @@ TEST_CASE("identify: a seeded sweep of physical contacts on the default task",
   CHECK(2 * survivors <= 3 * cases);
   CHECK(worst <= 4);
 }
+
+TEST_CASE("identify: region_verdict excludes exactly what classify's vertex_region test excludes",
+          "[identify]") {
+  const Task t = default_task();
+  for (const EstimatorOptions& opt : {EstimatorOptions{}, EstimatorOptions{{2e-3, 1e-5}}}) {
+    const ContactIdentifier id = *ContactIdentifier::create(t, opt).identifier;
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> x(-12.0, 12.0), y(-16.0, 3.0), phi(-0.05, 0.05);
+    int excluded = 0, kept = 0;
+    for (int k = 0; k < 300; ++k) {
+      const Config c{x(rng), y(rng), phi(rng)};
+      for (std::size_t i = 0; i < id.size(); ++i) {
+        const ContactVerdict v = id.classify(i, c);
+        const Compatibility r = id.region_verdict(i, c);
+        const bool by_region = v.verdict == Compatibility::excluded && v.test == ContactTest::vertex_region;
+        REQUIRE((r == Compatibility::excluded) == by_region);
+        if (r == Compatibility::uncertain) REQUIRE(v.region == RegionKind::uncertain);
+        excluded += r == Compatibility::excluded;
+        kept += r != Compatibility::excluded;
+      }
+    }
+    CHECK(excluded > 1000);
+    CHECK(kept > 20);  // random configurations are rarely near a contact
+  }
+  CHECK(make_identifier(t).region_verdict(1000, {0.0, 0.0, 0.0}) == Compatibility::uncertain);
+  CHECK(make_identifier(t).region_verdict(0, {0.0, 0.0, NAN}) == Compatibility::uncertain);
+}

@@ -165,6 +165,16 @@ class ContactIdentifier {
   /// invalid c_o gives an uncertain verdict with test none.
   ContactVerdict classify(std::size_t index, const Config& c_o) const noexcept;
 
+  /// The first test alone (vertex_region), for a caller that re-checks a
+  /// few contacts every control cycle (gur::motion): `excluded` exactly when
+  /// classify() excludes the contact by that test, `uncertain` when the
+  /// region's decision is, `compatible` otherwise — the orientation_range
+  /// and free_side tests are not applied, so a contact only they would
+  /// exclude is reported compatible (a sound, coarser verdict). About a
+  /// tenth of classify()'s cost. An index out of range or an invalid c_o
+  /// gives uncertain.
+  Compatibility region_verdict(std::size_t index, const Config& c_o) const noexcept;
+
   /// The per-contact data (public for tests and tools; built by create()).
   struct Entry {
     Contact contact;

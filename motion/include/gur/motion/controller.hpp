@@ -15,7 +15,11 @@
 //   2. classifies, with the sensing tolerance, the basic contacts the plan
 //      makes possible here — the current segment's, the contacts of the
 //      C-edge it ends at, and the next segment's — with
-//      ContactIdentifier::classify() (never the whole task);
+//      ContactIdentifier::region_verdict() — identification's first test,
+//      V_v ∩ E(0), sound and a tenth of the full classify() — never the
+//      whole task, and each only when
+//      a decision of this cycle needs it (an ending contact only once the
+//      wrench says it may bear load);
 //   3. with estimation on, feeds every contact of the current C-arc that is
 //      compatible with c_o and bears load (A is loaded, |F_m| ≥ the contact
 //      threshold, and for several contacts holding together the centre of
