@@ -18,6 +18,7 @@ option(GUR_BUILD_TESTS "Build the Catch2/RapidCheck test suite" ${_gur_top})
 option(GUR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${_gur_top})
 option(GUR_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(GUR_BUILD_CLI "Build the gur command-line program" ON)
+option(GUR_BUILD_SIM "Build the MuJoCo world (sim/; skipped with a message when MuJoCo or gur::exact is missing)" ON)
 option(GUR_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(GUR_INSTALL "Generate install rules" ${_gur_top})
 
@@ -54,6 +55,10 @@ if(GUR_BUILD_EXACT)
   if(TARGET gur_exact)
     add_subdirectory(compare)
   endif()
+endif()
+
+if(GUR_BUILD_SIM)
+  add_subdirectory(sim)
 endif()
 
 if(GUR_BUILD_CLI AND TARGET gur_io)

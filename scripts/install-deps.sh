@@ -13,6 +13,9 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   # exact/ (CGAL reference)
   libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost-dev libboost-graph-dev
+  # sim/ (the MuJoCo world): MuJoCo 2.2.2; its CMake config finds OpenGL
+  # (libgl-dev) and names libqhull's include directory (libqhull-dev)
+  libmujoco-dev libgl-dev libqhull-dev
   # tests and benchmarks
   catch2 librapidcheck-dev libbenchmark-dev valgrind python3
 )
