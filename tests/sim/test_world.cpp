@@ -193,6 +193,8 @@ TEST_CASE("sim: pressed down onto the top surface, the reaction is up and balanc
     CHECK(pen_mj < kEps / 100);
     CHECK(settled < 1e-5);
     CHECK(settled_mj < 1e-5);
+    // An actual task's edges are never exactly parallel: no exact fallback.
+    CHECK(gauge.exact_slices_computed() == 0);
     std::printf("press seed %llu: reaction (%.6g, %.6g, %.6g) contacts %d, penetration: impact C-space %.3g mm (MuJoCo %.3g), settled C-space %.3g mm (MuJoCo %.3g)\n",
                 static_cast<unsigned long long>(seed), r.fx, r.fy, r.tau, w->contact_count(), pen, pen_mj, settled, settled_mj);
   }
@@ -230,6 +232,7 @@ TEST_CASE("sim: sliding sideways, friction opposes the motion (f_x ≈ −μ f_y
       // surface at a corner first, A turns slowly towards flat.
       CHECK(std::fabs(c.phi) < 5e-3);
       CHECK(pen < kEps * 1e-3);
+      CHECK(gauge.exact_slices_computed() == 0);
       std::printf("slide seed %llu dir %+g: mean reaction (%.5g, %.5g, %.5g), f_x/f_y %.4f, per-step max f_y %.4g, contact in %d/%d steps, penetration %.3g mm, phi %.3g\n",
                   static_cast<unsigned long long>(seed), dir, r.fx, r.fy, r.tau, r.fx / r.fy, max_fy,
                   w->average_contact_steps(), w->average_steps(), pen, c.phi);
