@@ -59,7 +59,8 @@ struct PenetrationGauge::Impl {
         err = std::max(err, v.err);
         extent = std::max({extent, std::fabs(v.p.x), std::fabs(v.p.y)});
       }
-      for (const auto& p : s.pieces) segs.push_back({s.vertices[p.source].p, s.vertices[p.target].p, true});
+      for (const auto& p : s.pieces)
+        segs.push_back({s.vertices[p.source].p, s.vertices[p.target].p, true});
       error = std::sqrt(2.0) * err;
       source = Penetration::Source::float_slice;
       return;

@@ -119,8 +119,8 @@ Built build_xml(const fast::Task& task, const fast::Config& start, const WorldOp
                          std::ostringstream& into) -> bool {
     const auto part = exact::convex_pieces(poly.vertices);
     if (part.status != exact::PartitionStatus::ok) {
-      out.error = std::string(moving ? "moving" : "static[" + std::to_string(object) + "]") +
-                  ": " + part.message;
+      out.error = std::string(moving ? "moving" : "static[" + std::to_string(object) + "]") + ": " +
+                  part.message;
       return false;
     }
     for (std::size_t i = 0; i < part.pieces.size(); ++i) {
@@ -128,8 +128,8 @@ Built build_xml(const fast::Task& task, const fast::Config& start, const WorldOp
       PieceGeom g;
       g.owner = {moving, object, static_cast<std::uint32_t>(i)};
       g.polygon = piece.vertices;
-      const std::string name = std::string(moving ? "A" : "B" + std::to_string(object)) + "_p" +
-                               std::to_string(i);
+      const std::string name =
+          std::string(moving ? "A" : "B" + std::to_string(object)) + "_p" + std::to_string(i);
       const auto rect = exact::as_rectangle(piece.vertices);
       if (rect) {
         g.box = true;
@@ -173,18 +173,18 @@ Built build_xml(const fast::Task& task, const fast::Config& start, const WorldOp
   std::ostringstream x;
   x << "<mujoco model=\"gur " << task.name << "\">\n"
     << "  <compiler angle=\"radian\" autolimits=\"false\"/>\n"
-    << "  <option timestep=\"" << num(o.timestep)
-    << "\" mpr_tolerance=\"" << num(o.mpr_tolerance) << "\" mpr_iterations=\""
-    << o.mpr_iterations << "\" gravity=\"0 0 0\" integrator=\"implicit\" cone=\""
+    << "  <option timestep=\"" << num(o.timestep) << "\" mpr_tolerance=\"" << num(o.mpr_tolerance)
+    << "\" mpr_iterations=\"" << o.mpr_iterations
+    << "\" gravity=\"0 0 0\" integrator=\"implicit\" cone=\""
     << (o.elliptic_cone ? "elliptic" : "pyramidal") << "\" impratio=\"" << num(o.impratio)
-    << "\" noslip_iterations=\""
-    << o.noslip_iterations << "\">\n"
+    << "\" noslip_iterations=\"" << o.noslip_iterations << "\">\n"
     << "    <flag multiccd=\"" << (o.multiccd ? "enable" : "disable") << "\"/>\n"
     << "  </option>\n"
     << "  <default>\n"
     << "    <geom condim=\"3\" friction=\"" << num(o.mu) << " 0 0\" solref=\"" << num(o.timeconst)
-    << ' ' << num(o.dampratio) << "\" solimp=\"" << num(o.solimp_dmin) << ' '
-    << num(o.solimp_dmax) << ' ' << num(o.solimp_width) << " 0.5 2\" margin=\"" << num(o.margin) << "\" gap=\"" << num(o.margin) << "\"/>\n"
+    << ' ' << num(o.dampratio) << "\" solimp=\"" << num(o.solimp_dmin) << ' ' << num(o.solimp_dmax)
+    << ' ' << num(o.solimp_width) << " 0.5 2\" margin=\"" << num(o.margin) << "\" gap=\""
+    << num(o.margin) << "\"/>\n"
     << "  </default>\n"
     << "  <asset>\n"
     << assets.str() << "  </asset>\n"
@@ -193,9 +193,8 @@ Built build_xml(const fast::Task& task, const fast::Config& start, const WorldOp
     << "      <joint name=\"x\" type=\"slide\" axis=\"1 0 0\" pos=\"0 0 0\"/>\n"
     << "      <joint name=\"y\" type=\"slide\" axis=\"0 1 0\" pos=\"0 0 0\"/>\n"
     << "      <joint name=\"phi\" type=\"hinge\" axis=\"0 0 1\" pos=\"0 0 0\"/>\n"
-    << "      <inertial pos=\"" << num(com.x) << ' ' << num(com.y)
-    << " 0\" mass=\"" << num(o.mass) << "\" diaginertia=\"" << num(izz) << ' ' << num(izz) << ' '
-    << num(izz) << "\"/>\n";
+    << "      <inertial pos=\"" << num(com.x) << ' ' << num(com.y) << " 0\" mass=\"" << num(o.mass)
+    << "\" diaginertia=\"" << num(izz) << ' ' << num(izz) << ' ' << num(izz) << "\"/>\n";
   // A's geoms, indented one more level.
   std::istringstream lines(body.str());
   for (std::string line; std::getline(lines, line);) x << "  " << line << '\n';
@@ -207,8 +206,7 @@ Built build_xml(const fast::Task& task, const fast::Config& start, const WorldOp
     << "    <velocity name=\"vphi\" joint=\"phi\" kv=\"" << num(o.kv_phi)
     << "\" ctrllimited=\"false\"/>\n"
     << "  </actuator>\n"
-    << "  <!-- start: " << num(start.x) << ' ' << num(start.y) << ' ' << num(start.phi)
-    << " -->\n"
+    << "  <!-- start: " << num(start.x) << ' ' << num(start.y) << ' ' << num(start.phi) << " -->\n"
     << "</mujoco>\n";
   out.xml = x.str();
   return out;
@@ -261,10 +259,9 @@ Created World::create(const fast::Task& actual, const fast::Config& start,
   const bool ok = finite_positive(o.timestep) && finite_positive(o.timeconst) &&
                   o.timeconst >= 2.0 * o.timestep && finite_positive(o.dampratio) &&
                   std::isfinite(o.solimp_dmin) && std::isfinite(o.solimp_dmax) &&
-                  0.0 < o.solimp_dmin && o.solimp_dmin <= o.solimp_dmax &&
-                  o.solimp_dmax < 1.0 && finite_positive(o.solimp_width) &&
-                  std::isfinite(o.mu) && o.mu >= 0.0 && finite_positive(o.kv) &&
-                  finite_positive(o.kv_phi) && finite_positive(o.mass) &&
+                  0.0 < o.solimp_dmin && o.solimp_dmin <= o.solimp_dmax && o.solimp_dmax < 1.0 &&
+                  finite_positive(o.solimp_width) && std::isfinite(o.mu) && o.mu >= 0.0 &&
+                  finite_positive(o.kv) && finite_positive(o.kv_phi) && finite_positive(o.mass) &&
                   finite_positive(o.thickness) && o.noslip_iterations >= 0 &&
                   finite_positive(o.mpr_tolerance) && o.mpr_iterations > 0 &&
                   std::isfinite(o.margin) && o.margin >= 0.0 && finite_positive(o.impratio) &&
@@ -316,8 +313,9 @@ Created World::create(const fast::Task& actual, const fast::Config& start,
   impl->geom_is_piece.assign(m->ngeom, false);
   for (std::size_t i = 0; i < impl->pieces.size(); ++i) {
     const auto& g = impl->pieces[i];
-    const std::string name = std::string(g.owner.moving ? "A" : "B" + std::to_string(g.owner.object)) +
-                             "_p" + std::to_string(g.owner.piece);
+    const std::string name =
+        std::string(g.owner.moving ? "A" : "B" + std::to_string(g.owner.object)) + "_p" +
+        std::to_string(g.owner.piece);
     const int id = mj_name2id(m, mjOBJ_GEOM, name.c_str());
     if (id >= 0) {
       impl->geom_owner[id] = g.owner;
@@ -372,7 +370,8 @@ void World::step() noexcept {
     // The contact frame's rows are the normal (from geom1 to geom2) and two
     // tangents; f is the force geom1 exerts on geom2, in that frame.
     double fw[3];
-    for (int k = 0; k < 3; ++k) fw[k] = f[0] * c.frame[k] + f[1] * c.frame[3 + k] + f[2] * c.frame[6 + k];
+    for (int k = 0; k < 3; ++k)
+      fw[k] = f[0] * c.frame[k] + f[1] * c.frame[3 + k] + f[2] * c.frame[6 + k];
     const double sign = a2 ? 1.0 : -1.0;  // force on A
     ContactPoint p;
     p.point = {c.pos[0], c.pos[1]};
@@ -487,8 +486,8 @@ fast::Config read_configuration(const fast::Config& c_a, const fast::SensingTole
   if (fast::is_zero(delta)) return c_a;
   constexpr double u = 0x1p-53;
   auto uniform = [&rng] { return static_cast<double>(rng() >> 11) * 0x1p-53; };
-  const double rmax =
-      std::max(0.0, delta.delta_p - 4.0 * u * (std::fabs(c_a.x) + std::fabs(c_a.y) + delta.delta_p));
+  const double rmax = std::max(
+      0.0, delta.delta_p - 4.0 * u * (std::fabs(c_a.x) + std::fabs(c_a.y) + delta.delta_p));
   const double amax =
       std::max(0.0, delta.delta_phi - 2.0 * u * (std::fabs(c_a.phi) + delta.delta_phi));
   const double r = uniform() < boundary_probability ? rmax : rmax * std::sqrt(uniform());

@@ -75,7 +75,8 @@ TEST_CASE("convex pieces: the default task's static polygon is three quadrilater
   CHECK(got == expected);
 }
 
-TEST_CASE("convex pieces: a convex polygon is one piece, and the peg is a rectangle", "[exact][pieces]") {
+TEST_CASE("convex pieces: a convex polygon is one piece, and the peg is a rectangle",
+          "[exact][pieces]") {
   const fast::Task task = fast::default_task();
   const auto& peg = task.moving.vertices;
   const auto part = exact::convex_pieces(peg);

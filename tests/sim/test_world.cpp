@@ -41,7 +41,8 @@ double area(const std::vector<Vec2>& p) {
 
 // Convex hull (monotone chain) of points, CCW.
 std::vector<Vec2> hull(std::vector<Vec2> p) {
-  std::sort(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(p.begin(), p.end(),
+            [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   std::vector<Vec2> h(2 * p.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -195,8 +196,11 @@ TEST_CASE("sim: pressed down onto the top surface, the reaction is up and balanc
     CHECK(settled_mj < 1e-5);
     // An actual task's edges are never exactly parallel: no exact fallback.
     CHECK(gauge.exact_slices_computed() == 0);
-    std::printf("press seed %llu: reaction (%.6g, %.6g, %.6g) contacts %d, penetration: impact C-space %.3g mm (MuJoCo %.3g), settled C-space %.3g mm (MuJoCo %.3g)\n",
-                static_cast<unsigned long long>(seed), r.fx, r.fy, r.tau, w->contact_count(), pen, pen_mj, settled, settled_mj);
+    std::printf(
+        "press seed %llu: reaction (%.6g, %.6g, %.6g) contacts %d, penetration: impact C-space "
+        "%.3g mm (MuJoCo %.3g), settled C-space %.3g mm (MuJoCo %.3g)\n",
+        static_cast<unsigned long long>(seed), r.fx, r.fy, r.tau, w->contact_count(), pen, pen_mj,
+        settled, settled_mj);
   }
 }
 
@@ -217,7 +221,8 @@ TEST_CASE("sim: sliding sideways, friction opposes the motion (f_x ≈ −μ f_y
       const double x0 = w->configuration().x;
       for (int k = 0; k < 5000; ++k) {
         w->step();
-        if (w->contact_count() > 0) pen = std::max(pen, gauge.measure(w->contact_configuration()).depth);
+        if (w->contact_count() > 0)
+          pen = std::max(pen, gauge.measure(w->contact_configuration()).depth);
         max_fy = std::max(max_fy, w->reaction().fy);
       }
       const auto r = w->average_reaction();
@@ -233,9 +238,11 @@ TEST_CASE("sim: sliding sideways, friction opposes the motion (f_x ≈ −μ f_y
       CHECK(std::fabs(c.phi) < 5e-3);
       CHECK(pen < kEps * 1e-3);
       CHECK(gauge.exact_slices_computed() == 0);
-      std::printf("slide seed %llu dir %+g: mean reaction (%.5g, %.5g, %.5g), f_x/f_y %.4f, per-step max f_y %.4g, contact in %d/%d steps, penetration %.3g mm, phi %.3g\n",
-                  static_cast<unsigned long long>(seed), dir, r.fx, r.fy, r.tau, r.fx / r.fy, max_fy,
-                  w->average_contact_steps(), w->average_steps(), pen, c.phi);
+      std::printf(
+          "slide seed %llu dir %+g: mean reaction (%.5g, %.5g, %.5g), f_x/f_y %.4f, per-step max "
+          "f_y %.4g, contact in %d/%d steps, penetration %.3g mm, phi %.3g\n",
+          static_cast<unsigned long long>(seed), dir, r.fx, r.fy, r.tau, r.fx / r.fy, max_fy,
+          w->average_contact_steps(), w->average_steps(), pen, c.phi);
     }
   }
 }
@@ -258,7 +265,8 @@ TEST_CASE("sim: the same inputs give the same trajectory bit for bit", "[sim]") 
   const auto b = run();
   REQUIRE(a.size() == b.size());
   bool same = true;
-  for (std::size_t i = 0; i < a.size(); ++i) same = same && std::bit_cast<std::uint64_t>(a[i]) == std::bit_cast<std::uint64_t>(b[i]);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    same = same && std::bit_cast<std::uint64_t>(a[i]) == std::bit_cast<std::uint64_t>(b[i]);
   CHECK(same);
 }
 
@@ -296,7 +304,8 @@ TEST_CASE("sim: penetration measured with the C-slice, by hand", "[sim][penetrat
   CHECK(in.source == sim::Penetration::Source::float_slice);
   CHECK(in.depth == Approx(1e-3).margin(1e-12 + in.error));
   CHECK(in.error < 1e-10);
-  std::printf("penetration by hand: depth %.17g (1e-3 expected), error bound %.3g\n", in.depth, in.error);
+  std::printf("penetration by hand: depth %.17g (1e-3 expected), error bound %.3g\n", in.depth,
+              in.error);
   const auto out = g.measure({-15.0, face + 1e-3, phi});
   CHECK(!out.inside);
   CHECK(out.depth == 0.0);

@@ -36,8 +36,8 @@
 namespace gur::sim {
 
 struct Penetration {
-  double depth = 0.0;   ///< distance to ∂CB(φ) when inside, else 0
-  double error = 0.0;   ///< bound on |depth − exact depth| (see above)
+  double depth = 0.0;     ///< distance to ∂CB(φ) when inside, else 0
+  double error = 0.0;     ///< bound on |depth − exact depth| (see above)
   double distance = 0.0;  ///< distance from (x, y) to ∂CB(φ), inside or not
   bool inside = false;
   enum class Source : std::uint8_t { float_slice, exact_slice } source = Source::float_slice;

@@ -54,17 +54,17 @@ struct WorldOptions {
   /// from dmin to dmax. ≤ 0: 2·10⁻⁴ × the task's smallest positive ε (the
   /// default task: 1e-5 mm), or 10⁻⁶ × the task's size when every ε is 0.
   double solimp_width = 0.0;
-  double mu = 0.3;           ///< Coulomb friction coefficient (every contact)
-  double kv = 50.0;          ///< damper gain on x and y: force per (length/s)
-  double kv_phi = 0.0;       ///< damper gain on φ: torque per (rad/s); ≤ 0: kv·L², L = A's radius
-  double mass = 0.1;         ///< A's mass; the inertia is A's polygon's, uniform density
+  double mu = 0.3;      ///< Coulomb friction coefficient (every contact)
+  double kv = 50.0;     ///< damper gain on x and y: force per (length/s)
+  double kv_phi = 0.0;  ///< damper gain on φ: torque per (rad/s); ≤ 0: kv·L², L = A's radius
+  double mass = 0.1;    ///< A's mass; the inertia is A's polygon's, uniform density
   /// Where A's centre of mass is: at the origin of {T} (true: the robot
   /// holding A is modelled as driving its reference point, and the inertia
   /// does not couple translation into rotation), or at the polygon's centroid.
   bool mass_at_reference = true;
-  double thickness = 10.0;   ///< extrusion along z
-  int noslip_iterations = 5; ///< MuJoCo's noslip solver (friction without creep)
-  bool multiccd = true;      ///< several contact points per convex–convex pair
+  double thickness = 10.0;    ///< extrusion along z
+  int noslip_iterations = 5;  ///< MuJoCo's noslip solver (friction without creep)
+  bool multiccd = true;       ///< several contact points per convex–convex pair
   /// MuJoCo's convex collision (MPR) tolerance and iteration limit.
   double mpr_tolerance = 1e-10;
   int mpr_iterations = 500;
@@ -87,9 +87,9 @@ struct Wrench {
 
 /// Which polygon and convex piece a geom of the model is.
 struct GeomOwner {
-  bool moving = false;      ///< A (else static polygon `object`)
-  std::uint32_t object = 0; ///< index of B_k (0 for A)
-  std::uint32_t piece = 0;  ///< index of the convex piece in the polygon's partition
+  bool moving = false;       ///< A (else static polygon `object`)
+  std::uint32_t object = 0;  ///< index of B_k (0 for A)
+  std::uint32_t piece = 0;   ///< index of the convex piece in the polygon's partition
 };
 
 /// One MuJoCo contact between A and a static piece.
@@ -189,7 +189,8 @@ class World {
   struct CompiledGeom {
     GeomOwner owner;
     bool box = false;
-    std::vector<fast::Vec2> corners;  ///< in {W}: 4 for a box (z = +½ face), the mesh's vertices (z > 0)
+    std::vector<fast::Vec2>
+        corners;  ///< in {W}: 4 for a box (z = +½ face), the mesh's vertices (z > 0)
     double z_min = 0.0, z_max = 0.0;
   };
   std::vector<CompiledGeom> compiled_geoms() const;
