@@ -14,7 +14,7 @@ list(REMOVE_ITEM GUR_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 # that the CLI fuzzer (tests/fuzz/fuzz_cli.cpp) drives the same parser.
 add_library(gur_cli STATIC ${GUR_CLI_SOURCES} "${CMAKE_CURRENT_BINARY_DIR}/default_task_json.cpp")
 target_include_directories(gur_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gur_cli PUBLIC gur::io gur::fast CLI11::CLI11)
+target_link_libraries(gur_cli PUBLIC gur::io gur::motion gur::fast CLI11::CLI11)
 if(TARGET gur_compare)
   target_link_libraries(gur_cli PUBLIC gur::compare gur::exact)
   target_compile_definitions(gur_cli PUBLIC GUR_HAVE_EXACT=1)

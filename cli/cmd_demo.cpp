@@ -21,6 +21,7 @@
 #include "gur/fast/actual.hpp"
 #include "gur/fast/estimator.hpp"
 #include "gur/io/query.hpp"
+#include "gur/motion/execution.hpp"
 #include "options.hpp"
 
 namespace gur::cli {
@@ -39,28 +40,6 @@ struct DemoOptions {
   int steps = 8;
   std::string sensing;
   bool json = false;
-};
-
-// Reading errors within a sensing tolerance δ (docs/spec.md §6): a position
-// offset uniform in the disk of radius δ_p and an angle offset uniform in
-// [−δ_φ, δ_φ], from a generator seeded by --seed, so that a run is a
-// function of its options.
-class ReadingNoise {
- public:
-  ReadingNoise(gur::fast::SensingTolerance d, std::uint64_t seed)
-      : d_(d), rng_(seed ^ 0x5e45'1e9a'0d3c'c0deULL) {}
-  Config read(const Config& actual) {
-    if (gur::fast::is_zero(d_)) return actual;
-    const double r = d_.delta_p * std::sqrt(uniform());
-    const double a = 2.0 * std::numbers::pi * uniform();
-    const double dphi = d_.delta_phi * (2.0 * uniform() - 1.0);
-    return {actual.x + r * std::cos(a), actual.y + r * std::sin(a), actual.phi + dphi};
-  }
-
- private:
-  double uniform() { return static_cast<double>(rng_() >> 11) * 0x1p-53; }
-  gur::fast::SensingTolerance d_;
-  std::mt19937_64 rng_;
 };
 
 // One contact followed during the insertion: which basic contact, and how
@@ -130,7 +109,7 @@ double mean(const std::vector<StepRecord>& s, double StepRecord::*f, std::size_t
 }
 
 TrackRecord run_track(const Task& nominal, const Task& actual, const Track& tr, int steps,
-                      const gur::fast::SensingTolerance& sensing, ReadingNoise& noise,
+                      const gur::fast::SensingTolerance& sensing, gur::motion::ReadingNoise& noise,
                       int& step_counter) {
   TrackRecord rec;
   rec.track = &tr;
@@ -202,7 +181,7 @@ int run_demo(const DemoOptions& o) {
       return kExitBadInput;
     }
   }
-  ReadingNoise noise(sensing, o.seed);
+  gur::motion::ReadingNoise noise(sensing, o.seed);
   const Task nominal = gur::fast::default_task();
   const gur::fast::ActualTask actual = gur::fast::draw_actual_task(nominal, o.seed);
   const auto check = gur::fast::check_tolerances(nominal, actual.task);

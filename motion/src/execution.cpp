@@ -17,11 +17,17 @@ double ReadingNoise::uniform() noexcept { return static_cast<double>(rng_() >> 1
 
 fast::Config ReadingNoise::read(const fast::Config& actual) noexcept {
   if (fast::is_zero(delta_)) return actual;
-  const bool edge = uniform() < boundary_;
-  const double r = delta_.delta_p * (edge ? 1.0 : std::sqrt(uniform()));
+  // The radii shrink by the rounding of the sums (4u·(|x| + |y| + δ_p),
+  // 2u·(|φ| + δ_φ)), so that the rounded reading stays within δ of actual.
+  constexpr double u = 0x1p-53;
+  const double rmax =
+      std::max(0.0, delta_.delta_p - 4.0 * u * (std::abs(actual.x) + std::abs(actual.y) + delta_.delta_p));
+  const double amax = std::max(0.0, delta_.delta_phi - 2.0 * u * (std::abs(actual.phi) + delta_.delta_phi));
+  const bool edge = boundary_ > 0.0 && uniform() < boundary_;
+  const double r = edge ? rmax : rmax * std::sqrt(uniform());
   const double a = 2.0 * std::numbers::pi * uniform();
-  const double u = 2.0 * uniform() - 1.0;
-  const double dphi = delta_.delta_phi * (edge ? (u < 0.0 ? -1.0 : 1.0) : u);
+  const double v = 2.0 * uniform() - 1.0;
+  const double dphi = edge ? (v < 0.0 ? -amax : amax) : amax * v;
   return {actual.x + r * std::cos(a), actual.y + r * std::sin(a), actual.phi + dphi};
 }
 

@@ -481,24 +481,4 @@ std::vector<World::CompiledGeom> World::compiled_geoms() const {
   return out;
 }
 
-fast::Config read_configuration(const fast::Config& c_a, const fast::SensingTolerance& delta,
-                                std::mt19937_64& rng, double boundary_probability) {
-  if (fast::is_zero(delta)) return c_a;
-  constexpr double u = 0x1p-53;
-  auto uniform = [&rng] { return static_cast<double>(rng() >> 11) * 0x1p-53; };
-  const double rmax = std::max(
-      0.0, delta.delta_p - 4.0 * u * (std::fabs(c_a.x) + std::fabs(c_a.y) + delta.delta_p));
-  const double amax =
-      std::max(0.0, delta.delta_phi - 2.0 * u * (std::fabs(c_a.phi) + delta.delta_phi));
-  const double r = uniform() < boundary_probability ? rmax : rmax * std::sqrt(uniform());
-  const double a = 2.0 * 3.14159265358979323846 * uniform();
-  double dphi = 0.0;
-  if (uniform() < boundary_probability) {
-    dphi = uniform() < 0.5 ? -amax : amax;
-  } else {
-    dphi = amax * (2.0 * uniform() - 1.0);
-  }
-  return {c_a.x + r * std::cos(a), c_a.y + r * std::sin(a), c_a.phi + dphi};
-}
-
 }  // namespace gur::sim

@@ -88,11 +88,29 @@ TEST_CASE("ReadingNoise: every reading within δ, some on its boundary, none at 
   for (int i = 0; i < 1000; ++i) {
     const fast::Config r = noise.read(c);
     const double d = std::hypot(r.x - c.x, r.y - c.y);
-    REQUIRE(d <= 0.01 * (1 + 1e-12));
-    REQUIRE(std::abs(r.phi - c.phi) <= 0.001 * (1 + 1e-12));
+    REQUIRE(d <= 0.01);
+    REQUIRE(std::abs(r.phi - c.phi) <= 0.001);
     boundary += d > 0.01 * (1 - 1e-12);
   }
   CHECK(boundary > 300);
   motion::ReadingNoise none({0.0, 0.0}, 5, 0.5);
   CHECK(none.read(c) == c);
+}
+
+TEST_CASE("ReadingNoise: the rounded reading stays within δ at large coordinates, deterministic per seed") {
+  const fast::SensingTolerance d{1e-4, 1e-5};
+  motion::ReadingNoise n1(d, 42, 0.25), n2(d, 42, 0.25);
+  int boundary = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const fast::Config c{-15.0 + 1e-3 * k, 1e6, 1e-3};
+    const fast::Config r1 = n1.read(c);
+    CHECK(r1 == n2.read(c));
+    const long double dx = static_cast<long double>(r1.x) - c.x;
+    const long double dy = static_cast<long double>(r1.y) - c.y;
+    const long double dist = std::sqrt(dx * dx + dy * dy);
+    CHECK(dist <= d.delta_p);
+    CHECK(std::fabs(static_cast<long double>(r1.phi) - c.phi) <= d.delta_phi);
+    boundary += dist > 0.999L * d.delta_p;
+  }
+  CHECK(boundary > 300);
 }

@@ -270,28 +270,6 @@ TEST_CASE("sim: the same inputs give the same trajectory bit for bit", "[sim]") 
   CHECK(same);
 }
 
-TEST_CASE("sim: a reading is within δ of c_a and deterministic per generator", "[sim]") {
-  const fast::SensingTolerance d{1e-4, 1e-5};
-  std::mt19937_64 g1(42), g2(42);
-  int boundary = 0;
-  for (int k = 0; k < 2000; ++k) {
-    const Config c{-15.0 + 1e-3 * k, 0.02, 1e-3};
-    const Config r1 = sim::read_configuration(c, d, g1);
-    const Config r2 = sim::read_configuration(c, d, g2);
-    CHECK(r1 == r2);
-    const long double dx = static_cast<long double>(r1.x) - c.x;
-    const long double dy = static_cast<long double>(r1.y) - c.y;
-    CHECK(std::sqrt(dx * dx + dy * dy) <= d.delta_p);
-    CHECK(std::fabs(static_cast<long double>(r1.phi) - c.phi) <= d.delta_phi);
-    boundary += std::sqrt(dx * dx + dy * dy) > 0.999L * d.delta_p;
-  }
-  CHECK(boundary > 300);  // some on the boundary
-  std::mt19937_64 g3(1);
-  const auto before = g3;
-  CHECK(sim::read_configuration({1, 2, 3}, {}, g3) == Config{1, 2, 3});
-  CHECK(g3 == before);
-}
-
 TEST_CASE("sim: penetration measured with the C-slice, by hand", "[sim][penetration]") {
   const fast::Task t = fast::default_task();
   const double phi = 0.05;

@@ -39,7 +39,10 @@ class World {
 /// Reading errors drawn within δ: the position uniformly in the disk of
 /// radius δ_p, the orientation uniformly in [−δ_φ, δ_φ]; with probability
 /// `boundary` on the boundary of both (the extremes are where soundness
-/// bugs show). Deterministic per seed (the raw output of std::mt19937_64).
+/// bugs show). The radii are shrunk by the rounding of the sums, so that
+/// the rounded reading is within δ of the actual configuration. δ = 0
+/// returns the configuration unchanged. Deterministic per seed (the raw
+/// output of std::mt19937_64; cos and sin from libm).
 class ReadingNoise {
  public:
   ReadingNoise(fast::SensingTolerance delta, std::uint64_t seed, double boundary = 0.0) noexcept;

@@ -202,15 +202,4 @@ class World {
   std::unique_ptr<Impl> impl_;
 };
 
-/// A reading of c_a with an error drawn within δ: the position moved by a
-/// vector of length r ≤ δ_p at a uniform angle, φ by Δφ with |Δφ| ≤ δ_φ; r
-/// is uniform over the disk (√u·δ_p) and Δφ uniform, each put on its
-/// boundary (r = δ_p, Δφ = ±δ_φ) with probability `boundary_probability`.
-/// The radii are shrunk by the rounding of the sums (4u·(|x|+|y|+δ_p),
-/// 2u·(|φ|+δ_φ)) so that the rounded reading stays within δ of c_a.
-/// Deterministic per generator state (the raw mt19937_64 output; cos, sin
-/// from libm). δ = 0 returns c_a and does not advance the generator.
-fast::Config read_configuration(const fast::Config& c_a, const fast::SensingTolerance& delta,
-                                std::mt19937_64& rng, double boundary_probability = 0.25);
-
 }  // namespace gur::sim
