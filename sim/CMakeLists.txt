@@ -21,6 +21,6 @@ set_target_properties(gur_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME gur_sim)
 target_include_directories(gur_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(gur_sim
-  PUBLIC gur::fast
+  PUBLIC gur::fast gur::motion
   PRIVATE gur::exact mujoco::mujoco)
 gur_target_defaults(gur_sim)

@@ -107,6 +107,7 @@ struct Controller::Impl {
   Plan plan;
   ControllerOptions opt;
   double L = 1.0;
+  double kphi = 0.0;  ///< k_φ resolved
   std::optional<fast::ContactIdentifier> identifier;
   std::vector<Contact> contacts;
   std::vector<std::size_t> identifier_index;  ///< per estimator: its index in identifier->contacts()
@@ -235,6 +236,7 @@ ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan
   impl->opt = options;
   impl->L = options.length > 0.0 ? options.length : fast::characteristic_length(nominal.moving);
   if (!(impl->L > 0.0)) return failure(ControllerError::invalid_task, "the moving polygon has no extent");
+  impl->kphi = options.kphi > 0.0 ? options.kphi : options.ky / impl->L;
 
   auto identifier = fast::ContactIdentifier::create(nominal, fast::EstimatorOptions{options.sensing});
   if (!identifier) return failure(ControllerError::invalid_task, identifier.message);
@@ -498,7 +500,7 @@ void Controller::Impl::command(SegmentData& s, const Config& c, const Wrench& f,
   // In free space F_d = 0: only a reaction moves A back, and the integrator
   // does not wind up on noise.
   if (s.kind == SegmentKind::free) integral = {};
-  out.compliant = {-opt.kx * u[0], -opt.ky * u[1], -opt.kphi * u[2]};
+  out.compliant = {-opt.kx * u[0], -opt.ky * u[1], -kphi * u[2]};
   out.velocity = {out.tangential.x + out.compliant.x, out.tangential.y + out.compliant.y,
                   out.tangential.phi + out.compliant.phi};
 }

@@ -123,7 +123,7 @@ ExecutionResult execute(const fast::Task& nominal, const fast::Task& actual, Con
       const bool beta_out = !e->beta_range().outer.contains(contacts[i].beta);
       if (vertex_out || beta_out) rec.soundness_failure();
     }
-    if (options.trace) out.trace.push_back({t, c_a, cmd.segment, cmd.loaded, force_error});
+    if (options.trace) out.trace.push_back({t, c_a, cmd.segment, cmd.loaded, force_error, f_m, cmd.desired, cmd.velocity});
     if (is_final(status)) break;
     world.command(cmd.velocity);
     world.advance(options.period);

@@ -105,14 +105,19 @@ struct ControllerOptions {
   double contact_force = 0.2;
   /// PID on the wrench error (dimensionless gains per component: kp, ki in
   /// 1/s, kd in s).
-  double kp = 1.0;
-  double ki = 10.0;
+  double kp = 3.0;
+  double ki = 30.0;
   double kd = 0.0;
-  /// The accommodation gains k_x, k_y (ℓ/s per F) and k_φ (rad/s per F·ℓ…
-  /// applied to τ/L, so rad/s per F); K = −diag(k_x, k_y, k_φ).
-  double kx = 0.5;
-  double ky = 0.5;
-  double kphi = 0.5;
+  /// The accommodation gains k_x, k_y (ℓ/s per F) and k_φ (rad/s per F,
+  /// applied to τ/L); K = −diag(k_x, k_y, k_φ). k_φ = 0: k_y/L, which gives
+  /// the rotation the same loop gain as the translation when the robot's
+  /// rotational damping is kv·L² (gur::sim's default). Stability against a
+  /// stiff contact: a velocity v into it makes a reaction kv·v at once, so
+  /// the proportional loop gain per cycle is kv·k·kp, which must stay below
+  /// 1 (the defaults: 5·0.05·3 = 0.75 with gur execute's kv = 5).
+  double kx = 0.05;
+  double ky = 0.05;
+  double kphi = 0.0;
   /// The goal is reached within this distance of the last n_g in (x, y, L·φ).
   double goal_tolerance = 0.15;
   /// How far past its n_g (along n_i → n_g, in (x, y, L·φ)) a segment may

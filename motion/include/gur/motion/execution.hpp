@@ -82,6 +82,9 @@ struct TracePoint {
   std::uint32_t segment = 0;
   bool loaded = false;
   double force_error = 0.0;  ///< |F_m − F_d| (force part), in contact
+  Wrench measured;           ///< F_m
+  Wrench desired;            ///< F_d
+  fast::Config velocity;     ///< the command
 };
 
 struct ExecutionResult {
