@@ -132,6 +132,7 @@ struct Controller::Impl {
   std::array<double, 3> previous{};
   bool has_previous = false;
   bool arc_dirty = true;
+  std::uint32_t unloaded = 0;  ///< consecutive unloaded cycles in the current segment
 
   std::size_t index_of(const Contact& c) const noexcept {
     for (std::size_t i = 0; i < contacts.size(); ++i) {
@@ -148,6 +149,7 @@ struct Controller::Impl {
     t0 = t_prev = 0.0;
     reset_pid();
     arc_dirty = true;
+    unloaded = 0;
   }
   void reset_pid() noexcept {
     integral = {};
@@ -204,6 +206,7 @@ std::string check_options(const ControllerOptions& o) {
       {"ky", o.ky, true},           {"kphi", o.kphi, true},
       {"goal_tolerance", o.goal_tolerance, false}, {"overshoot", o.overshoot, true},
       {"pressure_tolerance", o.pressure_tolerance, true},
+      {"loss_cycles", static_cast<double>(o.loss_cycles), false},
       {"time_limit", o.time_limit, false},
   };
   for (const Rule& r : rules) {
@@ -439,6 +442,11 @@ ControlStatus Controller::Impl::decide(const SegmentData& s, const Config& c, co
       for (std::size_t i : s.ends) {
         if (carries_load(i, s, c, f) && possible(verdict_of(i))) return done;
       }
+    } else if (unloaded >= opt.loss_cycles && any_possible(s.ends)) {
+      // The load is gone where an ending contact is possible: the contact
+      // that ends the arc was lost (the peg passed the hole's edge), before
+      // the geometry alone can tell (A moves on while it drops).
+      return done;
     }
   }
   if (near_goal) return ControlStatus::goal_reached;
@@ -525,6 +533,7 @@ Command Controller::Impl::step(const Config& c, const Wrench& f, double t) noexc
   if (magnitude > opt.force_max) return finish(cmd, ControlStatus::force_exceeded);
   if (t - t0 > opt.time_limit) return finish(cmd, ControlStatus::timeout);
   cmd.loaded = magnitude >= opt.contact_force;
+  unloaded = cmd.loaded ? 0 : unloaded + 1;
 
   SegmentData* s = &segments[k];
   current = c;
@@ -550,6 +559,7 @@ Command Controller::Impl::step(const Config& c, const Wrench& f, double t) noexc
     s = &segments[k];
     reset_pid();
     arc_dirty = true;
+    unloaded = 0;
     cmd.segment = k;
   } else if (d != ControlStatus::running) {
     return finish(cmd, d);

@@ -32,7 +32,8 @@
 //      that the current contacts' friction cannot explain), or when every
 //      current contact is excluded and a next one is compatible (the
 //      contact that ended the arc was lost, e.g. the peg dropped over the
-//      hole's edge). The last segment ends in goal_reached the same way, or
+//      hole's edge), or — sooner — when A has been unloaded for loss_cycles
+//      cycles while an ending contact is possible. The last segment ends in goal_reached the same way, or
 //      within the goal tolerance of its n_g. A loaded A with no planned
 //      contact compatible stops in unplanned_contact; a free segment or
 //      C-arc that overshoots its n_g by more than the overshoot allowance
@@ -132,6 +133,10 @@ struct ControllerOptions {
   /// within its tolerance touches at one end only, and an observation of the
   /// contact that does not hold would be unsound.
   double pressure_tolerance = 0.05;
+  /// A C-arc also ends when A has been unloaded for this many consecutive
+  /// cycles while a contact that ends it is possible: the contact was lost
+  /// where the plan expects it to end (the peg passing the hole's edge).
+  std::uint32_t loss_cycles = 5;
   /// The time limit from the first step(), s.
   double time_limit = 30.0;
 };
