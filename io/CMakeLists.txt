@@ -1,4 +1,5 @@
-# gur::io — the task file format (gur-task/1, JSON via nlohmann/json): parsing
+# gur::io — the task file format (gur-task/1) and the plan file format
+# (gur-plan/1, into gur::motion::Plan), JSON via nlohmann/json: parsing
 # with path-named diagnostics, and serialization. Kept apart from gur::fast so
 # that a controller linking gur::fast needs nothing but the standard library.
 file(GLOB GUR_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -12,5 +13,5 @@ set_target_properties(gur_io PROPERTIES EXPORT_NAME io OUTPUT_NAME gur_io)
 target_include_directories(gur_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(gur_io PUBLIC gur::fast nlohmann_json::nlohmann_json)
+target_link_libraries(gur_io PUBLIC gur::fast gur::motion nlohmann_json::nlohmann_json)
 gur_target_defaults(gur_io)

@@ -8,6 +8,7 @@
 #include <memory>
 #include <utility>
 
+#include "file_text.hpp"
 #include "gur/io/json.hpp"
 
 namespace gur::io {
@@ -40,21 +41,20 @@ TaskParse parse_task(std::string_view json_text) {
   return result;
 }
 
+namespace detail {
+
 namespace {
 
-TaskParse io_failure(const std::string& message) {
-  TaskParse r;
-  r.diagnostics.push_back({Severity::error, "", "io_error", sanitize_utf8(message)});
-  return r;
+void io_failure(std::vector<Diagnostic>& out, const std::string& message) {
+  out.push_back({Severity::error, "", "io_error", sanitize_utf8(message)});
 }
 
-TaskParse too_large(const std::string& path, std::uintmax_t bytes, bool at_least) {
-  TaskParse r;
-  r.diagnostics.push_back({Severity::error, "", "file_too_large",
-                           sanitize_utf8(path) + " is " + (at_least ? "more than " : "") +
-                               std::to_string(bytes) + " bytes; the limit is " +
-                               std::to_string(kMaxFileBytes) + " (64 MiB)"});
-  return r;
+void too_large(std::vector<Diagnostic>& out, const std::string& path, std::uintmax_t bytes,
+               bool at_least) {
+  out.push_back({Severity::error, "", "file_too_large",
+                 sanitize_utf8(path) + " is " + (at_least ? "more than " : "") +
+                     std::to_string(bytes) + " bytes; the limit is " +
+                     std::to_string(kMaxFileBytes) + " (64 MiB)"});
 }
 
 struct FileCloser {
@@ -63,24 +63,32 @@ struct FileCloser {
 
 }  // namespace
 
-TaskParse read_task_file(const std::string& path) {
+std::optional<std::string> read_file_text(const std::string& path, std::vector<Diagnostic>& out) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) {
-    return io_failure("cannot read " + path + ": " +
-                      (ec ? ec.message() : std::string("no such file")));
+    io_failure(out, "cannot read " + path + ": " +
+                        (ec ? ec.message() : std::string("no such file")));
+    return std::nullopt;
   }
-  if (fs::is_directory(st)) return io_failure("cannot read " + path + ": it is a directory");
+  if (fs::is_directory(st)) {
+    io_failure(out, "cannot read " + path + ": it is a directory");
+    return std::nullopt;
+  }
   if (fs::is_regular_file(st)) {
     const std::uintmax_t size = fs::file_size(path, ec);
-    if (!ec && size > kMaxFileBytes) return too_large(path, size, false);
+    if (!ec && size > kMaxFileBytes) {
+      too_large(out, path, size, false);
+      return std::nullopt;
+    }
   }
   errno = 0;
   const std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
   if (!f) {
-    return io_failure("cannot read " + path + ": " +
-                      (errno != 0 ? std::strerror(errno) : "cannot open it"));
+    io_failure(out, "cannot read " + path + ": " +
+                        (errno != 0 ? std::strerror(errno) : "cannot open it"));
+    return std::nullopt;
   }
   // Read at most one byte more than the limit, whatever the file claims
   // (pipes and special files have no size).
@@ -89,11 +97,26 @@ TaskParse read_task_file(const std::string& path) {
   while (true) {
     const std::size_t got = std::fread(buf, 1, sizeof buf, f.get());
     text.append(buf, got);
-    if (text.size() > kMaxFileBytes) return too_large(path, kMaxFileBytes, true);
+    if (text.size() > kMaxFileBytes) {
+      too_large(out, path, kMaxFileBytes, true);
+      return std::nullopt;
+    }
     if (got < sizeof buf) break;
   }
-  if (std::ferror(f.get())) return io_failure("cannot read " + path + ": read error");
-  return parse_task(text);
+  if (std::ferror(f.get())) {
+    io_failure(out, "cannot read " + path + ": read error");
+    return std::nullopt;
+  }
+  return text;
+}
+
+}  // namespace detail
+
+TaskParse read_task_file(const std::string& path) {
+  TaskParse r;
+  const std::optional<std::string> text = detail::read_file_text(path, r.diagnostics);
+  if (!text) return r;
+  return parse_task(*text);
 }
 
 namespace {

@@ -35,6 +35,8 @@ struct Segment {
   /// Where the segment starts and ends (nominal configurations).
   fast::Config n_i;
   fast::Config n_g;
+
+  friend bool operator==(const Segment&, const Segment&) = default;
 };
 
 /// A C-path: consecutive segments (segment k's n_g is segment k+1's n_i).
@@ -43,6 +45,8 @@ struct Plan {
   /// The length L that scales φ in path lengths and in v_t ((x, y, L·φ)).
   double length = 1.0;
   std::vector<Segment> segments;
+
+  friend bool operator==(const Plan&, const Plan&) = default;
 };
 
 }  // namespace gur::motion
