@@ -17,6 +17,6 @@ target_include_directories(gur_exact PUBLIC
 target_include_directories(gur_exact SYSTEM PRIVATE ${MPFI_INCLUDE_DIR})
 target_compile_definitions(gur_exact PRIVATE CGAL_USE_MPFI)
 target_link_libraries(gur_exact
-  PUBLIC gur::fast
+  PUBLIC gur::fast gur::motion
   PRIVATE CGAL::CGAL Boost::boost ${MPFI_LIBRARIES})
 gur_target_defaults(gur_exact)
