@@ -22,7 +22,7 @@ Program make_program() {
   app.set_version_flag("--version", "gur 0.1.0");
   p.commands = {
       add_validate(app), add_describe(app), add_eval(app),      add_estimate(app),
-      add_demo(app),     add_slice(app),    add_partition(app),
+      add_demo(app),     add_slice(app),    add_partition(app), add_plan(app),
 #ifdef GUR_HAVE_EXACT
       add_certify(app),
 #endif

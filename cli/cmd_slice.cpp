@@ -50,39 +50,6 @@ struct SliceOptions {
 #ifdef GUR_HAVE_EXACT
 namespace ex = gur::exact;
 
-SliceView view_of_exact(const gur::fast::Task& task, const ex::Slice& s) {
-  SliceView v;
-  v.task_name = task.name;
-  v.path = "exact";
-  v.phi = s.t.phi();
-  v.t = s.t.str();
-  const auto labels = [](const std::vector<gur::fast::Contact>& cs) {
-    std::vector<std::string> out;
-    out.reserve(cs.size());
-    for (const auto& c : cs) out.push_back(gur::fast::label(c));
-    return out;
-  };
-  for (const auto& c : s.candidates) {
-    v.candidates.push_back(
-        {gur::fast::label(c.contact), c.contact.type, c.source.approx(), c.target.approx()});
-  }
-  for (const auto& p : s.pieces) {
-    v.pieces.push_back(
-        {labels(p.contacts), p.source, p.target, p.kind == ex::PieceKind::channel, false});
-  }
-  for (const auto& x : s.vertices)
-    v.vertices.push_back({x.p.approx(), labels(x.contacts), x.isolated});
-  for (const auto& c : s.cells) {
-    v.cells.push_back({c.left_unbounded, c.right_unbounded, c.x_left.value, c.x_right.value,
-                       c.bottom, c.top, c.y_bottom_left, c.y_bottom_right, c.y_top_left,
-                       c.y_top_right, c.component});
-  }
-  for (const auto& a : s.free_adjacency) v.free_adjacency.push_back({a.a, a.b});
-  v.free_components = s.free_components;
-  v.contact_components = s.contact_components;
-  return v;
-}
-
 std::string status_of(const gur::compare::SliceReport& r, const gur::fast::Slice& fl) {
   const auto& p = r[gur::compare::SliceQuantity::slice_pieces];
   const auto t = r.total();

@@ -27,6 +27,7 @@ Command add_estimate(CLI::App& parent);
 Command add_demo(CLI::App& parent);
 Command add_slice(CLI::App& parent);
 Command add_partition(CLI::App& parent);
+Command add_plan(CLI::App& parent);
 Command add_certify(CLI::App& parent);  // exact builds only (GUR_HAVE_EXACT)
 
 /// gur eval's answer to one query text, written to `out` with `indent`;

@@ -10,6 +10,10 @@
 
 #include "format.hpp"
 
+#ifdef GUR_HAVE_EXACT
+#include "gur/exact/slice.hpp"
+#endif
+
 namespace gur::cli {
 
 namespace fast = gur::fast;
@@ -242,6 +246,36 @@ fast::Vec2 name_point(const std::vector<fast::Vec2>& b, const std::vector<fast::
 
 }  // namespace
 
+#ifdef GUR_HAVE_EXACT
+SliceView view_of_exact(const fast::Task& task, const gur::exact::Slice& s) {
+  namespace ex = gur::exact;
+  SliceView v;
+  v.task_name = task.name;
+  v.path = "exact";
+  v.phi = s.t.phi();
+  v.t = s.t.str();
+  for (const auto& c : s.candidates) {
+    v.candidates.push_back(
+        {fast::label(c.contact), c.contact.type, c.source.approx(), c.target.approx()});
+  }
+  for (const auto& p : s.pieces) {
+    v.pieces.push_back(
+        {labels(p.contacts), p.source, p.target, p.kind == ex::PieceKind::channel, false});
+  }
+  for (const auto& x : s.vertices)
+    v.vertices.push_back({x.p.approx(), labels(x.contacts), x.isolated});
+  for (const auto& c : s.cells) {
+    v.cells.push_back({c.left_unbounded, c.right_unbounded, c.x_left.value, c.x_right.value,
+                       c.bottom, c.top, c.y_bottom_left, c.y_bottom_right, c.y_top_left,
+                       c.y_top_right, c.component});
+  }
+  for (const auto& a : s.free_adjacency) v.free_adjacency.push_back({a.a, a.b});
+  v.free_components = s.free_components;
+  v.contact_components = s.contact_components;
+  return v;
+}
+#endif
+
 std::string slice_svg(const fast::Task& task, const SliceView& v, const DrawOptions& d) {
   const fast::Rotation r = fast::Rotation::of(v.phi);
   bool have_at = d.has_at;
@@ -433,6 +467,22 @@ std::string slice_svg(const fast::Task& task, const SliceView& v, const DrawOpti
         "<text x=\"%.2f\" y=\"%.2f\" font-size=\"13\" fill=\"#202020\" "
         "text-anchor=\"middle\">B%zu</text>\n",
         X(c.x), Y(c.y), k);
+  }
+  // A planned path of the reference point: free motions dashed, C-arcs solid.
+  for (std::size_t i = 0; i + 1 < d.path.size(); ++i) {
+    const bool free = i < d.path_free.size() && d.path_free[i];
+    o << strf(
+        "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#0a8a3a\" "
+        "stroke-width=\"3.5\" stroke-linecap=\"round\"%s/>\n",
+        X(d.path[i].x), Y(d.path[i].y), X(d.path[i + 1].x), Y(d.path[i + 1].y),
+        free ? " stroke-dasharray=\"7 5\"" : "");
+  }
+  for (std::size_t i = 0; i < d.path.size(); ++i) {
+    o << strf(
+        "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.1f\" fill=\"#0a8a3a\" stroke=\"white\"/>\n"
+        "<text x=\"%.2f\" y=\"%.2f\" font-size=\"12\" fill=\"#0a5a2a\">n%zu</text>\n",
+        X(d.path[i].x), Y(d.path[i].y), i == 0 || i + 1 == d.path.size() ? 5.0 : 3.5,
+        X(d.path[i].x) + 6, Y(d.path[i].y) - 6, i);
   }
   // Frame and a scale bar.
   o << strf(

@@ -15,6 +15,12 @@
 #include "gur/fast/slice_partition.hpp"
 #include "gur/fast/task.hpp"
 
+#ifdef GUR_HAVE_EXACT
+namespace gur::exact {
+struct Slice;
+}
+#endif
+
 namespace gur::cli {
 
 /// A slice reduced to doubles and labels.
@@ -60,6 +66,10 @@ struct SliceView {
 
 /// The view of a float slice at orientation phi.
 SliceView view_of(const gur::fast::Task& task, const gur::fast::Slice& s, double phi);
+#ifdef GUR_HAVE_EXACT
+/// The view of an exact slice (status left empty).
+SliceView view_of_exact(const gur::fast::Task& task, const gur::exact::Slice& s);
+#endif
 
 /// The text report of `gur slice`: C-faces, C_contact (pieces and C-edges),
 /// free cells.
@@ -74,6 +84,11 @@ struct DrawOptions {
   double view_x0 = 0, view_y0 = 0, view_x1 = 0, view_y1 = 0;
   bool has_at = false;
   gur::fast::Vec2 at;
+  /// A path of A's reference point to draw over the slice (`gur plan --svg`),
+  /// with `path_free[i]` saying whether the motion from path[i] to
+  /// path[i + 1] is free (dashed) or a C-arc (solid); empty: none.
+  std::vector<gur::fast::Vec2> path;
+  std::vector<bool> path_free;
 };
 
 /// A self-contained SVG (viewBox, legend, labels) of A placed at a contact
