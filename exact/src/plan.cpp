@@ -287,7 +287,8 @@ PlanResult plan_impl(const fast::Task& task, const PlanRequest& req, const fast:
           boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, g)))
           .distance_map(
               boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, g))));
-  if (!std::isfinite(dist[goal])) {
+  // Boost marks the unreached with the largest double (its default "infinity").
+  if (!(dist[goal] < std::numeric_limits<double>::max())) {
     return refuse(
         std::move(r), PlanStatus::not_connected,
         "the goal " + text(req.to) + " is not reachable from the start " + text(req.from) +
@@ -296,7 +297,9 @@ PlanResult plan_impl(const fast::Task& task, const PlanRequest& req, const fast:
             "); gur plans no free transfer between contact configurations");
   }
   std::vector<std::size_t> nodes{goal};
-  while (nodes.back() != start) nodes.push_back(pred[nodes.back()]);
+  while (nodes.back() != start && nodes.size() <= p.pos.size()) {
+    nodes.push_back(pred[nodes.back()]);
+  }
   std::reverse(nodes.begin(), nodes.end());
 
   const auto config = [&](std::size_t n) {
