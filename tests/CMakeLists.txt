@@ -35,6 +35,7 @@ function(gur_add_suite name dir)
 endfunction()
 
 gur_add_suite(gur_fast_tests float gur::fast)
+gur_add_suite(gur_motion_tests motion gur::motion gur::fast)
 if(TARGET gur_io)
   gur_add_suite(gur_io_tests io gur::io gur::fast)
 endif()
