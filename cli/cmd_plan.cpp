@@ -142,16 +142,15 @@ const char* place_text(gur::exact::Place p) {
 int run_plan_budgeted(const PlanOptions& o, CommandBudget& cb) {
   if (!o.check.empty()) return run_check(o);
   if (!o.file.empty() && (o.from.empty() || o.to.empty())) {
-    std::cerr << "gur plan: with a task FILE, give --from and --to (the defaults "
-              << kDefaultFrom << " and " << kDefaultTo << " are for the built-in peg-in-hole)\n";
+    std::cerr << "gur plan: with a task FILE, give --from and --to (the defaults " << kDefaultFrom
+              << " and " << kDefaultTo << " are for the built-in peg-in-hole)\n";
     return kExitBadInput;
   }
   std::vector<double> from, to;
   const std::string from_text = o.from.empty() ? kDefaultFrom : o.from;
   const std::string to_text = o.to.empty() ? kDefaultTo : o.to;
   if (!parse_number_list(from_text, 3, from)) {
-    std::cerr << "gur plan: --from expects X,Y,PHI (three numbers), got \"" << from_text
-              << "\"\n";
+    std::cerr << "gur plan: --from expects X,Y,PHI (three numbers), got \"" << from_text << "\"\n";
     return kExitBadInput;
   }
   if (!parse_number_list(to_text, 3, to)) {
@@ -195,8 +194,8 @@ int run_plan_budgeted(const PlanOptions& o, CommandBudget& cb) {
   }
   if (!o.svg.empty()) {
     SliceView v = view_of_exact(task, r.slice);
-    v.status = "plan: " + std::to_string(r.plan.segments.size()) + " segments, cost " +
-               strf("%g", r.cost);
+    v.status =
+        "plan: " + std::to_string(r.plan.segments.size()) + " segments, cost " + strf("%g", r.cost);
     DrawOptions d;
     d.has_at = true;
     d.at = r.plan.segments.back().n_g.position();

@@ -220,8 +220,7 @@ PlanResult plan_impl(const fast::Task& task, const PlanRequest& req, const fast:
   if (!finite(req.from) || !finite(req.to)) {
     return refuse(std::move(r), PlanStatus::invalid_request, "a configuration is not finite");
   }
-  const double length =
-      req.length == 0.0 ? fast::characteristic_length(task.moving) : req.length;
+  const double length = req.length == 0.0 ? fast::characteristic_length(task.moving) : req.length;
   if (!std::isfinite(length) || !(length > 0.0)) {
     return refuse(std::move(r), PlanStatus::invalid_request,
                   "the length L must be positive and finite");
@@ -274,9 +273,9 @@ PlanResult plan_impl(const fast::Task& task, const PlanRequest& req, const fast:
   }
   p.piece_arcs();
 
-  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
-                                      boost::no_property,
-                                      boost::property<boost::edge_weight_t, double>>;
+  using Graph =
+      boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                            boost::property<boost::edge_weight_t, double>>;
   Graph g(p.pos.size());
   for (const Planner::Arc& a : p.arcs) boost::add_edge(a.a, a.b, a.weight, g);
   std::vector<std::size_t> pred(p.pos.size());
@@ -289,12 +288,11 @@ PlanResult plan_impl(const fast::Task& task, const PlanRequest& req, const fast:
               boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, g))));
   // Boost marks the unreached with the largest double (its default "infinity").
   if (!(dist[goal] < std::numeric_limits<double>::max())) {
-    return refuse(
-        std::move(r), PlanStatus::not_connected,
-        "the goal " + text(req.to) + " is not reachable from the start " + text(req.from) +
-            " along C_contact (another component of G_contact" +
-            (lg.place == Place::free ? ", or of C_free" : "") +
-            "); gur plans no free transfer between contact configurations");
+    return refuse(std::move(r), PlanStatus::not_connected,
+                  "the goal " + text(req.to) + " is not reachable from the start " +
+                      text(req.from) + " along C_contact (another component of G_contact" +
+                      (lg.place == Place::free ? ", or of C_free" : "") +
+                      "); gur plans no free transfer between contact configurations");
   }
   std::vector<std::size_t> nodes{goal};
   while (nodes.back() != start && nodes.size() <= p.pos.size()) {

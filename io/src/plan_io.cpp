@@ -141,8 +141,7 @@ struct PlanReader {
     read_labels("edge_to", s.edge_to);
     if (out.size() == before) {
       if (s.kind == SegmentKind::carc && s.contacts.empty()) {
-        error(path_key(path, "contacts"),
-              j.contains("contacts") ? "no_contacts" : "missing_key",
+        error(path_key(path, "contacts"), j.contains("contacts") ? "no_contacts" : "missing_key",
               "a \"carc\" segment needs the contacts of its C-item (at least one label)");
       }
       if (s.kind == SegmentKind::free) {
@@ -226,7 +225,8 @@ std::optional<Plan> plan_from_json(const Json& j, std::vector<Diagnostic>& out,
     }
   }
   std::optional<Config> start, goal;
-  if (const auto it = j.find("start"); it != j.end()) start = r.config(*it, path_key(base, "start"));
+  if (const auto it = j.find("start"); it != j.end())
+    start = r.config(*it, path_key(base, "start"));
   if (const auto it = j.find("goal"); it != j.end()) goal = r.config(*it, path_key(base, "goal"));
 
   bool segments_ok = false;
@@ -237,9 +237,9 @@ std::optional<Plan> plan_from_json(const Json& j, std::vector<Diagnostic>& out,
     } else if (it->empty()) {
       r.error(sp, "no_segments", "a plan has at least one segment; got an empty array");
     } else if (it->size() > kMaxPlanSegments) {
-      r.error(sp, "too_large",
-              std::to_string(it->size()) + " segments; at most " +
-                  std::to_string(kMaxPlanSegments));
+      r.error(
+          sp, "too_large",
+          std::to_string(it->size()) + " segments; at most " + std::to_string(kMaxPlanSegments));
     } else {
       segments_ok = true;
       plan.segments.reserve(it->size());
@@ -259,8 +259,7 @@ std::optional<Plan> plan_from_json(const Json& j, std::vector<Diagnostic>& out,
         r.error(path_key(path_index(sp, k + 1), "n_i"), "discontinuous",
                 "segment " + std::to_string(k + 1) + " starts at " +
                     config_text(plan.segments[k + 1].n_i) + ", not where segment " +
-                    std::to_string(k) + " ends (n_g = " + config_text(plan.segments[k].n_g) +
-                    ")");
+                    std::to_string(k) + " ends (n_g = " + config_text(plan.segments[k].n_g) + ")");
       }
     }
     if (start && !same(*start, plan.segments.front().n_i)) {

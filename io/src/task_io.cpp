@@ -68,8 +68,8 @@ std::optional<std::string> read_file_text(const std::string& path, std::vector<D
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) {
-    io_failure(out, "cannot read " + path + ": " +
-                        (ec ? ec.message() : std::string("no such file")));
+    io_failure(out,
+               "cannot read " + path + ": " + (ec ? ec.message() : std::string("no such file")));
     return std::nullopt;
   }
   if (fs::is_directory(st)) {
@@ -86,8 +86,8 @@ std::optional<std::string> read_file_text(const std::string& path, std::vector<D
   errno = 0;
   const std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
   if (!f) {
-    io_failure(out, "cannot read " + path + ": " +
-                        (errno != 0 ? std::strerror(errno) : "cannot open it"));
+    io_failure(
+        out, "cannot read " + path + ": " + (errno != 0 ? std::strerror(errno) : "cannot open it"));
     return std::nullopt;
   }
   // Read at most one byte more than the limit, whatever the file claims

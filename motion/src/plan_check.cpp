@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 #include <utility>
-#include <limits>
 
 #include "gur/fast/cspace.hpp"
 
@@ -175,8 +175,8 @@ std::string out_of_range(const Task& task, const Contact& c) {
 
 std::string hold_failure(const Contact& c, const ContactHold& h, double tol) {
   if (std::fabs(h.distance) > tol) {
-    return "contact " + fast::label(c) + " does not hold: the configuration is " +
-           num(h.distance) + " from its C-face (tolerance " + num(tol) + ")";
+    return "contact " + fast::label(c) + " does not hold: the configuration is " + num(h.distance) +
+           " from its C-face (tolerance " + num(tol) + ")";
   }
   return "contact " + fast::label(c) +
          " does not hold: the configuration is on its C-face line but the contact point lies "
@@ -247,7 +247,8 @@ struct Checker {
     not_inside(s.n_g, key(path, "n_g"), "n_g");
     const double dx = s.n_g.x - s.n_i.x, dy = s.n_g.y - s.n_i.y;
     const double dphi = s.n_g.phi - s.n_i.phi;
-    const double length = std::sqrt(dx * dx + dy * dy + (dphi * dphi) * (plan_length * plan_length));
+    const double length =
+        std::sqrt(dx * dx + dy * dy + (dphi * dphi) * (plan_length * plan_length));
     const double step = 0.25 * shortest_edge(task);
     const double n = std::min(4096.0, std::ceil(length / step));
     const auto steps = static_cast<std::size_t>(std::max(1.0, n));
@@ -479,8 +480,11 @@ bool overlaps_obstacle(const Task& task, const Config& q, double tol) {
 
 std::vector<PlanIssue> check_plan(const Plan& plan, const Task& task,
                                   const PlanCheckOptions& options) {
-  Checker c{task, options, plan_tolerance(task, options.relative_tolerance),
-            fast::enumerate_contacts(task), {}};
+  Checker c{task,
+            options,
+            plan_tolerance(task, options.relative_tolerance),
+            fast::enumerate_contacts(task),
+            {}};
   c.run(plan);
   return std::move(c.issues);
 }

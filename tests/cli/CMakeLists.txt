@@ -275,3 +275,44 @@ if(TARGET gur_exact)
     STDOUT "partition-query\\.json: partition: .* 0 violations: ok"
     ARGS certify --replay ${data}/partition-query.json)
 endif()
+
+# plan
+set(plan_example ${PROJECT_SOURCE_DIR}/examples/peg-in-hole.plan.json)
+gur_cli_test("plan --help lists the options" EXIT 0
+  STDOUT "--from.*--to.*--length.*--out.*--svg.*--check.*--json" ARGS plan --help)
+gur_cli_test("plan --check accepts the example plan" EXIT 0
+  STDOUT "a valid plan for task .peg-in-hole.*5 segments .1 free, 4 C-arcs." ARGS plan --check ${plan_example})
+gur_cli_test("plan --check accepts the example plan with the example task" EXIT 0
+  STDOUT "valid plan" ARGS plan --check ${plan_example} ${example})
+gur_cli_test("plan: the default insertion" EXIT 0
+  STDOUT "free  .-15, 10, 0. -> .-15, 0, 0..*carc .*B:A.v0-B0.e6 . B:A.v1-B0.e6.*A:A.e3-B0.v6 . B:A.v0-B0.e5.*B:A.v0-B0.e4 . B:A.v1-B0.e4"
+  ARGS plan)
+if(TARGET gur_exact)
+  add_test(NAME "gur_cli: plan --json with the defaults is examples/peg-in-hole.plan.json"
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:gur>|plan|--json"
+                   -DEXPECTED=${plan_example} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/default.plan.json
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
+  set_tests_properties("gur_cli: plan --json with the defaults is examples/peg-in-hole.plan.json"
+                       PROPERTIES LABELS cli)
+endif()
+gur_cli_test("plan --check: an unknown contact at its JSON path" EXIT 2
+  STDERR "segments\\[3\\]\\.contacts\\[1\\]: contact B:A\\.v9-B0\\.e5 does not exist"
+  ARGS plan --check ${data}/plan-unknown-contact.json)
+gur_cli_test("plan --check: a segment that is no C-item of the task" EXIT 2
+  STDERR "segments\\[1\\]\\.contacts: contact B:A\\.v1-B0\\.e6 holds too"
+  ARGS plan --check ${data}/plan-not-citem.json)
+gur_cli_test("plan --check: a bad label at its JSON path" EXIT 2
+  STDERR "segments\\[2\\]\\.edge_to\\[0\\]: not a contact label"
+  ARGS plan --check ${data}/plan-bad-label.json)
+gur_cli_test("plan --check --json lists the issues" EXIT 2
+  STDOUT ".valid.: false.*.path.: .segments\\[3\\]\\.contacts\\[1\\]."
+  ARGS plan --check ${data}/plan-unknown-contact.json --json)
+gur_cli_test("plan: an unreachable goal inside the C-obstacle" EXIT 2
+  STDERR "goal .0, -30, 0. is inside the C-obstacle.*unreachable" ARGS plan --to 0,-30,0)
+gur_cli_test("plan: orientations that differ" EXIT 2
+  STDERR "one orientation" ARGS plan --to 0,-15,0.25)
+gur_cli_test("plan: --from with two numbers" EXIT 2 STDERR "--from expects X,Y,PHI" ARGS plan --from 1,2)
+gur_cli_test("plan: a task FILE needs --from and --to" EXIT 2 STDERR "give --from and --to"
+  ARGS plan ${example})
+gur_cli_test("plan --check refuses --from" EXIT 2 STDERR "--check takes"
+  ARGS plan --check ${plan_example} --from 0,0,0)
