@@ -8,16 +8,32 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${GUR_DEFAULT_TA
 file(READ "${GUR_DEFAULT_TASK_JSON}" GUR_DEFAULT_TASK_TEXT)
 configure_file(default_task_json.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/default_task_json.cpp" @ONLY)
 
+# The built-in task's plan (gur execute with no --plan) is
+# examples/peg-in-hole.plan.json, embedded the same way.
+set(GUR_DEFAULT_PLAN_JSON "${PROJECT_SOURCE_DIR}/examples/peg-in-hole.plan.json")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${GUR_DEFAULT_PLAN_JSON}")
+file(READ "${GUR_DEFAULT_PLAN_JSON}" GUR_DEFAULT_PLAN_TEXT)
+configure_file(default_plan_json.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/default_plan_json.cpp" @ONLY)
+
 file(GLOB GUR_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM GUR_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+# gur execute needs the MuJoCo world.
+if(NOT TARGET gur_sim)
+  list(REMOVE_ITEM GUR_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_execute.cpp)
+endif()
 # Every command as a library (the program is cli/app.cpp's run_program), so
 # that the CLI fuzzer (tests/fuzz/fuzz_cli.cpp) drives the same parser.
-add_library(gur_cli STATIC ${GUR_CLI_SOURCES} "${CMAKE_CURRENT_BINARY_DIR}/default_task_json.cpp")
+add_library(gur_cli STATIC ${GUR_CLI_SOURCES} "${CMAKE_CURRENT_BINARY_DIR}/default_task_json.cpp"
+                            "${CMAKE_CURRENT_BINARY_DIR}/default_plan_json.cpp")
 target_include_directories(gur_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gur_cli PUBLIC gur::io gur::motion gur::fast CLI11::CLI11)
 if(TARGET gur_compare)
   target_link_libraries(gur_cli PUBLIC gur::compare gur::exact)
   target_compile_definitions(gur_cli PUBLIC GUR_HAVE_EXACT=1)
+endif()
+if(TARGET gur_sim)
+  target_link_libraries(gur_cli PUBLIC gur::sim)
+  target_compile_definitions(gur_cli PUBLIC GUR_HAVE_SIM=1)
 endif()
 gur_target_defaults(gur_cli)
 add_executable(gur main.cpp)

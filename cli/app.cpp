@@ -26,6 +26,9 @@ Program make_program() {
 #ifdef GUR_HAVE_EXACT
       add_certify(app),
 #endif
+#ifdef GUR_HAVE_SIM
+      add_execute(app),
+#endif
   };
   harden_options(app);
   return p;

@@ -29,6 +29,7 @@ Command add_slice(CLI::App& parent);
 Command add_partition(CLI::App& parent);
 Command add_plan(CLI::App& parent);
 Command add_certify(CLI::App& parent);  // exact builds only (GUR_HAVE_EXACT)
+Command add_execute(CLI::App& parent);  // builds with gur::sim only (GUR_HAVE_SIM)
 
 /// gur eval's answer to one query text, written to `out` with `indent`;
 /// returns the exit code (0; 2 for a bad query; 1 when `budget` ran out).

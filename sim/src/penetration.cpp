@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <vector>
 
 #include "gur/exact/slice.hpp"
@@ -66,6 +67,10 @@ struct PenetrationGauge::Impl {
       return;
     }
     ++exact_computed;
+    // One exact slice at a time, whatever the threads: gur execute runs
+    // executions in parallel, and CGAL's lazy kernel shares state.
+    static std::mutex exact_mutex;
+    const std::lock_guard<std::mutex> lock(exact_mutex);
     const exact::Slice e = exact::compute_slice(task, exact::HalfAngle::near(phi, 1e-12));
     for (const auto& v : e.vertices) {
       const fast::Vec2 p = v.p.approx();
