@@ -141,6 +141,7 @@ OJson metrics_json(const RunMetrics& m) {
   j["cycles"] = m.cycles;
   j["observations"] = m.observations;
   j["penetration_max"] = m.penetration_max;
+  if (!m.first_unsound.empty()) j["first_unsound"] = m.first_unsound;
   return j;
 }
 

@@ -99,6 +99,11 @@ struct SegmentData {
   std::optional<fast::CArcEstimator> arc;
   Vec3 direction;  ///< unit n_i → n_g in (x, y, L·φ)
   double span = 0.0;
+  /// Observations are taken only this far from both ends of the segment
+  /// (along n_i → n_g): near a C-edge of the plan the contact of this
+  /// segment and that of its neighbour are at the same place within the
+  /// tolerances, and the wrench cannot tell which one holds.
+  double margin = 0.0;
   bool last = false;
 };
 
@@ -207,6 +212,7 @@ std::string check_options(const ControllerOptions& o) {
       {"goal_tolerance", o.goal_tolerance, false}, {"overshoot", o.overshoot, true},
       {"pressure_tolerance", o.pressure_tolerance, true},
       {"loss_cycles", static_cast<double>(o.loss_cycles), false},
+      {"orientation_gain", o.orientation_gain, true},
       {"time_limit", o.time_limit, false},
   };
   for (const Rule& r : rules) {
@@ -245,6 +251,11 @@ ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan
   if (!identifier) return failure(ControllerError::invalid_task, identifier.message);
   impl->identifier.emplace(std::move(*identifier.identifier));
 
+  double largest_eps = 0.0;
+  for (double e : nominal.moving.eps) largest_eps = std::max(largest_eps, e);
+  for (const fast::Polygon& poly : nominal.statics) {
+    for (double e : poly.eps) largest_eps = std::max(largest_eps, e);
+  }
   // Every distinct contact the plan names, in order of first appearance.
   for (std::size_t s = 0; s < plan.segments.size(); ++s) {
     const Segment& seg = plan.segments[s];
@@ -302,6 +313,7 @@ ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan
     }
     const Vec3 delta = scaled_delta(seg.n_i, seg.n_g, impl->L);
     d.span = norm(delta);
+    d.margin = 2.0 * largest_eps + options.sensing.delta_p + impl->L * options.sensing.delta_phi;
     if (d.span > 0.0) d.direction = {delta.x / d.span, delta.y / d.span, delta.z / d.span};
     if (seg.kind == SegmentKind::free && !(d.span > 0.0)) {
       return failure(ControllerError::invalid_plan, "segment " + std::to_string(s) + ": a free segment needs n_i ≠ n_g");
@@ -382,11 +394,13 @@ bool Controller::Impl::bears_load(const SegmentData& s, std::size_t i, const Con
   if (s.face.size() < 2) return true;
   // The wrench's line of action, {q : (q − o) × F = τ}, meets the line of
   // the face's contact points at the centre of pressure, parameter u along
-  // it; a contact bears load when the centre of pressure is at its point, or
-  // strictly between the contact points (then all of them bear it).
+  // it; a contact is taken to bear the load when the centre of pressure is
+  // at its point. A centre of pressure between the points is ambiguous (the
+  // load may be spread, or the simulator may put a single contact's force
+  // there: MuJoCo's convex contact does, for nearly parallel faces): no
+  // contact is observed then.
   const Vec2 force{f.fx, f.fy};
   const Vec2 o = c.position();
-  double lo = fast::kInfinity, hi = -fast::kInfinity;
   const Vec2 a = contact_point(s.face.front(), c);
   Vec2 far = a;
   for (std::size_t j : s.face) {
@@ -398,15 +412,8 @@ bool Controller::Impl::bears_load(const SegmentData& s, std::size_t i, const Con
   const double den = cross(d, force);
   if (!(span > 0.0) || std::abs(den) <= 1e-12 * span * fast::norm(force)) return false;
   const double u = (f.tau - cross(a - o, force)) / den;
-  double ui = 0.0;
-  for (std::size_t j : s.face) {
-    const double uj = dot(contact_point(j, c) - a, d) / (span * span);
-    lo = std::min(lo, uj);
-    hi = std::max(hi, uj);
-    if (j == i) ui = uj;
-  }
-  const double tol = opt.pressure_tolerance;
-  return std::abs(u - ui) <= tol || (u > lo + tol && u < hi - tol);
+  const double ui = dot(contact_point(i, c) - a, d) / (span * span);
+  return std::abs(u - ui) <= opt.pressure_tolerance;
 }
 
 bool Controller::Impl::carries_load(std::size_t i, const SegmentData& s, const Config& c,
@@ -475,6 +482,15 @@ void Controller::Impl::command(SegmentData& s, const Config& c, const Wrench& f,
                                Command& out) noexcept {
   const Config vt = tangent(s, c);
   out.tangential = {opt.speed * vt.x, opt.speed * vt.y, opt.speed * vt.phi};
+  // Orientation held on the segment: the damping law has no position
+  // feedback, and a contact at one end of A turns it steadily; φ is pulled
+  // back to the segment's φ at the current progress.
+  if (opt.orientation_gain > 0.0) {
+    const Segment& seg = plan.segments[k];
+    const double progress = s.span > 0.0 ? std::clamp(dot(scaled_delta(seg.n_i, c, L), s.direction) / s.span, 0.0, 1.0) : 0.0;
+    const double target = seg.n_i.phi + progress * (seg.n_g.phi - seg.n_i.phi);
+    out.tangential.phi += opt.orientation_gain * (target - c.phi);
+  }
   Wrench fd;
   if (s.kind == SegmentKind::carc) {
     const double share = opt.force / static_cast<double>(s.face.size());
@@ -538,7 +554,9 @@ Command Controller::Impl::step(const Config& c, const Wrench& f, double t) noexc
   SegmentData* s = &segments[k];
   current = c;
   ++cycle;  // the verdicts and normals of the last cycle are stale
-  if (opt.estimation && cmd.loaded && s->kind == SegmentKind::carc) {
+  const double progress = dot(scaled_delta(plan.segments[k].n_i, c, L), s->direction);
+  if (opt.estimation && cmd.loaded && s->kind == SegmentKind::carc && progress >= s->margin &&
+      progress <= s->span - s->margin) {
     for (std::size_t i : s->face) {
       if (verdict_of(i) != fast::Compatibility::compatible || !bears_load(*s, i, c, f)) continue;
       if (estimators[i].observe(c) == fast::EstimatorStatus::ok) {

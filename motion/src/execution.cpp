@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "gur/fast/actual.hpp"
 #include "gur/fast/cspace.hpp"
@@ -118,10 +119,25 @@ ExecutionResult execute(const fast::Task& nominal, const fast::Task& actual, Con
       if (e == nullptr || e->observations() == seen[i]) continue;
       seen[i] = e->observations();
       rec.observation();
-      const bool vertex_out =
-          fast::contains(e->region(), actual_vertex_W(contacts[i], c_a)) == fast::Membership::outside;
+      // The ground truth is the actual contact configuration nearest c_a
+      // (c_a itself penetrates by the simulation's error): its actual
+      // vertex lies on the actual edge.
+      const fast::RealizedContact real = fast::realize_contact_near(nominal, actual, contacts[i].contact, c_a);
+      const fast::Vec2 vertex = real.ok ? real.vertex_W : actual_vertex_W(contacts[i], c_a);
+      const bool vertex_out = fast::contains(e->region(), vertex) == fast::Membership::outside;
       const bool beta_out = !e->beta_range().outer.contains(contacts[i].beta);
-      if (vertex_out || beta_out) rec.soundness_failure();
+      if (vertex_out || beta_out) {
+        rec.soundness_failure();
+        if (out.metrics.first_unsound.empty()) {
+          std::ostringstream why;
+          why << fast::label(contacts[i].contact) << " at t = " << t << " (segment " << cmd.segment << "): "
+              << (vertex_out ? "the actual vertex is outside the reduced region" : "")
+              << (vertex_out && beta_out ? " and " : "")
+              << (beta_out ? "the actual beta is outside R_beta" : "")
+              << "; residual of c_a from the actual C-face " << actual_residual(contacts[i], c_a);
+          out.metrics.first_unsound = why.str();
+        }
+      }
     }
     if (options.trace) out.trace.push_back({t, c_a, cmd.segment, cmd.loaded, force_error, f_m, cmd.desired, cmd.velocity});
     if (is_final(status)) break;
@@ -129,7 +145,9 @@ ExecutionResult execute(const fast::Task& nominal, const fast::Task& actual, Con
     world.advance(options.period);
     t += options.period;
   }
+  const std::string first_unsound = std::move(out.metrics.first_unsound);
   out.metrics = rec.finish(status, t, co.time_limit);
+  out.metrics.first_unsound = first_unsound;
   return out;
 }
 

@@ -21,10 +21,12 @@
 //      a decision of this cycle needs it (an ending contact only once the
 //      wrench says it may bear load);
 //   3. with estimation on, feeds every contact of the current C-arc that is
-//      compatible with c_o and bears load (A is loaded, |F_m| ≥ the contact
+//      compatible with c_o, away from both ends of the arc (by 2·max ε +
+//      δ_p + L·δ_φ: near a C-edge of the plan the contacts of this arc and
+//      of its neighbour are at the same place within the tolerances, and
+//      the wrench cannot tell which one holds), and bears load (A is loaded, |F_m| ≥ the contact
 //      threshold, and for several contacts holding together the centre of
-//      pressure of F_m is at this one, or between them) to its estimator
-//      (observe(c_o));
+//      pressure of F_m is at this one) to its estimator (observe(c_o));
 //   4. decides the segment: a free segment ends when A is loaded and one of
 //      the next segment's contacts is compatible; a C-arc ends when a
 //      contact of the C-edge it ends at, or of the next segment, is
@@ -38,7 +40,9 @@
 //      contact compatible stops in unplanned_contact; a free segment or
 //      C-arc that overshoots its n_g by more than the overshoot allowance
 //      stops in missed_transition;
-//   5. v_t: free segment: the unit direction n_i → n_g in (x, y, L·φ); C-arc:
+//   5. v_t (plus a pull of φ back to the segment's orientation at the
+//      current progress, orientation_gain): free segment: the unit
+//      direction n_i → n_g in (x, y, L·φ); C-arc:
 //      the tangent of the C-arc over the segment's C-item (CArcEstimator:
 //      the nominal C-arc with estimation off — the estimators are then never
 //      fed — the modified C-arc (34) with it); a translation over a C-item
@@ -125,18 +129,24 @@ struct ControllerOptions {
   /// run before missed_transition.
   double overshoot = 1.0;
   /// Where several basic contacts hold together (an edge against an edge),
-  /// which of them bear the load is read from the measured wrench: its
+  /// which of them bears the load is read from the measured wrench: its
   /// centre of pressure on the line of their contact points, as a fraction
   /// of the distance between the outermost two. A contact is observed only
-  /// when the centre of pressure is within this fraction of its point, or
-  /// farther than it inside the span (all bear load): an actual edge tilted
-  /// within its tolerance touches at one end only, and an observation of the
-  /// contact that does not hold would be unsound.
+  /// when the centre of pressure is within this fraction of its point. An
+  /// actual edge tilted within its tolerance touches at one end only, and an
+  /// observation of a contact that does not hold is unsound; a centre of
+  /// pressure between the points is ambiguous (a spread load, or a
+  /// simulator that puts one contact's force there) and observes nothing.
   double pressure_tolerance = 0.05;
   /// A C-arc also ends when A has been unloaded for this many consecutive
   /// cycles while a contact that ends it is possible: the contact was lost
   /// where the plan expects it to end (the peg passing the hole's edge).
   std::uint32_t loss_cycles = 5;
+  /// 1/s: φ is pulled back towards the segment's orientation at the current
+  /// progress (φ̇ += gain·(φ_seg − φ_o), part of s·v_t). Pure damping has no
+  /// position feedback, and a load at one end of A turns it steadily (the
+  /// peg resting on one corner); 0 switches it off.
+  double orientation_gain = 5.0;
   /// The time limit from the first step(), s.
   double time_limit = 30.0;
 };

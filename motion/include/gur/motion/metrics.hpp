@@ -37,6 +37,8 @@ struct RunMetrics {
   std::uint64_t cycles = 0;
   std::uint64_t observations = 0;
   double penetration_max = 0.0;
+  /// The first soundness failure, described (empty when none).
+  std::string first_unsound;
 };
 
 /// Accumulates one run's metrics cycle by cycle.
