@@ -53,6 +53,7 @@ struct ExecuteOptions {
   std::string estimation = "both";
   double mu = 0.3;
   std::string sensing;
+  std::string reading;
   std::uint64_t jobs = 0;
   std::string svg_dir;
   bool json = false;
@@ -141,6 +142,8 @@ OJson metrics_json(const RunMetrics& m) {
   j["cycles"] = m.cycles;
   j["observations"] = m.observations;
   j["penetration_max"] = m.penetration_max;
+  j["final_segment"] = m.final_segment;
+  j["final_configuration"] = {m.final_configuration.x, m.final_configuration.y, m.final_configuration.phi};
   if (!m.first_unsound.empty()) j["first_unsound"] = m.first_unsound;
   return j;
 }
@@ -261,24 +264,28 @@ bool make_setup(const ExecuteOptions& o, Setup& s) {
   c.mu = o.mu;
   c.goal_tolerance = 0.15 * scale;
   c.overshoot = 1.0 * scale;
-  c.sensing = {2e-3 * scale, 1e-5};
-  if (!o.sensing.empty()) {
+  c.sensing = {1e-2 * scale, 2e-5};
+  s.execution.reading = {1e-3 * scale, 5e-6};
+  struct Pair {
+    const char* option;
+    const std::string& text;
+    fast::SensingTolerance& into;
+  };
+  for (const Pair& p : {Pair{"--sensing", o.sensing, c.sensing}, Pair{"--reading", o.reading, s.execution.reading}}) {
+    if (p.text.empty()) continue;
     std::vector<double> d;
-    if (!parse_number_list(o.sensing, 2, d)) {
-      std::cerr << "gur execute: --sensing expects DELTA_P,DELTA_PHI, got \"" << o.sensing << "\"\n";
+    if (!parse_number_list(p.text, 2, d)) {
+      std::cerr << "gur execute: " << p.option << " expects DELTA_P,DELTA_PHI, got \"" << p.text << "\"\n";
       return false;
     }
-    c.sensing = {d[0], d[1]};
+    p.into = {d[0], d[1]};
     std::string key;
-    if (const std::string why = io::sensing_refusal(c.sensing, key); !why.empty()) {
-      std::cerr << "gur execute: --sensing: " << key << ": " << why << '\n';
+    if (const std::string why = io::sensing_refusal(p.into, key); !why.empty()) {
+      std::cerr << "gur execute: " << p.option << ": " << key << ": " << why << '\n';
       return false;
     }
   }
   c.time_limit = 3.0 * plan_length(s.plan) / c.speed + 5.0;
-  // The readings err by at most half of δ; the other half covers the
-  // simulation's own penetration (measured and reported, penetration_max).
-  s.execution.reading = {0.5 * c.sensing.delta_p, 0.5 * c.sensing.delta_phi};
   s.execution.period = 1e-3;
   // The world: a light part on a soft damper (docs/execution.md, "Closing
   // the loop"), friction μ, no noslip.
@@ -367,7 +374,9 @@ int run_execute(const ExecuteOptions& o) {
   }
 
   const double delta_p = s.controller.sensing.delta_p;
-  const bool covered = penetration <= delta_p - s.execution.reading.delta_p;
+  // Necessary for soundness: δ covers the reading error plus the penetration.
+  const bool covered = penetration + s.execution.reading.delta_p <= delta_p &&
+                       s.execution.reading.delta_phi <= s.controller.sensing.delta_phi;
   if (o.json) {
     OJson j;
     j["task"] = s.nominal.name;
@@ -434,8 +443,13 @@ Command add_execute(CLI::App& parent) {
       ->check(number_within(0.0, 2.0))
       ->capture_default_str();
   cmd->add_option("--sensing", o->sensing,
-                  "The controller's sensing tolerance DELTA_P,DELTA_PHI (default: 2e-3 mm and 1e-5 rad "
-                  "at the default task's size); readings err by at most half of it");
+                  "The controller's sensing tolerance DELTA_P,DELTA_PHI (docs/spec.md section 6; default "
+                  "1e-2 and 2e-5 rad at the default task's size, scaled with A's size): it must cover the "
+                  "reading error, the simulation's penetration and where the simulator puts a contact's "
+                  "force (docs/execution.md)");
+  cmd->add_option("--reading", o->reading,
+                  "The reading error's bound DELTA_P,DELTA_PHI the readings are drawn within (default 1e-3 "
+                  "and 5e-6 rad at the default task's size)");
   cmd->add_option("--jobs,-j", o->jobs, "Runs executed in parallel (default: one per core)")
       ->check(count_within(1, 1024));
   cmd->add_option("--svg", o->svg_dir,

@@ -166,6 +166,7 @@ struct Controller::Impl {
   fast::Compatibility verdict_of(std::size_t i) const noexcept;
   ControlStatus decide(const SegmentData& s, const Config& c, const Wrench& f, bool loaded) const noexcept;
   bool bears_load(const SegmentData& s, std::size_t i, const Config& c, const Wrench& f) const noexcept;
+  bool explained(const SegmentData& s, const Config& c, const Wrench& f) const noexcept;
   bool carries_load(std::size_t i, const SegmentData& s, const Config& c, const Wrench& f) const noexcept;
   Vec2 face_normal(std::size_t i, double phi) const noexcept;
   Vec2 contact_point(std::size_t i, const Config& c) const noexcept;
@@ -416,13 +417,42 @@ bool Controller::Impl::bears_load(const SegmentData& s, std::size_t i, const Con
   return std::abs(u - ui) <= opt.pressure_tolerance;
 }
 
+bool Controller::Impl::explained(const SegmentData& s, const Config& c, const Wrench& f) const noexcept {
+  // The current contacts' friction cones: F = Σ a_j n_j + tangential parts
+  // with |tangential| ≤ μ·a_j. With one normal direction (several contacts
+  // on one line count once): |T| ≤ μ·N + threshold and N ≥ −threshold. With
+  // two: F = a·n₁ + b·n₂ (+ friction) with a, b ≥ −threshold after the
+  // friction of each is allowed for.
+  const Vec2 force{f.fx, f.fy};
+  const double thr = opt.contact_force;
+  const Vec2 n1 = face_normal(s.face.front(), c.phi);
+  Vec2 n2 = n1;
+  for (std::size_t j : s.face) {
+    const Vec2 n = face_normal(j, c.phi);
+    if (std::abs(cross(n, n1)) > 1e-2 || dot(n, n1) < 0.0) n2 = n;
+  }
+  auto in_cone = [&](Vec2 n) {
+    const double N = dot(force, n);
+    const double T = std::abs(cross(n, force));
+    return N >= -thr && T <= opt.mu * std::max(0.0, N) + thr;
+  };
+  if (in_cone(n1) || in_cone(n2)) return true;
+  const double det = cross(n1, n2);
+  if (std::abs(det) <= 1e-9) return false;
+  // F = a n₁ + b n₂: a = (F × n₂)/(n₁ × n₂), b = (n₁ × F)/(n₁ × n₂); the
+  // friction of both widens the cone by μ on each side.
+  const double a = cross(force, n2) / det, b = cross(n1, force) / det;
+  const double slack = opt.mu * norm(force) + thr;
+  return a >= -slack && b >= -slack;
+}
+
 bool Controller::Impl::carries_load(std::size_t i, const SegmentData& s, const Config& c,
                                     const Wrench& f) const noexcept {
+  // A contact that ends the arc carries load when the wrench is no longer
+  // explained by the current contacts' friction cones and has a component
+  // along its normal.
   const Vec2 force{f.fx, f.fy};
-  const Vec2 n = face_normal(i, c.phi);
-  double pressed = 0.0;  // the load along the current contacts' normals
-  for (std::size_t j : s.face) pressed += std::max(0.0, dot(force, face_normal(j, c.phi)));
-  return dot(force, n) > opt.mu * pressed + opt.contact_force;
+  return dot(force, face_normal(i, c.phi)) > opt.contact_force && !explained(s, c, f);
 }
 
 ControlStatus Controller::Impl::decide(const SegmentData& s, const Config& c, const Wrench& f,
@@ -445,9 +475,19 @@ ControlStatus Controller::Impl::decide(const SegmentData& s, const Config& c, co
       if (near_goal) return ControlStatus::goal_reached;
       return loaded ? ControlStatus::unplanned_contact : ControlStatus::lost_contact;
     }
+    const double progress = dot(scaled_delta(seg.n_i, c, L), s.direction);
     if (loaded) {
       for (std::size_t i : s.ends) {
-        if (carries_load(i, s, c, f) && possible(verdict_of(i))) return done;
+        // An ending contact on the current contacts' line (the peg's corner
+        // passing the hole's corner along the top surface) adds no load of
+        // its own: the arc then ends at n_g, where it is possible.
+        // (Within 0.01 rad: a type-A normal turns with φ, a type-B one does not.)
+        const bool collinear = std::abs(cross(face_normal(i, c.phi), face_normal(s.face.front(), c.phi))) <= 1e-2 &&
+                               dot(face_normal(i, c.phi), face_normal(s.face.front(), c.phi)) > 0.0;
+        if (collinear ? progress >= s.span && possible(verdict_of(i))
+                      : carries_load(i, s, c, f) && possible(verdict_of(i))) {
+          return done;
+        }
       }
     } else if (unloaded >= opt.loss_cycles && any_possible(s.ends)) {
       // The load is gone where an ending contact is possible: the contact
@@ -457,8 +497,7 @@ ControlStatus Controller::Impl::decide(const SegmentData& s, const Config& c, co
     }
   }
   if (near_goal) return ControlStatus::goal_reached;
-  const double progress = dot(scaled_delta(seg.n_i, c, L), s.direction);
-  if (progress > s.span + opt.overshoot) return ControlStatus::missed_transition;
+  if (dot(scaled_delta(seg.n_i, c, L), s.direction) > s.span + opt.overshoot) return ControlStatus::missed_transition;
   return ControlStatus::running;
 }
 

@@ -70,7 +70,7 @@ ExecutionResult execute(const fast::Task& nominal, const fast::Task& actual, Con
   ReadingNoise noise(options.reading, options.seed, options.boundary);
   const double tolerance = options.contact_tolerance > 0.0
                                ? options.contact_tolerance
-                               : co.sensing.delta_p + 1e-6 * fast::characteristic_length(nominal.moving);
+                               : 1e-4 * fast::characteristic_length(nominal.moving);
 
   std::vector<ActualContact> contacts;
   std::vector<std::uint32_t> seen;  // observations per estimator at the last check
@@ -148,6 +148,8 @@ ExecutionResult execute(const fast::Task& nominal, const fast::Task& actual, Con
   const std::string first_unsound = std::move(out.metrics.first_unsound);
   out.metrics = rec.finish(status, t, co.time_limit);
   out.metrics.first_unsound = first_unsound;
+  out.metrics.final_segment = controller.segment();
+  out.metrics.final_configuration = world.configuration();
   return out;
 }
 

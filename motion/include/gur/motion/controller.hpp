@@ -30,8 +30,10 @@
 //   4. decides the segment: a free segment ends when A is loaded and one of
 //      the next segment's contacts is compatible; a C-arc ends when a
 //      contact of the C-edge it ends at, or of the next segment, is
-//      compatible and carries load (F_m has a component along its normal
-//      that the current contacts' friction cannot explain), or when every
+//      compatible and carries load (F_m lies outside the current contacts'
+//      friction cones and has a component along its normal; an ending
+//      contact on the current contacts' own line adds no load, and ends the
+//      arc at n_g once it is compatible), or when every
 //      current contact is excluded and a next one is compatible (the
 //      contact that ended the arc was lost, e.g. the peg dropped over the
 //      hole's edge), or — sooner — when A has been unloaded for loss_cycles

@@ -68,8 +68,8 @@ struct ExecutionOptions {
   /// Probability of a reading error on the boundary of δ.
   double boundary = 0.1;
   /// A planned contact counts as active in the world when the actual C-face
-  /// passes within this distance of c_a (≥ the penetration, ≤ the
-  /// tolerances). 0: the controller's sensing δ_p plus 1e-6 of A's size.
+  /// passes within this distance of c_a (≥ the penetration, ≪ the
+  /// tolerances). 0: 10⁻⁴ of A's size (4 µm on the default task).
   double contact_tolerance = 0.0;
   /// Record the trajectory (for pictures).
   bool trace = false;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gur/fast/geometry.hpp"
 #include "gur/motion/controller.hpp"
 
 namespace gur::motion {
@@ -37,6 +38,9 @@ struct RunMetrics {
   std::uint64_t cycles = 0;
   std::uint64_t observations = 0;
   double penetration_max = 0.0;
+  /// The segment the execution ended in, and A's actual configuration then.
+  std::uint32_t final_segment = 0;
+  fast::Config final_configuration;
   /// The first soundness failure, described (empty when none).
   std::string first_unsound;
 };
