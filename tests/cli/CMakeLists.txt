@@ -316,3 +316,40 @@ gur_cli_test("plan: a task FILE needs --from and --to" EXIT 2 STDERR "give --fro
   ARGS plan ${example})
 gur_cli_test("plan --check refuses --from" EXIT 2 STDERR "--check takes"
   ARGS plan --check ${plan_example} --from 0,0,0)
+
+# execute (builds with gur::sim only)
+if(TARGET gur_sim)
+  gur_cli_test("execute --help lists the options" EXIT 0
+    STDOUT "--plan.*--runs.*--seed.*--estimation.*--mu.*--sensing.*--reading.*--jobs.*--svg.*--json"
+    ARGS execute --help)
+  gur_cli_test("execute --json answers the documented fields" EXIT 0
+    STDOUT ".task.: .peg-in-hole.*.runs.*.seed.*.with.*.success.*.time_to_goal.*.force_error_rms.*.force_error_max.*.contact_losses.*.tracking_error.*.soundness_failures.*.without.*.summary.*.with.*.success_rate.*.without.*.penetration_max"
+    ARGS execute --runs 1 --json --quiet)
+  gur_cli_test("execute: one run of the default task reaches the goal in both modes" EXIT 0
+    STDOUT "success_rate +1 .1, 1.? +1 .1, 1.?|success_rate +1 +1"
+    ARGS execute --runs 1 --quiet)
+  gur_cli_test("execute --estimation off runs without estimation only" EXIT 0
+    STDOUT ".without.*" STDOUT_NOT ".with.: ." ARGS execute --runs 1 --estimation off --json --quiet)
+  gur_cli_test("execute: a task file needs --plan" EXIT 2 STDERR "--plan is needed"
+    ARGS execute ${example})
+  gur_cli_test("execute: a plan with an unknown contact is refused at its JSON path" EXIT 2
+    STDERR "segments\\[3\\]\\.contacts\\[1\\]: contact B:A\\.v9-B0\\.e5 does not exist"
+    ARGS execute --plan ${data}/plan-unknown-contact.json)
+  gur_cli_test("execute: a segment that is no C-item of the task is refused" EXIT 2
+    STDERR "segments\\[1\\]\\.contacts: contact B:A\\.v1-B0\\.e6 holds too"
+    ARGS execute --plan ${data}/plan-not-citem.json)
+  gur_cli_test("execute: a bad --estimation" EXIT 2 STDERR "estimation" ARGS execute --estimation maybe)
+  gur_cli_test("execute: a negative --sensing" EXIT 2 STDERR "--sensing.*delta_p" ARGS execute --sensing -1,0)
+  gur_cli_test("execute: --runs 0" EXIT 2 STDERR "runs" ARGS execute --runs 0)
+  gur_cli_test("execute: --svg under a file is refused before any run" EXIT 2 STDERR "--svg"
+    ARGS execute --runs 1 --svg ${example}/pictures)
+  add_test(NAME "gur_cli: execute --svg writes a picture per run"
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:gur>|execute|--runs|1|--quiet|--svg|${CMAKE_CURRENT_BINARY_DIR}"
+                   -DFILE=${CMAKE_CURRENT_BINARY_DIR}/run-0.svg "-DHOLDS=<svg.*with estimation.*polyline"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/file_written.cmake)
+  set_tests_properties("gur_cli: execute --svg writes a picture per run" PROPERTIES LABELS cli)
+  foreach(t peg-in-hole-tight chamfered-hole)
+    gur_cli_test("plan --check accepts examples/${t}.plan.json" EXIT 0 STDOUT "valid plan"
+      ARGS plan --check ${PROJECT_SOURCE_DIR}/examples/${t}.plan.json ${PROJECT_SOURCE_DIR}/examples/${t}.json)
+  endforeach()
+endif()
