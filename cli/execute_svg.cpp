@@ -33,7 +33,9 @@ void frame(std::ostringstream& os, const Box& b, const std::string& title, const
   os << "<text x='" << b.px - 40 << "' y='" << b.py + b.ph / 2 << "' font-size='11' text-anchor='middle' transform='rotate(-90 "
      << b.px - 40 << ' ' << b.py + b.ph / 2 << ")'>" << yl << "</text>\n";
   for (int k = 0; k <= 4; ++k) {
-    const double x = b.x0 + (b.x1 - b.x0) * k / 4.0, y = b.y0 + (b.y1 - b.y0) * k / 4.0;
+    double x = b.x0 + (b.x1 - b.x0) * k / 4.0, y = b.y0 + (b.y1 - b.y0) * k / 4.0;
+    if (std::abs(x) < 1e-9 * (b.x1 - b.x0)) x = 0.0;  // no "5e-10" for 0
+    if (std::abs(y) < 1e-9 * (b.y1 - b.y0)) y = 0.0;
     os << "<text x='" << b.sx(x) << "' y='" << b.py + b.ph + 14 << "' font-size='10' text-anchor='middle'>"
        << std::setprecision(3) << x << "</text>\n";
     os << "<text x='" << b.px - 4 << "' y='" << b.sy(y) + 3 << "' font-size='10' text-anchor='end'>"
@@ -60,15 +62,15 @@ void slice(std::ostringstream& os, const Box& b, const fast::Task& t, double phi
   }
 }
 
-/// The distance from c to the actual C-face(s) of its segment (the largest
-/// over the segment's contacts), NaN in a free segment.
+/// The distance from c to the actual C-arc of its segment (the nearest of
+/// its contacts' actual C-faces), NaN in a free segment.
 double arc_distance(const ExecutionPicture& p, const motion::TracePoint& q) {
   const motion::Segment& s = p.plan.segments[q.segment];
   if (s.kind != motion::SegmentKind::carc) return NAN;
-  double d = 0.0;
+  double d = INFINITY;
   for (const auto& c : s.contacts) {
     const auto g = fast::contact_geometry(fast::contact_features(p.actual, c));
-    d = std::max(d, std::abs(fast::cface_residual(fast::cface(g, q.actual.phi), q.actual).value));
+    d = std::min(d, std::abs(fast::cface_residual(fast::cface(g, q.actual.phi), q.actual).value));
   }
   return d;
 }

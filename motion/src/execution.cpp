@@ -103,12 +103,16 @@ ExecutionResult execute(const fast::Task& nominal, const fast::Task& actual, Con
       rec.penetration(world.penetration());
     }
     if (seg.kind == SegmentKind::carc && !is_final(status)) {
+      // The actual C-arc: where the segment's contacts hold in the actual
+      // geometry. With several (an edge against an edge) the actual edges
+      // are not parallel, and the actual C-item is the nearest of their
+      // C-faces: the distance is the smallest |residual|.
       bool active = false;
-      double tracking = 0.0;
+      double tracking = fast::kInfinity;
       for (const fast::Contact& c : seg.contacts) {
         const double r = std::abs(actual_residual(contacts[find(c)], c_a));
         active = active || r <= tolerance;
-        tracking = std::max(tracking, r);
+        tracking = std::min(tracking, r);
       }
       rec.arc_cycle(active, tracking);
     }

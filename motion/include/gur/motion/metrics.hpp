@@ -28,7 +28,8 @@ struct RunMetrics {
   /// active in the world.
   std::uint64_t contact_losses = 0;
   /// The RMS over the C-arc cycles of the distance from c_a to the actual
-  /// C-arc (the actual C-face of the segment's contact through (x, y) at φ).
+  /// C-arc: to the nearest of the actual C-faces of the segment's contacts
+  /// at φ (with an edge against an edge the actual edges are not parallel).
   double tracking_error = 0.0;
   /// With estimation: observations after which the actual contact vertex
   /// was outside the reduced region or the actual β outside R_β.
