@@ -110,6 +110,16 @@ def option_cases(exact, tmp):
             (["certify", "--cases", "1"], "--max-bits", "uint", None),
             (["certify", "--cases", "1"], "--progress-interval", "float", None),
         ]
+    has_execute = subprocess.run([GUR, "execute", "--help"], capture_output=True).returncode == 0
+    if has_execute:
+        opts += [
+            (["execute"], "--runs", "uint", None),
+            (["execute", "--runs", "1"], "--seed", "uint", None),
+            (["execute", "--runs", "1"], "--jobs", "uint", None),
+            (["execute", "--runs", "1"], "--mu", "float", None),
+        ]
+    if exact:
+        opts += [(["plan", "--to", "0,-15,0"], "--length", "float", None)]
     out = []
     for pre, opt, kind, stdin in opts:
         bad = {"uint": UINT_BAD, "int": INT_BAD, "float": FLOAT_BAD}[kind]
@@ -138,6 +148,23 @@ def option_cases(exact, tmp):
                         timeout=20))
         out.append(Case("options", f"demo --sensing={v!r}", ["demo", f"--sensing={v}"], 2,
                         stderr="--sensing", timeout=20))
+    lists = ["", "1", "1,2", "1,2,3,4", "nan,0,0", "0x1,0,0", "1e999,0,0", "0,,0", ",0,0", "0,0,"]
+    if exact:
+        for opt in ["--from", "--to"]:
+            for v in lists:
+                out.append(Case("options", f"plan {opt}={v!r}", ["plan", f"{opt}={v}"], 2,
+                                stderr=re.escape(opt), timeout=20))
+    if has_execute:
+        for opt in ["--sensing", "--reading"]:
+            for v in ["", "1", "1,2,3", "-1,0", "0,-1", "0,1.5708", "nan,0", "0x1,0", "1e999,0",
+                      "0,", ",0"]:
+                out.append(Case("options", f"execute {opt}={v!r}", ["execute", "--runs", "1", f"{opt}={v}"],
+                                2, stderr=re.escape(opt), timeout=20))
+        for v in ["0", "100001"]:
+            out.append(Case("options", f"execute --runs={v} (out of range)", ["execute", f"--runs={v}"], 2,
+                            stderr="--runs", timeout=20))
+        out.append(Case("options", "execute --estimation=sometimes",
+                        ["execute", "--estimation=sometimes"], 2, stderr="--estimation", timeout=20))
     # The separate-argument form of a negative count.
     out.append(Case("options", "demo --steps -1 (two arguments)", ["demo", "--steps", "-1"], 2,
                     timeout=20))
