@@ -14,8 +14,9 @@ packages=(
   # exact/ (CGAL reference)
   libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost-dev libboost-graph-dev
   # sim/ (the MuJoCo world): MuJoCo 2.2.2; its CMake config finds OpenGL
-  # (libgl-dev) and names libqhull's include directory (libqhull-dev)
-  libmujoco-dev libgl-dev libqhull-dev
+  # (libgl-dev, libopengl-dev for CMake's GLVND preference) and names
+  # libqhull's include directory (libqhull-dev)
+  libmujoco-dev libgl-dev libopengl-dev libqhull-dev
   # tests and benchmarks
   catch2 librapidcheck-dev libbenchmark-dev valgrind python3
 )
