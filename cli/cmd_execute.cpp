@@ -202,14 +202,14 @@ void print_table(std::ostream& os, const motion::ModeSummary* with, const motion
       {"soundness_failures", &motion::ModeSummary::soundness_failures},
   };
   os << std::left << std::setw(26) << "metric (mean [95% CI])";
-  if (with) os << std::setw(30) << "with estimation";
-  if (without) os << std::setw(30) << "without";
+  if (with) os << std::setw(34) << "with estimation";
+  if (without) os << std::setw(34) << "without";
   if (diff) os << "with - without";
   os << '\n';
   for (const Row& r : rows) {
     os << std::left << std::setw(26) << r.name;
-    if (with) os << std::setw(30) << format_estimate(with->*r.field, 4);
-    if (without) os << std::setw(30) << format_estimate(without->*r.field, 4);
+    if (with) os << std::setw(34) << format_estimate(with->*r.field, 4);
+    if (without) os << std::setw(34) << format_estimate(without->*r.field, 4);
     if (diff) os << format_estimate(diff->*r.field, 3);
     os << '\n';
   }
@@ -264,7 +264,7 @@ bool make_setup(const ExecuteOptions& o, Setup& s) {
   c.mu = o.mu;
   c.goal_tolerance = 0.15 * scale;
   c.overshoot = 1.0 * scale;
-  c.sensing = {1e-2 * scale, 2e-5};
+  c.sensing = {2e-3 * scale, 1e-5};
   s.execution.reading = {1e-3 * scale, 5e-6};
   struct Pair {
     const char* option;
@@ -444,7 +444,7 @@ Command add_execute(CLI::App& parent) {
       ->capture_default_str();
   cmd->add_option("--sensing", o->sensing,
                   "The controller's sensing tolerance DELTA_P,DELTA_PHI (docs/spec.md section 6; default "
-                  "1e-2 and 2e-5 rad at the default task's size, scaled with A's size): it must cover the "
+                  "2e-3 and 1e-5 rad at the default task's size, scaled with A's size): it must cover the "
                   "reading error, the simulation's penetration and where the simulator puts a contact's "
                   "force (docs/execution.md)");
   cmd->add_option("--reading", o->reading,

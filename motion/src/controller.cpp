@@ -393,6 +393,7 @@ Vec2 Controller::Impl::contact_point(std::size_t i, const Config& c) const noexc
 bool Controller::Impl::bears_load(const SegmentData& s, std::size_t i, const Config& c,
                                   const Wrench& f) const noexcept {
   if (s.face.size() < 2) return true;
+  if (!opt.observe_shared_faces) return false;
   // The wrench's line of action, {q : (q − o) × F = τ}, meets the line of
   // the face's contact points at the centre of pressure, parameter u along
   // it; a contact is taken to bear the load when the centre of pressure is

@@ -40,6 +40,7 @@ motion::ExecutionResult run(bool estimation, double tilt, std::uint64_t seed) {
   motion::ControllerOptions o;
   o.estimation = estimation;
   o.sensing = {2e-3, 1e-5};
+  o.observe_shared_faces = true;  // the kinematic world's torque is exact
   const fast::Task nominal = fast::default_task();
   auto c = std::move(motion::Controller::create(nominal, slide_plan(), o).controller);
   REQUIRE(c);

@@ -67,8 +67,19 @@ TEST_CASE("closed loop: a short run on the default task reaches the goal in both
     CHECK(r.metrics.soundness_failures == 0);
     CHECK(r.metrics.penetration_max < 1e-3);  // the sensing tolerance's δ_p − the readings' error
     CHECK(r.metrics.force_error_rms < 2.0);   // f_d = 2
-    CHECK((r.metrics.observations > 0) == estimation);
+    // The slide's C-item is an edge on an edge: not observed by default
+    // (observe_shared_faces), so estimation has nothing to observe here.
+    CHECK(r.metrics.observations == 0);
   }
+}
+
+TEST_CASE("closed loop: with nothing observable, estimation on and off give the same run bit for bit",
+          "[sim][closed-loop]") {
+  const motion::ExecutionResult a = run(true, 7), b = run(false, 7);
+  REQUIRE(a.trace.size() == b.trace.size());
+  bool same = true;
+  for (std::size_t i = 0; i < a.trace.size(); ++i) same = same && a.trace[i].actual == b.trace[i].actual;
+  CHECK(same);
 }
 
 TEST_CASE("closed loop: the same seed gives the same run bit for bit", "[sim][closed-loop]") {

@@ -21,7 +21,8 @@
 //      a decision of this cycle needs it (an ending contact only once the
 //      wrench says it may bear load);
 //   3. with estimation on, feeds every contact of the current C-arc that is
-//      compatible with c_o, away from both ends of the arc (by 2·max ε +
+//      compatible with c_o — the contact of a C-item with one basic
+//      contact; where several hold together only with observe_shared_faces — away from both ends of the arc (by 2·max ε +
 //      δ_p + L·δ_φ: near a C-edge of the plan the contacts of this arc and
 //      of its neighbour are at the same place within the tolerances, and
 //      the wrench cannot tell which one holds), and bears load (A is loaded, |F_m| ≥ the contact
@@ -140,6 +141,13 @@ struct ControllerOptions {
   /// pressure between the points is ambiguous (a spread load, or a
   /// simulator that puts one contact's force there) and observes nothing.
   double pressure_tolerance = 0.05;
+  /// Whether the contacts of a C-item where several hold together are
+  /// observed at all (by the centre-of-pressure rule above). Off by default:
+  /// in the MuJoCo world the measured torque put the load at the peg's
+  /// corner while the actual gap there was 15–23 µm (6 of 200 default-task
+  /// runs unsound, docs/execution.md), so the rule is only as good as the
+  /// simulator's (or sensor's) contact localization.
+  bool observe_shared_faces = false;
   /// A C-arc also ends when A has been unloaded for this many consecutive
   /// cycles while a contact that ends it is possible: the contact was lost
   /// where the plan expects it to end (the peg passing the hole's edge).
