@@ -47,18 +47,27 @@ void control_cycle(benchmark::State& state, bool estimation) {
   o.estimation = estimation;
   o.sensing = {2e-3, 1e-5};
   o.time_limit = 1e12;
+  // The most expensive path: the slide's two contacts observed by the
+  // centre-of-pressure rule (off by default, docs/execution.md).
+  o.observe_shared_faces = true;
   auto c = std::move(motion::Controller::create(fast::default_task(), slide_plan(), o).controller);
   // Readings along the slide (x from −9 to −1), the peg's bottom 10 µm above
-  // nominal, and the reaction of a flat contact sliding +x: f_d up, μ·f_d back.
+  // nominal, and the reaction sliding +x: f_d up, μ·f_d back.
   motion::ReadingNoise noise(o.sensing, 11, 0.1);
+  // The load at the hole's corner B0.v6 = (−5.2, 0): τ = (v6 − (x, y)) × F.
   std::vector<fast::Config> readings;
-  for (int i = 0; i < 4096; ++i) readings.push_back(noise.read({-9.0 + 8.0 * i / 4096.0, 0.01, 0.0}));
-  const motion::Wrench f{-0.6, 2.0, -3.0};
+  std::vector<motion::Wrench> wrenches;
+  for (int i = 0; i < 4096; ++i) {
+    const fast::Config c{-9.0 + 8.0 * i / 4096.0, 0.01, 0.0};
+    readings.push_back(noise.read(c));
+    const double fx = -0.6, fy = 2.0, rx = -5.2 - c.x, ry = -c.y;
+    wrenches.push_back({fx, fy, rx * fy - ry * fx});
+  }
   std::size_t i = 0;
   double t = 0.0;
   std::uint64_t observed = 0;
   for (auto _ : state) {
-    const motion::Command cmd = c->step(readings[i], f, t);
+    const motion::Command cmd = c->step(readings[i], wrenches[i], t);
     benchmark::DoNotOptimize(cmd);
     observed += cmd.observed;
     t += 1e-3;
