@@ -292,9 +292,10 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, 
 
   // The contact vertex (12)–(16).
   n.c_o = c;
-  detail::contact_vertex_observed(o, n.vertex);
-  if (sensed && n.vertex.input == InputStatus::ok) {
-    detail::sensed_vertex_bounds(n.vertex, sensed_.excess);
+  if (sensed) {
+    detail::sensed_vertex(o, sensed_, n.vertex);
+  } else {
+    detail::contact_vertex_observed(o, n.vertex);
   }
   s.region = n.vertex.kind;
   if (s.region == RegionKind::empty) {

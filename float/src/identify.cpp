@@ -235,8 +235,11 @@ Compatibility ContactIdentifier::region_verdict(std::size_t index, const Config&
   if (sr.active) detail::grow(o, sr);
   // The same stage as classify()'s test 1.
   ContactVertex cv;
-  detail::contact_vertex_observed(o, cv);
-  if (sr.active && cv.input == InputStatus::ok) detail::sensed_vertex_bounds(cv, sr.excess);
+  if (sr.active) {
+    detail::sensed_vertex(o, sr, cv);
+  } else {
+    detail::contact_vertex_observed(o, cv);
+  }
   switch (cv.kind) {
     case RegionKind::empty:
       return Compatibility::excluded;
@@ -263,8 +266,11 @@ ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c,
 
   // 1. V_v ∩ E(0).
   ContactVertex cv;
-  detail::contact_vertex_observed(o, cv);
-  if (sr.active && cv.input == InputStatus::ok) detail::sensed_vertex_bounds(cv, sr.excess);
+  if (sr.active) {
+    detail::sensed_vertex(o, sr, cv);
+  } else {
+    detail::contact_vertex_observed(o, cv);
+  }
   v.region = cv.kind;
   v.distance = cv.distance;
   v.radius_sum = o.eps_v + o.eps_e;

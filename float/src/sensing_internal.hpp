@@ -10,6 +10,7 @@
 #include "gur/fast/midrad.hpp"
 #include "gur/fast/sensing.hpp"
 #include "gur/fast/uncertainty.hpp"
+#include "uncertainty_detail.hpp"
 
 namespace gur::fast::detail {
 
@@ -70,6 +71,19 @@ inline void sensed_vertex_bounds(ContactVertex& v, double excess) noexcept {
       v.kind = RegionKind::uncertain;
     }
   }
+}
+
+/// V_v ∩ E(0) of the grown observation o (grow()): type-A with different
+/// endpoint radii is the tapered region of SPEC §6 (its bounds already hold
+/// every radius within the excess), then sensed_vertex_bounds().
+inline void sensed_vertex(const ObservedContact& o, const SensedRadii& r,
+                          ContactVertex& v) noexcept {
+  if (o.type == ContactType::A) {
+    contact_vertex_observed(o, v, r.eps_a, r.eps_b, r.excess);
+  } else {
+    contact_vertex_observed(o, v);
+  }
+  if (v.input == InputStatus::ok) sensed_vertex_bounds(v, r.excess);
 }
 
 }  // namespace gur::fast::detail

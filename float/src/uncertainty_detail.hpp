@@ -38,6 +38,10 @@ PointInT polar_form(const BoundedPoint& p_T) noexcept;
 /// observe_contact(): only the placed points and their bounds are checked
 /// (the features copied from the prepared contact were checked by
 /// prepare_contact()), and the result is written in place.
-void contact_vertex_observed(const ObservedContact& o, ContactVertex& out) noexcept;
+/// With eps_a ≠ eps_b (type-A under δ, SPEC §6; o.eps_e = max(eps_a,
+/// eps_b)): the tapered region conv(D(a, eps_a) ∪ D(b, eps_b)) of
+/// VertexRegion::tapered, the real radii within radius_err below them.
+void contact_vertex_observed(const ObservedContact& o, ContactVertex& out, double eps_a = 0.0,
+                             double eps_b = 0.0, double radius_err = 0.0) noexcept;
 
 }  // namespace gur::fast::detail

@@ -60,6 +60,19 @@ struct VertexRegion {
   Vec2 b;
   double edge_err = 0.0;
   double eps_e = 0.0;
+  /// SPEC §6, type-A under a sensing tolerance: A's endpoint disks grow to
+  /// different radii, and E(0) is their hull K = conv(D(a, eps_a) ∪
+  /// D(b, eps_b)), a tapered stadium, when `tapered` and eps_a ≠ eps_b (then
+  /// eps_e must be max(eps_a, eps_b): the stadium that contains K, which
+  /// normal_width and the band still use). The real radii lie in
+  /// [eps_a − radius_err, eps_a] and [eps_b − radius_err, eps_b]. Not
+  /// tapered, or eps_a = eps_b: the stadium of radius eps_e, bit for bit the
+  /// §3 path. Region, estimate and bounds of the tapered case:
+  /// docs/float-uncertainty.md, "The tapered stadium".
+  bool tapered = false;
+  double eps_a = 0.0;
+  double eps_b = 0.0;
+  double radius_err = 0.0;
 };
 
 /// The region of an observation (the features placed at c_o).
@@ -70,7 +83,9 @@ enum class Membership : std::uint8_t { inside, outside, uncertain };
 const char* to_string(Membership m) noexcept;
 
 /// Whether p (exact) lies in the region: |p − V| ≤ ε_v and dist(p, [a, b]) ≤
-/// ε_e, each decided only when farther from its threshold than its bound.
+/// ε_e (tapered: max_t (r(t) − |p − c(t)|) ≥ 0, c(t) = a + t(b − a),
+/// r(t) = eps_a + t(eps_b − eps_a)), each decided only when farther from its
+/// threshold than its bound.
 Membership contains(const VertexRegion& r, Vec2 p) noexcept;
 
 /// Everything (12)–(15) gives for one observation. All points in {W}.
