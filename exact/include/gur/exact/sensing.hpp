@@ -10,6 +10,7 @@
 #include <span>
 
 #include "gur/exact/contact_edge.hpp"
+#include "gur/exact/contact_vertex.hpp"
 #include "gur/exact/numbers.hpp"
 #include "gur/fast/geometry.hpp"
 #include "gur/fast/sensing.hpp"
@@ -80,6 +81,48 @@ BetaRange beta_range(const SensedEdge& e, std::span<const fast::Config> observat
 BetaRange dilated_beta_range(const fast::ContactFeatures& f, double eps_a, double eps_b,
                              double delta_phi, std::span<const fast::Config> observations,
                              unsigned bits = kDefaultBits);
+
+/// Type-A's reduced region under δ (SPEC §6): V_v ∩ K, K = conv(D(V_a, ε_a)
+/// ∪ D(V_b, ε_b)) the hull of the grown endpoint disks (e's radii), V_v =
+/// D(V, ε_v) (B's vertex, static), all at c_o; its emptiness, the maximum
+/// inscribed circle's radius r* and centre (the nearest V when several;
+/// unique when ε_a ≠ ε_b), as certified enclosures.
+///
+/// From the definition (docs/float-uncertainty.md, "The tapered stadium"):
+/// K = ∪_t D(c(t), r(t)), c(t) = V_a + t(V_b − V_a), r(t) = ε_a + t(ε_b − ε_a),
+/// and the signed depth of p in K is max_t (r(t) − |p − c(t)|), so
+/// r* = max_t min(ε_v, r(t), (ε_v + r(t) − D(t))/2), D(t) = |V − c(t)|,
+/// attained at the two-disk lens centre of the maximizing t. With κ ≥ 0
+/// after orienting (ε_a ≤ ε_b), h(t) = r(t) − D(t) is maximal at
+/// t_h = clamp(t₀ + κη/(√(1 − κ²)ℓ), 0, 1) (t₀, η: V's foot parameter and
+/// distance on the line, ℓ = |V_b − V_a|; K = D(V_b, ε_b) when ε_b − ε_a ≥ ℓ,
+/// t_h = 1) and
+///   at_vertex: max h ≥ ε_v: centre V, r* = ε_v;
+///   on_edge:   D(t_h) + r(t_h) ≤ ε_v (the r-cap binds): t_c the larger root
+///              of D(t) + r(t) = ε_v clamped to 1, centre c(t_c), r* = r(t_c);
+///   between:   otherwise: centre V + ((D + ε_v − r)/2)·(c − V)/D at t_h,
+///              r* = (ε_v + r − D)/2 (negative: the region is empty, the
+///              centre the midpoint of the gap).
+/// Computed with MPFI in A's frame at φ_t, V widened by η (so the enclosures
+/// hold at φ_o); t_h and every quantity after it are interval extensions,
+/// so an undecided comparison (which case, which end) joins the candidates'
+/// enclosures: the enclosures are valid whatever the decisions, and
+/// `decided` says whether kind and estimate_case are (at the working
+/// precision or after up to two doublings). !e.active: the δ = 0
+/// contact_vertex(e.f, c_o) in this form.
+struct SensedVertex {
+  InputStatus input = InputStatus::ok;
+  RegionKind kind = RegionKind::empty;
+  EstimateCase estimate_case = EstimateCase::between;
+  bool decided = true;
+  /// The circle D(centre, r*) lies in V_v and in D(c(t), r(t)) at the
+  /// maximizing t, checked on the enclosures (not certainly violated).
+  bool consistent = true;
+  EnclosedPoint estimate;  ///< in {W}
+  Enclosure radius;
+};
+SensedVertex sensed_contact_vertex(const SensedEdge& e, const fast::Config& c_o,
+                                   unsigned bits = kDefaultBits);
 
 }  // namespace online
 }  // namespace gur::exact
