@@ -261,6 +261,27 @@ class Run {
     if (xv.kind != ex::RegionKind::empty) reference(xv.certified, "contact_vertex certificate");
   }
 
+  // The tapered region of SPEC §6 (type-A under δ with different endpoint
+  // radii): kind, estimate case, estimate and radius against the exact
+  // reference of V_v ∩ conv(D(V_a, ε_a) ∪ D(V_b, ε_b)); D, s and the
+  // normal width are the containing stadium's (radius max(ε_a, ε_b)), as
+  // the float defines them, against xs.
+  void tapered_vertex(const fa::ContactVertex& fv, const ex::SensedVertex& xt,
+                      const ex::ContactVertex& xs) {
+    decision(Quantity::region_kind, fv.kind == fa::RegionKind::uncertain, xt.decided,
+             fa::to_string(fv.kind), ex::to_string(xt.kind));
+    decision(Quantity::estimate_case, fv.estimate_case == fa::EstimateCase::uncertain, xt.decided,
+             fa::to_string(fv.estimate_case), ex::to_string(xt.estimate_case));
+    value(Quantity::vertex_distance, fv.distance, xs.distance);
+    value(Quantity::vertex_offset, fv.offset, xs.offset);
+    point(Quantity::vertex_estimate, fv.estimate, xt.estimate);
+    value(Quantity::vertex_radius, fv.radius, xt.radius);
+    value(Quantity::vertex_normal_width, fv.normal_width, xs.normal_width);
+    if (xt.decided && xt.kind != ex::RegionKind::empty) {
+      reference(xt.consistent, "sensed_contact_vertex certificate");
+    }
+  }
+
   void pair(const fa::PairBound& fp, const ex::PairBound& xp, bool decided) {
     decision(Quantity::pair_kind, fp.kind == fa::PairKind::uncertain, decided,
              fa::to_string(fp.kind), ex::to_string(xp.kind));
@@ -711,12 +732,13 @@ class Run {
   // (the float bounds hold for every radius in [ε̃ − excess, ε̃], which holds
   // them), dilated by δ_φ. Per observation: the two pairs, and R_β after the
   // observation wherever the float computed it (its region not certainly
-  // empty), along the observations the float accepted. The vertex region
-  // is certified in the float's model, the stadium of the larger radius
-  // (a superset of §6's hull of the two grown disks): against
-  // ex::contact_vertex with ε_e = max(ε_a, ε_b) (within [ε̃ − excess, ε̃]
-  // of the float's radius); with it and the exact β_e, the estimated edge
-  // (29)–(30). The modified C-face and the C-space objects under δ are not
+  // empty), along the observations the float accepted. The vertex region:
+  // where the float's radii differ, §6's tapered stadium against
+  // ex::sensed_contact_vertex (kind, case, estimate, radius) and its D, s
+  // and normal width against the containing stadium, ex::contact_vertex with
+  // ε_e = max(ε_a, ε_b) (within [ε̃ − excess, ε̃] of the float's radius);
+  // with equal radii everything against that stadium. With the exact
+  // estimate and β_e, the estimated edge (29)–(30). The modified C-face and the C-space objects under δ are not
   // compared (docs/certification.md §5).
   void sensed_range_a(const fa::ContactFeatures& f) {
     std::optional<fa::ContactEstimator> made = sensed_estimator();
@@ -750,7 +772,23 @@ class Run {
         fail(Quantity::reference, "the reference refused the grown region's features");
         return;
       }
-      vertex(fs.state.vertex, xv, co);
+      // SPEC §6's own region, V_v ∩ conv(D(V_a, ε_a) ∪ D(V_b, ε_b)), when
+      // the radii differ; the stadium (ε_a = ε_b) is the δ = 0 path.
+      ex::EnclosedPoint x_estimate = xv.estimate;
+      ex::RegionKind x_kind = xv.kind;
+      const fa::ContactVertex& fv = fs.state.vertex;
+      if (fv.region.tapered && fv.region.eps_a != fv.region.eps_b) {
+        const ex::SensedVertex xt = ex::sensed_contact_vertex(se, co, bits_);
+        if (xt.input != ex::InputStatus::ok) {
+          fail(Quantity::reference, "the reference refused the tapered region's features");
+          return;
+        }
+        tapered_vertex(fv, xt, xv);
+        x_estimate = xt.estimate;
+        x_kind = xt.decided ? xt.kind : ex::RegionKind::empty;
+      } else {
+        vertex(fv, xv, co);
+      }
       fa::ObservedContact fo = fa::observe_contact(est.prepared(), co);
       if (fo.input == fa::InputStatus::ok) {
         // The observation as the estimator grows it (estimator.cpp).
@@ -767,8 +805,8 @@ class Run {
       const ex::BetaRange xr = ex::beta_range(se, trial, bits_);
       const bool ok = fs.status == fa::EstimatorStatus::ok;
       range(ok ? est.beta_range() : fs.state.beta_range, xr, false);
-      if (ok && xv.kind != ex::RegionKind::empty && xr.kind == ex::RangeKind::nonempty) {
-        edge(est.edge(), ex::estimated_edge(f, co, xr.beta_e, xv.estimate, bits_));
+      if (ok && x_kind != ex::RegionKind::empty && xr.kind == ex::RangeKind::nonempty) {
+        edge(est.edge(), ex::estimated_edge(f, co, xr.beta_e, x_estimate, bits_));
       }
       if (ok) accepted.push_back(co);
     }
@@ -821,6 +859,11 @@ class Run {
       const double allow_v = place_err + reading_err + std::fabs(rc.residual);
       widened.eps_v += allow_v;
       widened.eps_e += allow_v;
+      if (widened.tapered) {
+        widened.eps_a += allow_v;
+        widened.eps_b += allow_v;
+        widened.eps_e = std::max(widened.eps_a, widened.eps_b);
+      }
       const fa::Membership fm = fa::contains(widened, vw);
       soundness(Quantity::sound_vertex, fm != fa::Membership::outside, [&] {
         return strf(

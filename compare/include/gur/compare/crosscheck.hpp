@@ -155,8 +155,8 @@ struct Case {
   /// and the soundness rows are checked for the float estimator built with
   /// δ, against the actual vertex and β of the realized contacts. A type-B
   /// contact is certified under δ at the grown radius; a type-A one also
-  /// has its pairs and R_β certified against the exact §6 reference and its
-  /// region and estimated edge in the float's model.
+  /// has its pairs, R_β, region (the tapered stadium) and estimated edge
+  /// certified against the exact §6 reference.
   fast::SensingTolerance sensing;
 };
 
