@@ -193,6 +193,11 @@ SensedVertex sensed_contact_vertex(const SensedEdge& e, const fast::Config& c_o,
   const Ival wx = Ival(o.c.x, p) + cx * pt.x - sx * pt.y;
   const Ival wy = Ival(o.c.y, p) + sx * pt.x + cx * pt.y;
   out.estimate = {to_enclosure(widen(wx, extra)), to_enclosure(widen(wy, extra))};
+  if (out.decided && out.estimate_case == EstimateCase::at_vertex) {
+    // The centre is B's vertex itself, static in {W}: exactly the input.
+    out.estimate = {to_enclosure(Ival::of_double(e.f.vertex.p.x, p)),
+                    to_enclosure(Ival::of_double(e.f.vertex.p.y, p))};
+  }
   return out;
 }
 
