@@ -72,7 +72,7 @@ TEST_CASE("execute: the slide over a tilted surface reaches the goal in both mod
   }
 }
 
-TEST_CASE("execute: the same seed gives the same run bit for bit; another seed another") {
+TEST_CASE("execute: the same seed gives the same run bit for bit, another seed another") {
   const motion::ExecutionResult a = run(true, 0.002, 3), b = run(true, 0.002, 3), c = run(true, 0.002, 4);
   REQUIRE(a.trace.size() == b.trace.size());
   for (std::size_t i = 0; i < a.trace.size(); ++i) {
