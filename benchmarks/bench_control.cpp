@@ -76,7 +76,8 @@ void control_cycle(benchmark::State& state, bool estimation) {
       c->reset();
     }
   }
-  state.counters["observed"] = benchmark::Counter(static_cast<double>(observed), benchmark::Counter::kAvgIterations);
+  state.counters["observed"] =
+      benchmark::Counter(static_cast<double>(observed), benchmark::Counter::kAvgIterations);
 }
 
 void BM_control_cycle_estimation_on(benchmark::State& state) { control_cycle(state, true); }

@@ -143,7 +143,8 @@ OJson metrics_json(const RunMetrics& m) {
   j["observations"] = m.observations;
   j["penetration_max"] = m.penetration_max;
   j["final_segment"] = m.final_segment;
-  j["final_configuration"] = {m.final_configuration.x, m.final_configuration.y, m.final_configuration.phi};
+  j["final_configuration"] = {m.final_configuration.x, m.final_configuration.y,
+                              m.final_configuration.phi};
   if (!m.first_unsound.empty()) j["first_unsound"] = m.first_unsound;
   return j;
 }
@@ -186,8 +187,8 @@ std::string format_estimate(const motion::Estimate& e, int precision) {
   return os.str();
 }
 
-void print_table(std::ostream& os, const motion::ModeSummary* with, const motion::ModeSummary* without,
-                 const motion::ModeSummary* diff) {
+void print_table(std::ostream& os, const motion::ModeSummary* with,
+                 const motion::ModeSummary* without, const motion::ModeSummary* diff) {
   struct Row {
     const char* name;
     motion::Estimate motion::ModeSummary::*field;
@@ -247,7 +248,8 @@ std::optional<motion::Plan> load_plan(const ExecuteOptions& o, const LoadedTask&
 double plan_length(const motion::Plan& p) {
   double sum = 0.0;
   for (const auto& s : p.segments) {
-    sum += std::sqrt((s.n_g.x - s.n_i.x) * (s.n_g.x - s.n_i.x) + (s.n_g.y - s.n_i.y) * (s.n_g.y - s.n_i.y) +
+    sum += std::sqrt((s.n_g.x - s.n_i.x) * (s.n_g.x - s.n_i.x) +
+                     (s.n_g.y - s.n_i.y) * (s.n_g.y - s.n_i.y) +
                      p.length * p.length * (s.n_g.phi - s.n_i.phi) * (s.n_g.phi - s.n_i.phi));
   }
   return sum;
@@ -271,11 +273,13 @@ bool make_setup(const ExecuteOptions& o, Setup& s) {
     const std::string& text;
     fast::SensingTolerance& into;
   };
-  for (const Pair& p : {Pair{"--sensing", o.sensing, c.sensing}, Pair{"--reading", o.reading, s.execution.reading}}) {
+  for (const Pair& p : {Pair{"--sensing", o.sensing, c.sensing},
+                        Pair{"--reading", o.reading, s.execution.reading}}) {
     if (p.text.empty()) continue;
     std::vector<double> d;
     if (!parse_number_list(p.text, 2, d)) {
-      std::cerr << "gur execute: " << p.option << " expects DELTA_P,DELTA_PHI, got \"" << p.text << "\"\n";
+      std::cerr << "gur execute: " << p.option << " expects DELTA_P,DELTA_PHI, got \"" << p.text
+                << "\"\n";
       return false;
     }
     p.into = {d[0], d[1]};
@@ -329,17 +333,23 @@ int run_execute(const ExecuteOptions& o) {
       if (!o.quiet) {
         const std::lock_guard<std::mutex> lock(print);
         const RunResult& r = results[i];
-        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double secs =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::cerr << "execute: run " << d << "/" << n << " (run " << i << ")";
-        if (r.with) std::cerr << "  with: " << motion::to_string(r.with->status) << " " << std::setprecision(4) << r.with->time_to_goal << " s";
-        if (r.without) std::cerr << "  without: " << motion::to_string(r.without->status) << " " << std::setprecision(4) << r.without->time_to_goal << " s";
+        if (r.with)
+          std::cerr << "  with: " << motion::to_string(r.with->status) << " "
+                    << std::setprecision(4) << r.with->time_to_goal << " s";
+        if (r.without)
+          std::cerr << "  without: " << motion::to_string(r.without->status) << " "
+                    << std::setprecision(4) << r.without->time_to_goal << " s";
         if (!r.error.empty()) std::cerr << "  error: " << r.error;
         std::cerr << "  [" << std::setprecision(3) << secs << " s]\n";
       }
     }
   };
   const std::size_t jobs = std::max<std::size_t>(
-      1, std::min<std::size_t>(n, o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency())));
+      1, std::min<std::size_t>(
+             n, o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency())));
   std::vector<std::thread> pool;
   for (std::size_t j = 1; j < jobs; ++j) pool.emplace_back(worker);
   worker();
@@ -354,8 +364,11 @@ int run_execute(const ExecuteOptions& o) {
   std::vector<RunMetrics> with, without;
   double penetration = 0.0;
   for (const RunResult& r : results) {
-    if (r.with) with.push_back(*r.with), penetration = std::max(penetration, r.with->penetration_max);
-    if (r.without) without.push_back(*r.without), penetration = std::max(penetration, r.without->penetration_max);
+    if (r.with)
+      with.push_back(*r.with), penetration = std::max(penetration, r.with->penetration_max);
+    if (r.without)
+      without.push_back(*r.without),
+          penetration = std::max(penetration, r.without->penetration_max);
   }
   const motion::ModeSummary sw = motion::summarize(with), so = motion::summarize(without);
   const bool both = s.with && s.without;
@@ -364,7 +377,8 @@ int run_execute(const ExecuteOptions& o) {
   if (!o.svg_dir.empty()) {
     for (std::size_t i = 0; i < n; ++i) {
       const RunResult& r = results[i];
-      ExecutionPicture pic{s.nominal, r.actual, s.plan, r.trace_with, r.trace_without, r.seed, s.controller.force};
+      ExecutionPicture pic{s.nominal, r.actual,          s.plan, r.trace_with, r.trace_without,
+                           r.seed,    s.controller.force};
       const std::string path = o.svg_dir + "/run-" + std::to_string(i) + ".svg";
       if (const std::string why = write_file_atomic(path, execution_svg(pic)); !why.empty()) {
         std::cerr << "gur execute: " << why << '\n';
@@ -398,8 +412,10 @@ int run_execute(const ExecuteOptions& o) {
     OJson settings;
     settings["seed"] = o.seed;
     settings["mu"] = o.mu;
-    settings["sensing"] = {{"delta_p", s.controller.sensing.delta_p}, {"delta_phi", s.controller.sensing.delta_phi}};
-    settings["reading"] = {{"delta_p", s.execution.reading.delta_p}, {"delta_phi", s.execution.reading.delta_phi}};
+    settings["sensing"] = {{"delta_p", s.controller.sensing.delta_p},
+                           {"delta_phi", s.controller.sensing.delta_phi}};
+    settings["reading"] = {{"delta_p", s.execution.reading.delta_p},
+                           {"delta_phi", s.execution.reading.delta_phi}};
     settings["speed"] = s.controller.speed;
     settings["force"] = s.controller.force;
     settings["period"] = s.execution.period;
@@ -408,13 +424,16 @@ int run_execute(const ExecuteOptions& o) {
     j["settings"] = settings;
     std::cout << j.dump(2) << '\n';
   } else {
-    std::cout << "gur execute: " << s.nominal.name << " (" << s.task_source << "), " << s.plan.segments.size()
-              << " segments, " << n << " actual geometries (seed " << o.seed << "), mu " << o.mu << ", sensing ("
-              << delta_p << ", " << s.controller.sensing.delta_phi << ")\n\n";
-    print_table(std::cout, s.with ? &sw : nullptr, s.without ? &so : nullptr, both ? &diff : nullptr);
-    std::cout << "\npenetration_max " << penetration << " (readings err by at most " << s.execution.reading.delta_p
-              << "; the sensing tolerance's delta_p " << delta_p
-              << (covered ? " covers both)" : " does NOT cover both: soundness is not guaranteed)") << '\n';
+    std::cout << "gur execute: " << s.nominal.name << " (" << s.task_source << "), "
+              << s.plan.segments.size() << " segments, " << n << " actual geometries (seed "
+              << o.seed << "), mu " << o.mu << ", sensing (" << delta_p << ", "
+              << s.controller.sensing.delta_phi << ")\n\n";
+    print_table(std::cout, s.with ? &sw : nullptr, s.without ? &so : nullptr,
+                both ? &diff : nullptr);
+    std::cout << "\npenetration_max " << penetration << " (readings err by at most "
+              << s.execution.reading.delta_p << "; the sensing tolerance's delta_p " << delta_p
+              << (covered ? " covers both)" : " does NOT cover both: soundness is not guaranteed)")
+              << '\n';
   }
   return finish_stdout(kExitOk);
 }
@@ -431,30 +450,35 @@ Command add_execute(CLI::App& parent) {
       "confidence interval (docs/execution.md). With no options: the built-in peg-in-hole and its "
       "plan.");
   cmd->add_option("FILE", o->task_file, "Task file (default: the built-in peg-in-hole)");
-  cmd->add_option("--plan", o->plan_file, "Plan file gur-plan/1 (default: the built-in task's plan)");
+  cmd->add_option("--plan", o->plan_file,
+                  "Plan file gur-plan/1 (default: the built-in task's plan)");
   cmd->add_option("--runs", o->runs, "Number of actual geometries (N)")
       ->check(count_within(1, 100000))
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed of the actual geometries and readings (S)")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of the actual geometries and readings (S)")
+      ->capture_default_str();
   cmd->add_option("--estimation", o->estimation, "on, off or both")
       ->check(CLI::IsMember({"on", "off", "both"}))
       ->capture_default_str();
   cmd->add_option("--mu", o->mu, "Friction coefficient of the world and of F_d")
       ->check(number_within(0.0, 2.0))
       ->capture_default_str();
-  cmd->add_option("--sensing", o->sensing,
-                  "The controller's sensing tolerance DELTA_P,DELTA_PHI (docs/spec.md section 6; default "
-                  "2e-3 and 1e-5 rad at the default task's size, scaled with A's size): it must cover the "
-                  "reading error, the simulation's penetration and where the simulator puts a contact's "
-                  "force (docs/execution.md)");
-  cmd->add_option("--reading", o->reading,
-                  "The reading error's bound DELTA_P,DELTA_PHI the readings are drawn within (default 1e-3 "
-                  "and 5e-6 rad at the default task's size)");
+  cmd->add_option(
+      "--sensing", o->sensing,
+      "The controller's sensing tolerance DELTA_P,DELTA_PHI (docs/spec.md section 6; default "
+      "2e-3 and 1e-5 rad at the default task's size, scaled with A's size): it must cover the "
+      "reading error, the simulation's penetration and where the simulator puts a contact's "
+      "force (docs/execution.md)");
+  cmd->add_option(
+      "--reading", o->reading,
+      "The reading error's bound DELTA_P,DELTA_PHI the readings are drawn within (default 1e-3 "
+      "and 5e-6 rad at the default task's size)");
   cmd->add_option("--jobs,-j", o->jobs, "Runs executed in parallel (default: one per core)")
       ->check(count_within(1, 1024));
-  cmd->add_option("--svg", o->svg_dir,
-                  "Write per run DIR/run-I.svg: the trajectories over the actual C-slice with the nominal "
-                  "plan, and the force error against time, with and without estimation");
+  cmd->add_option(
+      "--svg", o->svg_dir,
+      "Write per run DIR/run-I.svg: the trajectories over the actual C-slice with the nominal "
+      "plan, and the force error against time, with and without estimation");
   cmd->add_flag("--quiet", o->quiet, "No progress lines on standard error");
   add_json_flag(*cmd, o->json);
   return {cmd, [o] { return run_execute(*o); }};

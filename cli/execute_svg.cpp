@@ -28,23 +28,24 @@ void frame(std::ostringstream& os, const Box& b, const std::string& title, const
   os << "<rect x='" << b.px << "' y='" << b.py << "' width='" << b.pw << "' height='" << b.ph
      << "' fill='none' stroke='#999'/>\n";
   os << "<text x='" << b.px << "' y='" << b.py - 8 << "' font-size='13'>" << title << "</text>\n";
-  os << "<text x='" << b.px + b.pw / 2 << "' y='" << b.py + b.ph + 28 << "' font-size='11' text-anchor='middle'>"
-     << xl << "</text>\n";
-  os << "<text x='" << b.px - 40 << "' y='" << b.py + b.ph / 2 << "' font-size='11' text-anchor='middle' transform='rotate(-90 "
-     << b.px - 40 << ' ' << b.py + b.ph / 2 << ")'>" << yl << "</text>\n";
+  os << "<text x='" << b.px + b.pw / 2 << "' y='" << b.py + b.ph + 28
+     << "' font-size='11' text-anchor='middle'>" << xl << "</text>\n";
+  os << "<text x='" << b.px - 40 << "' y='" << b.py + b.ph / 2
+     << "' font-size='11' text-anchor='middle' transform='rotate(-90 " << b.px - 40 << ' '
+     << b.py + b.ph / 2 << ")'>" << yl << "</text>\n";
   for (int k = 0; k <= 4; ++k) {
     double x = b.x0 + (b.x1 - b.x0) * k / 4.0, y = b.y0 + (b.y1 - b.y0) * k / 4.0;
     if (std::abs(x) < 1e-9 * (b.x1 - b.x0)) x = 0.0;  // no "5e-10" for 0
     if (std::abs(y) < 1e-9 * (b.y1 - b.y0)) y = 0.0;
-    os << "<text x='" << b.sx(x) << "' y='" << b.py + b.ph + 14 << "' font-size='10' text-anchor='middle'>"
-       << std::setprecision(3) << x << "</text>\n";
+    os << "<text x='" << b.sx(x) << "' y='" << b.py + b.ph + 14
+       << "' font-size='10' text-anchor='middle'>" << std::setprecision(3) << x << "</text>\n";
     os << "<text x='" << b.px - 4 << "' y='" << b.sy(y) + 3 << "' font-size='10' text-anchor='end'>"
        << std::setprecision(3) << y << "</text>\n";
   }
 }
 
-void polyline(std::ostringstream& os, const Box& b, const std::vector<fast::Vec2>& pts, const char* color,
-              double width, const char* dash = nullptr) {
+void polyline(std::ostringstream& os, const Box& b, const std::vector<fast::Vec2>& pts,
+              const char* color, double width, const char* dash = nullptr) {
   if (pts.size() < 2) return;
   os << "<polyline fill='none' stroke='" << color << "' stroke-width='" << width << "'";
   if (dash) os << " stroke-dasharray='" << dash << "'";
@@ -76,8 +77,9 @@ double arc_distance(const ExecutionPicture& p, const motion::TracePoint& q) {
 }
 
 /// A time series, thinned to at most ~2000 points.
-void series(std::ostringstream& os, const Box& b, const std::vector<motion::TracePoint>& tr, const char* color,
-            double (*value)(const ExecutionPicture&, const motion::TracePoint&), const ExecutionPicture& p) {
+void series(std::ostringstream& os, const Box& b, const std::vector<motion::TracePoint>& tr,
+            const char* color, double (*value)(const ExecutionPicture&, const motion::TracePoint&),
+            const ExecutionPicture& p) {
   const std::size_t step = std::max<std::size_t>(1, tr.size() / 2000);
   std::vector<fast::Vec2> pts;
   for (std::size_t i = 0; i < tr.size(); i += step) {
@@ -92,7 +94,9 @@ void series(std::ostringstream& os, const Box& b, const std::vector<motion::Trac
   polyline(os, b, pts, color, 1.0);
 }
 
-double force_error(const ExecutionPicture&, const motion::TracePoint& q) { return q.loaded ? q.force_error : NAN; }
+double force_error(const ExecutionPicture&, const motion::TracePoint& q) {
+  return q.loaded ? q.force_error : NAN;
+}
 
 }  // namespace
 
@@ -100,25 +104,29 @@ std::string execution_svg(const ExecutionPicture& p) {
   std::ostringstream os;
   os << std::setprecision(6);
   const double W = 1100, H = 560;
-  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' viewBox='0 0 " << W << ' '
-     << H << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  os << "<text x='20' y='24' font-size='15'>gur execute: " << p.nominal.name << ", actual geometry seed " << p.seed
-     << " — <tspan fill='" << kWith << "'>with estimation</tspan>, <tspan fill='" << kWithout
-     << "'>without</tspan></text>\n";
+  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
+     << "' viewBox='0 0 " << W << ' ' << H
+     << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n";
+  os << "<text x='20' y='24' font-size='15'>gur execute: " << p.nominal.name
+     << ", actual geometry seed " << p.seed << " — <tspan fill='" << kWith
+     << "'>with estimation</tspan>, <tspan fill='" << kWithout << "'>without</tspan></text>\n";
 
   // Panel 1: the C-slice at the plan's orientation, the plan, the trajectories.
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const auto& s : p.plan.segments) {
     for (const auto& c : {s.n_i, s.n_g}) {
-      x0 = std::min(x0, c.x), x1 = std::max(x1, c.x), y0 = std::min(y0, c.y), y1 = std::max(y1, c.y);
+      x0 = std::min(x0, c.x), x1 = std::max(x1, c.x), y0 = std::min(y0, c.y),
+      y1 = std::max(y1, c.y);
     }
   }
   const double span = std::max(x1 - x0, y1 - y0) * 0.6 + 1e-9;
   const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
   Box a{cx - span, cy - span, cx + span, cy + span, 70, 50, 440, 440};
-  frame(os, a, "C-slice at the plan's orientation: actual (grey), nominal (dashed), plan (black)", "x", "y");
-  os << "<svg x='" << a.px << "' y='" << a.py << "' width='" << a.pw << "' height='" << a.ph << "' viewBox='" << a.px
-     << ' ' << a.py << ' ' << a.pw << ' ' << a.ph << "' overflow='hidden'>\n";
+  frame(os, a, "C-slice at the plan's orientation: actual (grey), nominal (dashed), plan (black)",
+        "x", "y");
+  os << "<svg x='" << a.px << "' y='" << a.py << "' width='" << a.pw << "' height='" << a.ph
+     << "' viewBox='" << a.px << ' ' << a.py << ' ' << a.pw << ' ' << a.ph
+     << "' overflow='hidden'>\n";
   const double phi = p.plan.segments.front().n_i.phi;
   slice(os, a, p.actual, phi, "#888", 2.0, nullptr);
   slice(os, a, p.nominal, phi, "#444", 0.8, "4 3");

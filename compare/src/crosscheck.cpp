@@ -738,8 +738,8 @@ class Run {
   // and normal width against the containing stadium, ex::contact_vertex with
   // ε_e = max(ε_a, ε_b) (within [ε̃ − excess, ε̃] of the float's radius);
   // with equal radii everything against that stadium. With the exact
-  // estimate and β_e, the estimated edge (29)–(30). The modified C-face and the C-space objects under δ are not
-  // compared (docs/certification.md §5).
+  // estimate and β_e, the estimated edge (29)–(30). The modified C-face and the C-space objects
+  // under δ are not compared (docs/certification.md §5).
   void sensed_range_a(const fa::ContactFeatures& f) {
     std::optional<fa::ContactEstimator> made = sensed_estimator();
     if (!made) return;

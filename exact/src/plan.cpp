@@ -12,9 +12,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <string>
 #include <limits>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 

@@ -89,7 +89,7 @@ Attempt attempt(const Obs& o, const Q& eps_a, const Q& eps_b, mpfr_prec_t p) {
   }
 
   // The three candidates; an undecided choice joins the enclosures.
-  const int sA = sgn(hmax - ev);    // ≥ 0: at_vertex
+  const int sA = sgn(hmax - ev);     // ≥ 0: at_vertex
   const int sC = sgn(Dh + rh - ev);  // ≤ 0: the r-cap binds
   IP centre{V.x, V.y};
   Ival radius = ev;

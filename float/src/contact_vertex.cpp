@@ -293,7 +293,6 @@ void compute(const VertexRegion& rg, ContactVertex& cv) noexcept {
 
 }  // namespace
 
-
 // ---------------------------------------------------------------------------
 // The tapered stadium (SPEC §6, type-A under δ; docs/float-uncertainty.md,
 // "The tapered stadium"). K = conv(D(a, r_a) ∪ D(b, r_b)) = ∪_t D(c(t), r(t)),
@@ -359,8 +358,9 @@ At at(const Taper& k, double t) noexcept {
   x.g = std::min({k.ev, x.r, g3});
   x.h = x.r - x.D;
   x.F = (x.D + x.r) - k.ev;
-  x.e_c = eup(k.edge_err +
-              3.0 * u * (std::fabs(k.e.x) + std::fabs(k.e.y) + std::fabs(x.c.x) + std::fabs(x.c.y)));
+  x.e_c =
+      eup(k.edge_err +
+          3.0 * u * (std::fabs(k.e.x) + std::fabs(k.e.y) + std::fabs(x.c.x) + std::fabs(x.c.y)));
   x.e_r = eup(k.radius_err + 3.0 * u * (k.dr + x.r));
   x.e_D = eup(k.vertex_err + x.e_c + u * (std::fabs(x.d.x) + std::fabs(x.d.y)) + kLam * x.D);
   x.e_g = eup(x.e_r + 0.5 * x.e_D + u * (k.ev + x.r + x.D));
@@ -387,8 +387,7 @@ BoundedPoint lens(const Taper& k, const At& x) noexcept {
           2.0001 * u * m * (1.0 + kLam);
   }
   const double e_w = k.vertex_err + x.e_c + u * (std::fabs(x.d.x) + std::fabs(x.d.y));
-  return {p, eup(k.vertex_err + e_w + 0.5 * x.e_r + e_f +
-                 u * (std::fabs(p.x) + std::fabs(p.y)))};
+  return {p, eup(k.vertex_err + e_w + 0.5 * x.e_r + e_f + u * (std::fabs(p.x) + std::fabs(p.y)))};
 }
 
 // The region's tapered part, oriented (r_a < r_b), with the candidate t̃_h.
@@ -397,7 +396,7 @@ struct Oriented {
   double len = 0;     // fl(|ẽ|)
   double len_hi = 0;  // ≥ the real |b − a| for every input within its bounds
   double kap = 0, t0 = 0, eta = 0;
-  double th = 0;      // candidate argmax of h = r − D, clamped
+  double th = 0;  // candidate argmax of h = r − D, clamped
 };
 
 Oriented orient(const VertexRegion& rg, Vec2 v, double vertex_err) noexcept {
@@ -551,7 +550,8 @@ bool on_edge(const Oriented& o, const At& xh, const At& x2, ContactVertex& cv) n
 void set_kind(ContactVertex& cv) noexcept {
   const double lo = cv.radius.value - cv.radius.err;
   const double hi = cv.radius.value + cv.radius.err;
-  cv.kind = lo > 0.0 ? RegionKind::nonempty : (hi < 0.0 ? RegionKind::empty : RegionKind::uncertain);
+  cv.kind =
+      lo > 0.0 ? RegionKind::nonempty : (hi < 0.0 ? RegionKind::empty : RegionKind::uncertain);
   if (cv.region.eps_v == 0.0 && cv.kind != RegionKind::empty) cv.kind = RegionKind::uncertain;
 }
 
@@ -589,13 +589,13 @@ bool tangent(const Oriented& o, ContactVertex& cv) noexcept {
   const double ne = std::fabs(k.e.x) + std::fabs(k.e.y);
   const double l_lo = L * (1.0 - kLam) - 2.0 * k.edge_err - u * ne;
   if (!(l_lo > 0.0)) return false;
-  const double e_sigma =
-      eup(k.vertex_err + k.edge_err + k.radius_err + u * (nw + ne) +
-          u * (4.0 * nw + 12.0 * eta + 12.0 * std::fabs(tau) + 6.0 * eta * kap * kap / q +
-               2.0 * std::fabs(sigma) + 2.0 * k.ra));
+  const double e_sigma = eup(k.vertex_err + k.edge_err + k.radius_err + u * (nw + ne) +
+                             u * (4.0 * nw + 12.0 * eta + 12.0 * std::fabs(tau) +
+                                  6.0 * eta * kap * kap / q + 2.0 * std::fabs(sigma) + 2.0 * k.ra));
   const double d_u = eup(2.0 * (k.edge_err + u * ne) / l_lo + 2.0 * (kLam + u));
-  const double d_kap = eup((2.0 * k.radius_err + 3.0 * u * k.dr + 2.0 * kap * (k.edge_err + u * ne)) / l_lo +
-                           6.0 * u * kap);
+  const double d_kap =
+      eup((2.0 * k.radius_err + 3.0 * u * k.dr + 2.0 * kap * (k.edge_err + u * ne)) / l_lo +
+          6.0 * u * kap);
   const double e_m = eup((1.0 + kap / q) * d_kap + (kap + q) * d_u + 6.0 * u * (kap + q + 1.0));
   // t* = (τ + κη/q)/ℓ ∈ (0, 1): the perturbation of τ + κη/q by the moves
   // of V, a (P) and of the direction (|w|Δ_u), of κ and q, and roundings.
@@ -609,13 +609,14 @@ bool tangent(const Oriented& o, ContactVertex& cv) noexcept {
   const double e_mu = eup(0.5 * (e_sigma + u * std::fabs(ev + sigma)));
   // Neither cap: 0 < μ < η/q.
   const double dstar = eta / q;
-  const double e_dstar = eup((pm + nw * d_u) / q + eta * kap * d_kap / (q * q * q) + 6.0 * u * dstar);
+  const double e_dstar =
+      eup((pm + nw * d_u) / q + eta * kap * d_kap / (q * q * q) + 6.0 * u * dstar);
   if (!(mu - e_mu > 0.0 && mu + e_mu < dstar - e_dstar)) return false;
   const Vec2 m{-kap * uu.x + q * nv.x, -kap * uu.y + q * nv.y};
   const Vec2 p{k.v.x - mu * m.x, k.v.y - mu * m.y};
-  const double e_p = eup(k.vertex_err + e_mu * (1.0 + e_m) + mu * e_m +
-                         2.0 * u * (mu * (std::fabs(m.x) + std::fabs(m.y)) + std::fabs(p.x) +
-                                    std::fabs(p.y)));
+  const double e_p =
+      eup(k.vertex_err + e_mu * (1.0 + e_m) + mu * e_m +
+          2.0 * u * (mu * (std::fabs(m.x) + std::fabs(m.y)) + std::fabs(p.x) + std::fabs(p.y)));
   cv.estimate = {p, e_p};
   cv.radius = {0.5 * (ev - sigma), eup(0.5 * (e_sigma + u * std::fabs(ev - sigma)))};
   cv.estimate_case = EstimateCase::between;
@@ -638,11 +639,11 @@ bool at_end(const Oriented& o, const At& x, ContactVertex& cv) noexcept {
   const double ne = std::fabs(k.e.x) + std::fabs(k.e.y);
   const double nw = std::fabs(w.x) + std::fabs(w.y);
   const double s = dot(w, k.e) + k.dr * x.D;
-  const double e_s = eup(2.0 * u * (std::fabs(w.x * k.e.x) + std::fabs(w.y * k.e.y)) +
-                         (k.vertex_err + x.e_c + u * nw) * (ne + 2.0 * k.edge_err + u * ne) +
-                         nw * (2.0 * k.edge_err + u * ne) +
-                         (2.0 * k.radius_err + 3.0 * u * k.dr) * (x.D + x.e_D) + k.dr * x.e_D +
-                         2.0 * u * (std::fabs(s) + k.dr * x.D));
+  const double e_s =
+      eup(2.0 * u * (std::fabs(w.x * k.e.x) + std::fabs(w.y * k.e.y)) +
+          (k.vertex_err + x.e_c + u * nw) * (ne + 2.0 * k.edge_err + u * ne) +
+          nw * (2.0 * k.edge_err + u * ne) + (2.0 * k.radius_err + 3.0 * u * k.dr) * (x.D + x.e_D) +
+          k.dr * x.e_D + 2.0 * u * (std::fabs(s) + k.dr * x.D));
   const bool ok = x.t == 0.0 ? s + e_s < 0.0 : s - e_s > 0.0;
   if (!ok) return false;
   cv.estimate = lens(k, x);
@@ -724,8 +725,8 @@ void taper(const VertexRegion& rg, ContactVertex& cv) noexcept {
   cv.estimate_case = ec;
   cv.radius = {x2.g, eup(std::max(x2.e_g, hi - x2.g))};
   if (ev > 0.0) {
-    cv.kind = lo > 0.0 ? RegionKind::nonempty
-                       : (hi < 0.0 ? RegionKind::empty : RegionKind::uncertain);
+    cv.kind =
+        lo > 0.0 ? RegionKind::nonempty : (hi < 0.0 ? RegionKind::empty : RegionKind::uncertain);
   } else {
     cv.kind = hi < 0.0 ? RegionKind::empty : RegionKind::uncertain;
   }
@@ -840,7 +841,6 @@ void contact_vertex_observed(const ObservedContact& o, ContactVertex& out, doubl
   compute<false>(rg, out);
   taper(rg, out);
 }
-
 
 }  // namespace detail
 

@@ -44,26 +44,40 @@ bool possible(fast::Compatibility c) noexcept { return c != fast::Compatibility:
 
 const char* to_string(ControlStatus s) noexcept {
   switch (s) {
-    case ControlStatus::running: return "running";
-    case ControlStatus::switched: return "switched";
-    case ControlStatus::goal_reached: return "goal_reached";
-    case ControlStatus::unplanned_contact: return "unplanned_contact";
-    case ControlStatus::missed_transition: return "missed_transition";
-    case ControlStatus::lost_contact: return "lost_contact";
-    case ControlStatus::force_exceeded: return "force_exceeded";
-    case ControlStatus::timeout: return "timeout";
-    case ControlStatus::invalid_input: return "invalid_input";
+    case ControlStatus::running:
+      return "running";
+    case ControlStatus::switched:
+      return "switched";
+    case ControlStatus::goal_reached:
+      return "goal_reached";
+    case ControlStatus::unplanned_contact:
+      return "unplanned_contact";
+    case ControlStatus::missed_transition:
+      return "missed_transition";
+    case ControlStatus::lost_contact:
+      return "lost_contact";
+    case ControlStatus::force_exceeded:
+      return "force_exceeded";
+    case ControlStatus::timeout:
+      return "timeout";
+    case ControlStatus::invalid_input:
+      return "invalid_input";
   }
   return "invalid_input";
 }
 
 const char* to_string(ControllerError e) noexcept {
   switch (e) {
-    case ControllerError::none: return "none";
-    case ControllerError::invalid_task: return "invalid_task";
-    case ControllerError::invalid_options: return "invalid_options";
-    case ControllerError::invalid_plan: return "invalid_plan";
-    case ControllerError::invalid_sensing: return "invalid_sensing";
+    case ControllerError::none:
+      return "none";
+    case ControllerError::invalid_task:
+      return "invalid_task";
+    case ControllerError::invalid_options:
+      return "invalid_options";
+    case ControllerError::invalid_plan:
+      return "invalid_plan";
+    case ControllerError::invalid_sensing:
+      return "invalid_sensing";
   }
   return "invalid_options";
 }
@@ -75,7 +89,8 @@ Wrench desired_wrench(Vec2 n, Vec2 p, Vec2 origin, const Config& motion, double 
   const Vec2 v{motion.x - motion.phi * r.y, motion.y + motion.phi * r.x};
   const Vec2 tangent{-n.y, n.x};
   const double slide = dot(v, tangent);
-  const double size = std::abs(motion.x) + std::abs(motion.y) + std::abs(motion.phi) * (std::abs(r.x) + std::abs(r.y));
+  const double size = std::abs(motion.x) + std::abs(motion.y) +
+                      std::abs(motion.phi) * (std::abs(r.x) + std::abs(r.y));
   Vec2 dir = n;
   if (std::abs(slide) > 1e-12 * size && mu != 0.0) {
     const double s = slide > 0.0 ? 1.0 : -1.0;
@@ -91,10 +106,11 @@ Wrench desired_wrench(Vec2 n, Vec2 p, Vec2 origin, const Config& motion, double 
 
 struct SegmentData {
   SegmentKind kind = SegmentKind::free;
-  std::vector<std::size_t> face;        ///< estimators of the C-item's contacts
-  std::vector<std::size_t> ends;        ///< contacts that end it: edge_to and the next segment's, minus face
-  std::vector<std::size_t> next;        ///< the next segment's contacts
-  std::size_t first = kNone;            ///< C-edge contacts of the C-arc (CArcEstimator)
+  std::vector<std::size_t> face;  ///< estimators of the C-item's contacts
+  std::vector<std::size_t>
+      ends;  ///< contacts that end it: edge_to and the next segment's, minus face
+  std::vector<std::size_t> next;  ///< the next segment's contacts
+  std::size_t first = kNone;      ///< C-edge contacts of the C-arc (CArcEstimator)
   std::size_t second = kNone;
   std::optional<fast::CArcEstimator> arc;
   Vec3 direction;  ///< unit n_i → n_g in (x, y, L·φ)
@@ -115,7 +131,8 @@ struct Controller::Impl {
   double kphi = 0.0;  ///< k_φ resolved
   std::optional<fast::ContactIdentifier> identifier;
   std::vector<Contact> contacts;
-  std::vector<std::size_t> identifier_index;  ///< per estimator: its index in identifier->contacts()
+  std::vector<std::size_t>
+      identifier_index;  ///< per estimator: its index in identifier->contacts()
   std::vector<fast::ContactEstimator> estimators;
   std::vector<SegmentData> segments;
   /// Per estimator, this cycle: the verdict and the C-face normal at c_o's
@@ -164,10 +181,13 @@ struct Controller::Impl {
 
   Command step(const Config& c, const Wrench& f, double t) noexcept;
   fast::Compatibility verdict_of(std::size_t i) const noexcept;
-  ControlStatus decide(const SegmentData& s, const Config& c, const Wrench& f, bool loaded) const noexcept;
-  bool bears_load(const SegmentData& s, std::size_t i, const Config& c, const Wrench& f) const noexcept;
+  ControlStatus decide(const SegmentData& s, const Config& c, const Wrench& f,
+                       bool loaded) const noexcept;
+  bool bears_load(const SegmentData& s, std::size_t i, const Config& c,
+                  const Wrench& f) const noexcept;
   bool explained(const SegmentData& s, const Config& c, const Wrench& f) const noexcept;
-  bool carries_load(std::size_t i, const SegmentData& s, const Config& c, const Wrench& f) const noexcept;
+  bool carries_load(std::size_t i, const SegmentData& s, const Config& c,
+                    const Wrench& f) const noexcept;
   Vec2 face_normal(std::size_t i, double phi) const noexcept;
   Vec2 contact_point(std::size_t i, const Config& c) const noexcept;
   void command(SegmentData& s, const Config& c, const Wrench& f, double dt, Command& out) noexcept;
@@ -204,13 +224,20 @@ std::string check_options(const ControllerOptions& o) {
     bool zero_ok;
   };
   const Rule rules[] = {
-      {"length", o.length, true},   {"speed", o.speed, false},
-      {"force", o.force, true},     {"mu", o.mu, true},
-      {"force_max", o.force_max, false}, {"contact_force", o.contact_force, false},
-      {"kp", o.kp, true},           {"ki", o.ki, true},
-      {"kd", o.kd, true},           {"kx", o.kx, true},
-      {"ky", o.ky, true},           {"kphi", o.kphi, true},
-      {"goal_tolerance", o.goal_tolerance, false}, {"overshoot", o.overshoot, true},
+      {"length", o.length, true},
+      {"speed", o.speed, false},
+      {"force", o.force, true},
+      {"mu", o.mu, true},
+      {"force_max", o.force_max, false},
+      {"contact_force", o.contact_force, false},
+      {"kp", o.kp, true},
+      {"ki", o.ki, true},
+      {"kd", o.kd, true},
+      {"kx", o.kx, true},
+      {"ky", o.ky, true},
+      {"kphi", o.kphi, true},
+      {"goal_tolerance", o.goal_tolerance, false},
+      {"overshoot", o.overshoot, true},
       {"pressure_tolerance", o.pressure_tolerance, true},
       {"loss_cycles", static_cast<double>(o.loss_cycles), false},
       {"orientation_gain", o.orientation_gain, true},
@@ -239,16 +266,19 @@ ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan
   if (fast::validate(options.sensing) != fast::SensingStatus::ok) {
     return failure(ControllerError::invalid_sensing, "the sensing tolerance is refused");
   }
-  if (plan.segments.empty()) return failure(ControllerError::invalid_plan, "the plan has no segments");
+  if (plan.segments.empty())
+    return failure(ControllerError::invalid_plan, "the plan has no segments");
   auto impl = std::make_unique<Impl>();
   impl->task = nominal;
   impl->plan = plan;
   impl->opt = options;
   impl->L = options.length > 0.0 ? options.length : fast::characteristic_length(nominal.moving);
-  if (!(impl->L > 0.0)) return failure(ControllerError::invalid_task, "the moving polygon has no extent");
+  if (!(impl->L > 0.0))
+    return failure(ControllerError::invalid_task, "the moving polygon has no extent");
   impl->kphi = options.kphi > 0.0 ? options.kphi : options.ky / impl->L;
 
-  auto identifier = fast::ContactIdentifier::create(nominal, fast::EstimatorOptions{options.sensing});
+  auto identifier =
+      fast::ContactIdentifier::create(nominal, fast::EstimatorOptions{options.sensing});
   if (!identifier) return failure(ControllerError::invalid_task, identifier.message);
   impl->identifier.emplace(std::move(*identifier.identifier));
 
@@ -262,7 +292,8 @@ ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan
     const Segment& seg = plan.segments[s];
     const std::string where = "segment " + std::to_string(s) + ": ";
     if (seg.kind == SegmentKind::carc && seg.contacts.empty()) {
-      return failure(ControllerError::invalid_plan, where + "a carc needs the contacts of its C-item");
+      return failure(ControllerError::invalid_plan,
+                     where + "a carc needs the contacts of its C-item");
     }
     if (seg.kind == SegmentKind::free && !seg.contacts.empty()) {
       return failure(ControllerError::invalid_plan, where + "a free segment has no contacts");
@@ -273,7 +304,8 @@ ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan
     for (const auto* list : {&seg.contacts, &seg.edge_from, &seg.edge_to}) {
       for (const Contact& c : *list) {
         if (!fast::in_range(nominal, c)) {
-          return failure(ControllerError::invalid_plan, where + "contact " + fast::label(c) + " is not in the task");
+          return failure(ControllerError::invalid_plan,
+                         where + "contact " + fast::label(c) + " is not in the task");
         }
         if (impl->index_of(c) == kNone) impl->contacts.push_back(c);
       }
@@ -301,7 +333,9 @@ ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan
     d.kind = seg.kind;
     d.last = s + 1 == n;
     for (const Contact& c : seg.contacts) append_unique(d.face, impl->index_of(c));
-    auto not_face = [&](std::size_t i) { return std::find(d.face.begin(), d.face.end(), i) == d.face.end(); };
+    auto not_face = [&](std::size_t i) {
+      return std::find(d.face.begin(), d.face.end(), i) == d.face.end();
+    };
     for (const Contact& c : seg.edge_to) {
       if (std::size_t i = impl->index_of(c); not_face(i)) append_unique(d.ends, i);
     }
@@ -317,7 +351,8 @@ ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan
     d.margin = 2.0 * largest_eps + options.sensing.delta_p + impl->L * options.sensing.delta_phi;
     if (d.span > 0.0) d.direction = {delta.x / d.span, delta.y / d.span, delta.z / d.span};
     if (seg.kind == SegmentKind::free && !(d.span > 0.0)) {
-      return failure(ControllerError::invalid_plan, "segment " + std::to_string(s) + ": a free segment needs n_i ≠ n_g");
+      return failure(ControllerError::invalid_plan,
+                     "segment " + std::to_string(s) + ": a free segment needs n_i ≠ n_g");
     }
     if (seg.kind == SegmentKind::carc) {
       for (const Contact& c : seg.edge_from) {
@@ -328,9 +363,10 @@ ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan
       }
       const bool translation = seg.n_i.phi == seg.n_g.phi;
       if ((d.first == kNone || d.second == kNone) && !translation) {
-        return failure(ControllerError::invalid_plan,
-                       "segment " + std::to_string(s) +
-                           ": a rotating C-arc needs the contacts of both C-edges that bound its C-item");
+        return failure(
+            ControllerError::invalid_plan,
+            "segment " + std::to_string(s) +
+                ": a rotating C-arc needs the contacts of both C-edges that bound its C-item");
       }
     }
   }
@@ -338,7 +374,8 @@ ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan
     if (d.kind == SegmentKind::carc && d.first != kNone && d.second != kNone) {
       const std::size_t s = static_cast<std::size_t>(&d - impl->segments.data());
       d.arc.emplace(impl->estimators[d.face.front()], impl->estimators[d.first],
-                    impl->estimators[d.second], plan.segments[s].n_i, plan.segments[s].n_g, impl->L);
+                    impl->estimators[d.second], plan.segments[s].n_i, plan.segments[s].n_g,
+                    impl->L);
     }
   }
   ControllerCreated r;
@@ -418,7 +455,8 @@ bool Controller::Impl::bears_load(const SegmentData& s, std::size_t i, const Con
   return std::abs(u - ui) <= opt.pressure_tolerance;
 }
 
-bool Controller::Impl::explained(const SegmentData& s, const Config& c, const Wrench& f) const noexcept {
+bool Controller::Impl::explained(const SegmentData& s, const Config& c,
+                                 const Wrench& f) const noexcept {
   // The current contacts' friction cones: F = Σ a_j n_j + tangential parts
   // with |tangential| ≤ μ·a_j. With one normal direction (several contacts
   // on one line count once): |T| ≤ μ·N + threshold and N ≥ −threshold. With
@@ -483,8 +521,9 @@ ControlStatus Controller::Impl::decide(const SegmentData& s, const Config& c, co
         // passing the hole's corner along the top surface) adds no load of
         // its own: the arc then ends at n_g, where it is possible.
         // (Within 0.01 rad: a type-A normal turns with φ, a type-B one does not.)
-        const bool collinear = std::abs(cross(face_normal(i, c.phi), face_normal(s.face.front(), c.phi))) <= 1e-2 &&
-                               dot(face_normal(i, c.phi), face_normal(s.face.front(), c.phi)) > 0.0;
+        const bool collinear =
+            std::abs(cross(face_normal(i, c.phi), face_normal(s.face.front(), c.phi))) <= 1e-2 &&
+            dot(face_normal(i, c.phi), face_normal(s.face.front(), c.phi)) > 0.0;
         if (collinear ? progress >= s.span && possible(verdict_of(i))
                       : carries_load(i, s, c, f) && possible(verdict_of(i))) {
           return done;
@@ -498,7 +537,8 @@ ControlStatus Controller::Impl::decide(const SegmentData& s, const Config& c, co
     }
   }
   if (near_goal) return ControlStatus::goal_reached;
-  if (dot(scaled_delta(seg.n_i, c, L), s.direction) > s.span + opt.overshoot) return ControlStatus::missed_transition;
+  if (dot(scaled_delta(seg.n_i, c, L), s.direction) > s.span + opt.overshoot)
+    return ControlStatus::missed_transition;
   return ControlStatus::running;
 }
 
@@ -527,7 +567,9 @@ void Controller::Impl::command(SegmentData& s, const Config& c, const Wrench& f,
   // back to the segment's φ at the current progress.
   if (opt.orientation_gain > 0.0) {
     const Segment& seg = plan.segments[k];
-    const double progress = s.span > 0.0 ? std::clamp(dot(scaled_delta(seg.n_i, c, L), s.direction) / s.span, 0.0, 1.0) : 0.0;
+    const double progress =
+        s.span > 0.0 ? std::clamp(dot(scaled_delta(seg.n_i, c, L), s.direction) / s.span, 0.0, 1.0)
+                     : 0.0;
     const double target = seg.n_i.phi + progress * (seg.n_g.phi - seg.n_i.phi);
     out.tangential.phi += opt.orientation_gain * (target - c.phi);
   }

@@ -11,7 +11,8 @@
 
 namespace gur::motion {
 
-ReadingNoise::ReadingNoise(fast::SensingTolerance delta, std::uint64_t seed, double boundary) noexcept
+ReadingNoise::ReadingNoise(fast::SensingTolerance delta, std::uint64_t seed,
+                           double boundary) noexcept
     : delta_(delta), boundary_(boundary), rng_(seed ^ 0x5e451e9a0d3cc0deULL) {}
 
 double ReadingNoise::uniform() noexcept { return static_cast<double>(rng_() >> 11) * 0x1p-53; }
@@ -21,9 +22,10 @@ fast::Config ReadingNoise::read(const fast::Config& actual) noexcept {
   // The radii shrink by the rounding of the sums (4u·(|x| + |y| + δ_p),
   // 2u·(|φ| + δ_φ)), so that the rounded reading stays within δ of actual.
   constexpr double u = 0x1p-53;
-  const double rmax =
-      std::max(0.0, delta_.delta_p - 4.0 * u * (std::abs(actual.x) + std::abs(actual.y) + delta_.delta_p));
-  const double amax = std::max(0.0, delta_.delta_phi - 2.0 * u * (std::abs(actual.phi) + delta_.delta_phi));
+  const double rmax = std::max(
+      0.0, delta_.delta_p - 4.0 * u * (std::abs(actual.x) + std::abs(actual.y) + delta_.delta_p));
+  const double amax =
+      std::max(0.0, delta_.delta_phi - 2.0 * u * (std::abs(actual.phi) + delta_.delta_phi));
   const bool edge = boundary_ > 0.0 && uniform() < boundary_;
   const double r = edge ? rmax : rmax * std::sqrt(uniform());
   const double a = 2.0 * std::numbers::pi * uniform();
@@ -42,7 +44,8 @@ struct ActualContact {
   fast::Vec2 vertex;               ///< the actual contact vertex in its own frame
 };
 
-ActualContact actual_contact(const fast::Task& nominal, const fast::Task& actual, const fast::Contact& c) {
+ActualContact actual_contact(const fast::Task& nominal, const fast::Task& actual,
+                             const fast::Contact& c) {
   ActualContact a;
   a.contact = c;
   a.geometry = fast::contact_geometry(fast::contact_features(actual, c));
@@ -126,7 +129,8 @@ ExecutionResult execute(const fast::Task& nominal, const fast::Task& actual, Con
       // The ground truth is the actual contact configuration nearest c_a
       // (c_a itself penetrates by the simulation's error): its actual
       // vertex lies on the actual edge.
-      const fast::RealizedContact real = fast::realize_contact_near(nominal, actual, contacts[i].contact, c_a);
+      const fast::RealizedContact real =
+          fast::realize_contact_near(nominal, actual, contacts[i].contact, c_a);
       const fast::Vec2 vertex = real.ok ? real.vertex_W : actual_vertex_W(contacts[i], c_a);
       const bool vertex_out = fast::contains(e->region(), vertex) == fast::Membership::outside;
       const bool beta_out = !e->beta_range().outer.contains(contacts[i].beta);
@@ -134,8 +138,8 @@ ExecutionResult execute(const fast::Task& nominal, const fast::Task& actual, Con
         rec.soundness_failure();
         if (out.metrics.first_unsound.empty()) {
           std::ostringstream why;
-          why << fast::label(contacts[i].contact) << " at t = " << t << " (segment " << cmd.segment << "): "
-              << (vertex_out ? "the actual vertex is outside the reduced region" : "")
+          why << fast::label(contacts[i].contact) << " at t = " << t << " (segment " << cmd.segment
+              << "): " << (vertex_out ? "the actual vertex is outside the reduced region" : "")
               << (vertex_out && beta_out ? " and " : "")
               << (beta_out ? "the actual beta is outside R_beta" : "")
               << "; residual of c_a from the actual C-face " << actual_residual(contacts[i], c_a);
@@ -143,7 +147,9 @@ ExecutionResult execute(const fast::Task& nominal, const fast::Task& actual, Con
         }
       }
     }
-    if (options.trace) out.trace.push_back({t, c_a, cmd.segment, cmd.loaded, force_error, f_m, cmd.desired, cmd.velocity});
+    if (options.trace)
+      out.trace.push_back(
+          {t, c_a, cmd.segment, cmd.loaded, force_error, f_m, cmd.desired, cmd.velocity});
     if (is_final(status)) break;
     world.command(cmd.velocity);
     world.advance(options.period);

@@ -19,9 +19,12 @@ void MetricsRecorder::arc_cycle(bool planned_contact_active, double tracking) no
   ++track_n_;
 }
 
-void MetricsRecorder::penetration(double p) noexcept { m_.penetration_max = std::max(m_.penetration_max, p); }
+void MetricsRecorder::penetration(double p) noexcept {
+  m_.penetration_max = std::max(m_.penetration_max, p);
+}
 
-RunMetrics MetricsRecorder::finish(ControlStatus status, double t, double time_limit) const noexcept {
+RunMetrics MetricsRecorder::finish(ControlStatus status, double t,
+                                   double time_limit) const noexcept {
   RunMetrics r = m_;
   r.status = status;
   r.success = status == ControlStatus::goal_reached;
@@ -67,8 +70,8 @@ double beta_fraction(double a, double b, double x) {
 double incomplete_beta(double a, double b, double x) {
   if (x <= 0.0) return 0.0;
   if (x >= 1.0) return 1.0;
-  const double front =
-      std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x));
+  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
+                                a * std::log(x) + b * std::log1p(-x));
   if (x < (a + 1.0) / (a + b + 2.0)) return front * beta_fraction(a, b, x) / a;
   return 1.0 - front * beta_fraction(b, a, 1.0 - x) / b;
 }
@@ -98,7 +101,8 @@ Estimate estimate(const std::vector<double>& values) {
   double ss = 0.0;
   for (double v : values) ss += (v - e.mean) * (v - e.mean);
   const double sd = std::sqrt(ss / static_cast<double>(e.n - 1));
-  const double half = student_t_975(static_cast<double>(e.n - 1)) * sd / std::sqrt(static_cast<double>(e.n));
+  const double half =
+      student_t_975(static_cast<double>(e.n - 1)) * sd / std::sqrt(static_cast<double>(e.n));
   e.lo = e.mean - half;
   e.hi = e.mean + half;
   return e;
@@ -114,9 +118,11 @@ ModeSummary build(const std::function<Estimate(const Metric&, bool successful_on
   s.time_to_goal = of([](const RunMetrics& r) { return r.time_to_goal; }, true);
   s.force_error_rms = of([](const RunMetrics& r) { return r.force_error_rms; }, false);
   s.force_error_max = of([](const RunMetrics& r) { return r.force_error_max; }, false);
-  s.contact_losses = of([](const RunMetrics& r) { return static_cast<double>(r.contact_losses); }, false);
+  s.contact_losses =
+      of([](const RunMetrics& r) { return static_cast<double>(r.contact_losses); }, false);
   s.tracking_error = of([](const RunMetrics& r) { return r.tracking_error; }, false);
-  s.soundness_failures = of([](const RunMetrics& r) { return static_cast<double>(r.soundness_failures); }, false);
+  s.soundness_failures =
+      of([](const RunMetrics& r) { return static_cast<double>(r.soundness_failures); }, false);
   return s;
 }
 
@@ -132,12 +138,14 @@ ModeSummary summarize(const std::vector<RunMetrics>& runs) {
   });
 }
 
-ModeSummary difference(const std::vector<RunMetrics>& with, const std::vector<RunMetrics>& without) {
+ModeSummary difference(const std::vector<RunMetrics>& with,
+                       const std::vector<RunMetrics>& without) {
   const std::size_t n = std::min(with.size(), without.size());
   return build([&](const Metric& m, bool successful_only) {
     std::vector<double> v;
     for (std::size_t i = 0; i < n; ++i) {
-      if (!successful_only || (with[i].success && without[i].success)) v.push_back(m(with[i]) - m(without[i]));
+      if (!successful_only || (with[i].success && without[i].success))
+        v.push_back(m(with[i]) - m(without[i]));
     }
     return estimate(v);
   });

@@ -2,8 +2,8 @@
 // vertex estimate are certified against SPEC 6's tapered stadium
 // (ex::sensed_contact_vertex), and the actual vertex of a physical case,
 // read anywhere within δ, lies in the float region.
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <cstdint>
 

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <random>
+#include <string>
 
 #include "features.hpp"
 #include "gur/exact/contact_vertex.hpp"
@@ -114,7 +114,8 @@ TEST_CASE("exact taper: the float tapered region is within its bounds of the ref
   int decided = 0;
   for (int i = 0; i < 400; ++i) {
     const fa::Vec2 a{u(), u()}, b{a.x + 4 * u(), a.y + 4 * u()};
-    const double ra = 0.05 + 0.1 * (u() + 1), rb = ra * (1 + std::ldexp(1.0, -static_cast<int>(g() % 30)));
+    const double ra = 0.05 + 0.1 * (u() + 1),
+                 rb = ra * (1 + std::ldexp(1.0, -static_cast<int>(g() % 30)));
     const double ev = 0.3 * (u() + 1.05);
     const double t = 0.7 * (u() + 1) - 0.2;
     const fa::Vec2 v{a.x + t * (b.x - a.x) + 0.4 * u(), a.y + t * (b.y - a.y) + 0.4 * u()};
@@ -129,7 +130,8 @@ TEST_CASE("exact taper: the float tapered region is within its bounds of the ref
     if (!x.decided) continue;
     ++decided;
     CHECK(x.consistent);
-    if (f.kind != fa::RegionKind::uncertain) CHECK(ex::to_string(x.kind) == std::string(fa::to_string(f.kind)));
+    if (f.kind != fa::RegionKind::uncertain)
+      CHECK(ex::to_string(x.kind) == std::string(fa::to_string(f.kind)));
     if (f.estimate_case != fa::EstimateCase::uncertain) {
       CHECK(ex::to_string(x.estimate_case) == std::string(fa::to_string(f.estimate_case)));
     }

@@ -13,12 +13,12 @@
 #include <new>
 #include <vector>
 
+#include "counting_allocator.hpp"
 #include "gur/fast/actual.hpp"
 #include "gur/fast/angle.hpp"
 #include "gur/fast/estimator.hpp"
 #include "gur/fast/identify.hpp"
 #include "gur/fast/task.hpp"
-#include "counting_allocator.hpp"
 #include "test_estimator_util.hpp"
 
 using namespace gur::fast;

@@ -339,7 +339,8 @@ TEST_CASE("identify: region_verdict excludes exactly what classify's vertex_regi
       for (std::size_t i = 0; i < id.size(); ++i) {
         const ContactVerdict v = id.classify(i, c);
         const Compatibility r = id.region_verdict(i, c);
-        const bool by_region = v.verdict == Compatibility::excluded && v.test == ContactTest::vertex_region;
+        const bool by_region =
+            v.verdict == Compatibility::excluded && v.test == ContactTest::vertex_region;
         REQUIRE((r == Compatibility::excluded) == by_region);
         if (r == Compatibility::uncertain) REQUIRE(v.region == RegionKind::uncertain);
         excluded += r == Compatibility::excluded;

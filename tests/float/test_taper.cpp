@@ -3,8 +3,8 @@
 // circle and membership (contact_vertex.hpp, VertexRegion::tapered), against
 // a long-double reference from the definition: r* = max_t g(t), g concave,
 // found by ternary search, the centre the lens centre at the maximizer.
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <bit>
@@ -20,7 +20,7 @@ namespace {
 using ld = long double;
 
 struct Ref {
-  ld r = 0;  // r*
+  ld r = 0;         // r*
   ld x = 0, y = 0;  // centre
   ld t = 0;
 };
@@ -81,7 +81,8 @@ VertexRegion region(std::mt19937_64& g) {
   // V near the hull: within a few radii of a point of the segment.
   const double t = 1.4 * (0.5 * (u(g) + 1.0)) - 0.2;
   const double reach = (r.eps_v + r.eps_e) * 1.3;
-  r.vertex = {r.a.x + t * (r.b.x - r.a.x) + reach * u(g), r.a.y + t * (r.b.y - r.a.y) + reach * u(g)};
+  r.vertex = {r.a.x + t * (r.b.x - r.a.x) + reach * u(g),
+              r.a.y + t * (r.b.y - r.a.y) + reach * u(g)};
   return r;
 }
 
@@ -107,11 +108,12 @@ TEST_CASE("taper: the tapered region's estimate and radius are within their boun
     RC_ASSERT(cv.input == InputStatus::ok);
     const Ref x = ld_of(r).solve();
     const ld s = slack(r);
-    RC_ASSERT(std::fabs(static_cast<ld>(cv.radius.value) - x.r) <= static_cast<ld>(cv.radius.err) + s);
+    RC_ASSERT(std::fabs(static_cast<ld>(cv.radius.value) - x.r) <=
+              static_cast<ld>(cv.radius.err) + s);
     if (cv.kind == RegionKind::empty) RC_ASSERT(x.r < s);
     if (cv.kind == RegionKind::nonempty) RC_ASSERT(x.r > -s);
-    const ld d = std::hypot(static_cast<ld>(cv.estimate.p.x) - x.x,
-                            static_cast<ld>(cv.estimate.p.y) - x.y);
+    const ld d =
+        std::hypot(static_cast<ld>(cv.estimate.p.x) - x.x, static_cast<ld>(cv.estimate.p.y) - x.y);
     RC_ASSERT(d <= static_cast<ld>(cv.estimate.err) + s);
   });
 }
@@ -154,9 +156,12 @@ TEST_CASE("taper: equal endpoint radii are the stadium bit for bit", "[vertex][s
     const ContactVertex a = contact_vertex(r), b = contact_vertex(s);
     CHECK(a.kind == b.kind);
     CHECK(a.estimate_case == b.estimate_case);
-    CHECK(std::bit_cast<std::uint64_t>(a.estimate.p.x) == std::bit_cast<std::uint64_t>(b.estimate.p.x));
-    CHECK(std::bit_cast<std::uint64_t>(a.estimate.err) == std::bit_cast<std::uint64_t>(b.estimate.err));
-    CHECK(std::bit_cast<std::uint64_t>(a.radius.value) == std::bit_cast<std::uint64_t>(b.radius.value));
+    CHECK(std::bit_cast<std::uint64_t>(a.estimate.p.x) ==
+          std::bit_cast<std::uint64_t>(b.estimate.p.x));
+    CHECK(std::bit_cast<std::uint64_t>(a.estimate.err) ==
+          std::bit_cast<std::uint64_t>(b.estimate.err));
+    CHECK(std::bit_cast<std::uint64_t>(a.radius.value) ==
+          std::bit_cast<std::uint64_t>(b.radius.value));
     CHECK(contains(r, r.vertex) == contains(s, r.vertex));
   }
 }

@@ -41,7 +41,9 @@ class SurfaceWorld : public gur::motion::World {
   double height(double* where = nullptr) const {
     const double lo = std::max(c_.x - 5.0, left_.x), hi = std::min(c_.x + 5.0, right_.x);
     if (lo > hi) return -1e9;
-    auto at = [&](double x) { return left_.y + (right_.y - left_.y) * (x - left_.x) / (right_.x - left_.x); };
+    auto at = [&](double x) {
+      return left_.y + (right_.y - left_.y) * (x - left_.x) / (right_.x - left_.x);
+    };
     if (where != nullptr) *where = at(lo) >= at(hi) ? lo : hi;
     return std::max(at(lo), at(hi));
   }

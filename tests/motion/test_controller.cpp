@@ -52,7 +52,8 @@ motion::ControllerOptions hand_options() {
   return o;
 }
 
-std::unique_ptr<motion::Controller> make(const motion::Plan& plan, const motion::ControllerOptions& o) {
+std::unique_ptr<motion::Controller> make(const motion::Plan& plan,
+                                         const motion::ControllerOptions& o) {
   auto created = motion::Controller::create(fast::default_task(), plan, o);
   INFO(created.message);
   REQUIRE(created);
@@ -61,27 +62,35 @@ std::unique_ptr<motion::Controller> make(const motion::Plan& plan, const motion:
 
 }  // namespace
 
-TEST_CASE("desired_wrench: the normal tilted against the sliding by the friction angle, at the contact point") {
+TEST_CASE(
+    "desired_wrench: the normal tilted against the sliding by the friction angle, at the contact "
+    "point") {
   // A vertex at (-5, 0) from A's origin, on a surface with normal +y, A
   // moving +x: friction on A points −x.
-  const Wrench w = motion::desired_wrench({0.0, 1.0}, {-5.0, 0.0}, {0.0, 0.0}, {1.0, 0.0, 0.0}, 2.0, 0.3);
+  const Wrench w =
+      motion::desired_wrench({0.0, 1.0}, {-5.0, 0.0}, {0.0, 0.0}, {1.0, 0.0, 0.0}, 2.0, 0.3);
   CHECK(w.fx == Approx(-0.6));
   CHECK(w.fy == Approx(2.0));
   CHECK(w.tau == Approx(-10.0));  // (−5, 0) × (−0.6, 2)
   // Moving −x: friction +x.
-  const Wrench back = motion::desired_wrench({0.0, 1.0}, {-5.0, 0.0}, {0.0, 0.0}, {-1.0, 0.0, 0.0}, 2.0, 0.3);
+  const Wrench back =
+      motion::desired_wrench({0.0, 1.0}, {-5.0, 0.0}, {0.0, 0.0}, {-1.0, 0.0, 0.0}, 2.0, 0.3);
   CHECK(back.fx == Approx(0.6));
   // No sliding (motion along the normal): no tilt.
-  const Wrench press = motion::desired_wrench({0.0, 1.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, -1.0, 0.0}, 2.0, 0.3);
+  const Wrench press =
+      motion::desired_wrench({0.0, 1.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, -1.0, 0.0}, 2.0, 0.3);
   CHECK(press.fx == 0.0);
   CHECK(press.fy == 2.0);
   // A rotation slides a contact point off the origin: φ̇ = 1 at r = (0, -1)
   // moves the point +x on a surface with normal +y.
-  const Wrench turn = motion::desired_wrench({0.0, 1.0}, {0.0, -1.0}, {0.0, 0.0}, {0.0, 0.0, 1.0}, 1.0, 0.5);
+  const Wrench turn =
+      motion::desired_wrench({0.0, 1.0}, {0.0, -1.0}, {0.0, 0.0}, {0.0, 0.0, 1.0}, 1.0, 0.5);
   CHECK(turn.fx == Approx(-0.5));
 }
 
-TEST_CASE("controller: hand-worked cycles of the approach and of the slide (v_t, F_d with friction, v_f)") {
+TEST_CASE(
+    "controller: hand-worked cycles of the approach and of the slide (v_t, F_d with friction, "
+    "v_f)") {
   auto c = make(slide_plan(), hand_options());
   // Cycle 1, in free space, unloaded: v = s·v_t, v_t = (0, −1, 0), no v_f.
   motion::Command a = c->step({-15.0, 5.0, 0.0}, {}, 0.0);
@@ -136,7 +145,8 @@ TEST_CASE("controller: the statuses that end an execution") {
   }
   SECTION("a force above F_max") {
     auto c = make(slide_plan(), hand_options());
-    CHECK(c->step({-15.0, 0.0, 0.0}, {0.0, 51.0, 0.0}, 0.0).status == ControlStatus::force_exceeded);
+    CHECK(c->step({-15.0, 0.0, 0.0}, {0.0, 51.0, 0.0}, 0.0).status ==
+          ControlStatus::force_exceeded);
   }
   SECTION("the time limit") {
     auto o = hand_options();
@@ -148,7 +158,8 @@ TEST_CASE("controller: the statuses that end an execution") {
   SECTION("a contact the plan does not make possible") {
     auto c = make(slide_plan(), hand_options());
     // Loaded far from the top surface: no planned contact is compatible.
-    CHECK(c->step({-15.0, 5.0, 0.0}, {1.0, 0.0, 0.0}, 0.0).status == ControlStatus::unplanned_contact);
+    CHECK(c->step({-15.0, 5.0, 0.0}, {1.0, 0.0, 0.0}, 0.0).status ==
+          ControlStatus::unplanned_contact);
   }
   SECTION("a free motion that runs past its n_g without the contact") {
     auto c = make(slide_plan(), hand_options());
@@ -173,7 +184,8 @@ TEST_CASE("controller: refuses bad options and bad plans with a message") {
   CHECK(r.message.find("speed") != std::string::npos);
 
   motion::Plan empty;
-  CHECK(motion::Controller::create(task, empty, hand_options()).error == motion::ControllerError::invalid_plan);
+  CHECK(motion::Controller::create(task, empty, hand_options()).error ==
+        motion::ControllerError::invalid_plan);
 
   motion::Plan outside = slide_plan();
   outside.segments[1].contacts.push_back(contact("B:A.v9-B0.e6"));
@@ -249,7 +261,9 @@ Run run_slide(bool estimation, double tilt) {
 
 }  // namespace
 
-TEST_CASE("controller: closed loop on a kinematic surface world — contact, slide, and determinism per input") {
+TEST_CASE(
+    "controller: closed loop on a kinematic surface world — contact, slide, and determinism per "
+    "input") {
   const Run a = run_slide(false, 0.0);
   // The slide is the plan's last segment: the goal is its n_g, 14.8 away at
   // 2 per second after a 2.5 s approach.
@@ -265,7 +279,8 @@ TEST_CASE("controller: closed loop on a kinematic surface world — contact, sli
 TEST_CASE("controller: on a surface tilted within the tolerances both modes reach the goal") {
   for (bool estimation : {false, true}) {
     const Run r = run_slide(estimation, 0.003);
-    INFO("estimation " << estimation << ": force error rms " << r.force_error_rms << ", cycles " << r.cycles);
+    INFO("estimation " << estimation << ": force error rms " << r.force_error_rms << ", cycles "
+                       << r.cycles);
     CHECK(r.status == ControlStatus::goal_reached);
     WARN("estimation " << estimation << ": force error rms " << r.force_error_rms);
   }

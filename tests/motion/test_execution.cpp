@@ -73,7 +73,8 @@ TEST_CASE("execute: the slide over a tilted surface reaches the goal in both mod
 }
 
 TEST_CASE("execute: the same seed gives the same run bit for bit, another seed another") {
-  const motion::ExecutionResult a = run(true, 0.002, 3), b = run(true, 0.002, 3), c = run(true, 0.002, 4);
+  const motion::ExecutionResult a = run(true, 0.002, 3), b = run(true, 0.002, 3),
+                                c = run(true, 0.002, 4);
   REQUIRE(a.trace.size() == b.trace.size());
   for (std::size_t i = 0; i < a.trace.size(); ++i) {
     REQUIRE(a.trace[i].actual == b.trace[i].actual);
@@ -98,7 +99,9 @@ TEST_CASE("ReadingNoise: every reading within δ, some on its boundary, none at 
   CHECK(none.read(c) == c);
 }
 
-TEST_CASE("ReadingNoise: the rounded reading stays within δ at large coordinates, deterministic per seed") {
+TEST_CASE(
+    "ReadingNoise: the rounded reading stays within δ at large coordinates, deterministic per "
+    "seed") {
   const fast::SensingTolerance d{1e-4, 1e-5};
   motion::ReadingNoise n1(d, 42, 0.25), n2(d, 42, 0.25);
   int boundary = 0;

@@ -58,7 +58,8 @@ motion::ExecutionResult run(bool estimation, std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("closed loop: a short run on the default task reaches the goal in both modes", "[sim][closed-loop]") {
+TEST_CASE("closed loop: a short run on the default task reaches the goal in both modes",
+          "[sim][closed-loop]") {
   for (bool estimation : {false, true}) {
     const motion::ExecutionResult r = run(estimation, 3);
     INFO("estimation " << estimation << ": " << motion::to_string(r.metrics.status) << " after "
@@ -73,12 +74,14 @@ TEST_CASE("closed loop: a short run on the default task reaches the goal in both
   }
 }
 
-TEST_CASE("closed loop: with nothing observable, estimation on and off give the same run bit for bit",
-          "[sim][closed-loop]") {
+TEST_CASE(
+    "closed loop: with nothing observable, estimation on and off give the same run bit for bit",
+    "[sim][closed-loop]") {
   const motion::ExecutionResult a = run(true, 7), b = run(false, 7);
   REQUIRE(a.trace.size() == b.trace.size());
   bool same = true;
-  for (std::size_t i = 0; i < a.trace.size(); ++i) same = same && a.trace[i].actual == b.trace[i].actual;
+  for (std::size_t i = 0; i < a.trace.size(); ++i)
+    same = same && a.trace[i].actual == b.trace[i].actual;
   CHECK(same);
 }
 
@@ -86,7 +89,8 @@ TEST_CASE("closed loop: the same seed gives the same run bit for bit", "[sim][cl
   const motion::ExecutionResult a = run(true, 5), b = run(true, 5);
   REQUIRE(a.trace.size() == b.trace.size());
   bool same = true;
-  for (std::size_t i = 0; i < a.trace.size(); ++i) same = same && a.trace[i].actual == b.trace[i].actual;
+  for (std::size_t i = 0; i < a.trace.size(); ++i)
+    same = same && a.trace[i].actual == b.trace[i].actual;
   CHECK(same);
   CHECK(a.metrics.force_error_rms == b.metrics.force_error_rms);
 }

@@ -22,12 +22,12 @@
 //      wrench says it may bear load);
 //   3. with estimation on, feeds every contact of the current C-arc that is
 //      compatible with c_o — the contact of a C-item with one basic
-//      contact; where several hold together only with observe_shared_faces — away from both ends of the arc (by 2·max ε +
-//      δ_p + L·δ_φ: near a C-edge of the plan the contacts of this arc and
-//      of its neighbour are at the same place within the tolerances, and
-//      the wrench cannot tell which one holds), and bears load (A is loaded, |F_m| ≥ the contact
-//      threshold, and for several contacts holding together the centre of
-//      pressure of F_m is at this one) to its estimator (observe(c_o));
+//      contact; where several hold together only with observe_shared_faces — away from both ends of
+//      the arc (by 2·max ε + δ_p + L·δ_φ: near a C-edge of the plan the contacts of this arc and of
+//      its neighbour are at the same place within the tolerances, and the wrench cannot tell which
+//      one holds), and bears load (A is loaded, |F_m| ≥ the contact threshold, and for several
+//      contacts holding together the centre of pressure of F_m is at this one) to its estimator
+//      (observe(c_o));
 //   4. decides the segment: a free segment ends when A is loaded and one of
 //      the next segment's contacts is compatible; a C-arc ends when a
 //      contact of the C-edge it ends at, or of the next segment, is
@@ -38,11 +38,10 @@
 //      current contact is excluded and a next one is compatible (the
 //      contact that ended the arc was lost, e.g. the peg dropped over the
 //      hole's edge), or — sooner — when A has been unloaded for loss_cycles
-//      cycles while an ending contact is possible. The last segment ends in goal_reached the same way, or
-//      within the goal tolerance of its n_g. A loaded A with no planned
-//      contact compatible stops in unplanned_contact; a free segment or
-//      C-arc that overshoots its n_g by more than the overshoot allowance
-//      stops in missed_transition;
+//      cycles while an ending contact is possible. The last segment ends in goal_reached the same
+//      way, or within the goal tolerance of its n_g. A loaded A with no planned contact compatible
+//      stops in unplanned_contact; a free segment or C-arc that overshoots its n_g by more than the
+//      overshoot allowance stops in missed_transition;
 //   5. v_t (plus a pull of φ back to the segment's orientation at the
 //      current progress, orientation_gain): free segment: the unit
 //      direction n_i → n_g in (x, y, L·φ); C-arc:
@@ -206,10 +205,10 @@ struct Command {
 /// Why a controller could not be built.
 enum class ControllerError : std::uint8_t {
   none,
-  invalid_task,      ///< the nominal task is refused
-  invalid_options,   ///< a parameter is negative, zero where it must not be, or not finite
-  invalid_plan,      ///< no segments, a label outside the task, a carc without contacts, …
-  invalid_sensing,   ///< the sensing tolerance is refused
+  invalid_task,     ///< the nominal task is refused
+  invalid_options,  ///< a parameter is negative, zero where it must not be, or not finite
+  invalid_plan,     ///< no segments, a label outside the task, a carc without contacts, …
+  invalid_sensing,  ///< the sensing tolerance is refused
 };
 const char* to_string(ControllerError e) noexcept;
 
