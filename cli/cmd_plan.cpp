@@ -49,7 +49,9 @@ struct PlanOptions {
   double max_seconds = kNoMaxSeconds;
 };
 
-std::string labels(const std::vector<gur::fast::Contact>& cs) {
+// (labels and config_text serve the planner's report: unused in a build
+// without the exact reference.)
+[[maybe_unused]] std::string labels(const std::vector<gur::fast::Contact>& cs) {
   std::string s;
   for (const auto& c : cs) {
     if (!s.empty()) s += " + ";
@@ -58,7 +60,7 @@ std::string labels(const std::vector<gur::fast::Contact>& cs) {
   return s;
 }
 
-std::string config_text(const gur::fast::Config& c) {
+[[maybe_unused]] std::string config_text(const gur::fast::Config& c) {
   return strf("(%g, %g, %g)", c.x, c.y, c.phi);
 }
 

@@ -110,7 +110,9 @@ def option_cases(exact, tmp):
             (["certify", "--cases", "1"], "--max-bits", "uint", None),
             (["certify", "--cases", "1"], "--progress-interval", "float", None),
         ]
-    has_execute = subprocess.run([GUR, "execute", "--help"], capture_output=True).returncode == 0
+    # The program lists its commands in its help ("execute" only with gur::sim).
+    listing = subprocess.run([GUR, "--help"], capture_output=True, text=True).stdout
+    has_execute = re.search(r"^\s+execute\b", listing, re.M) is not None
     if has_execute:
         opts += [
             (["execute"], "--runs", "uint", None),

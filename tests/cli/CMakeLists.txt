@@ -284,10 +284,10 @@ gur_cli_test("plan --check accepts the example plan" EXIT 0
   STDOUT "a valid plan for task .peg-in-hole.*5 segments .1 free, 4 C-arcs." ARGS plan --check ${plan_example})
 gur_cli_test("plan --check accepts the example plan with the example task" EXIT 0
   STDOUT "valid plan" ARGS plan --check ${plan_example} ${example})
-gur_cli_test("plan: the default insertion" EXIT 0
-  STDOUT "free  .-15, 10, 0. -> .-15, 0, 0..*carc .*B:A.v0-B0.e6 . B:A.v1-B0.e6.*A:A.e3-B0.v6 . B:A.v0-B0.e5.*B:A.v0-B0.e4 . B:A.v1-B0.e4"
-  ARGS plan)
 if(TARGET gur_exact)
+  gur_cli_test("plan: the default insertion" EXIT 0
+    STDOUT "free  .-15, 10, 0. -> .-15, 0, 0..*carc .*B:A.v0-B0.e6 . B:A.v1-B0.e6.*A:A.e3-B0.v6 . B:A.v0-B0.e5.*B:A.v0-B0.e4 . B:A.v1-B0.e4"
+    ARGS plan)
   add_test(NAME "gur_cli: plan --json with the defaults is examples/peg-in-hole.plan.json"
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:gur>|plan|--json"
                    -DEXPECTED=${plan_example} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/default.plan.json
@@ -307,10 +307,15 @@ gur_cli_test("plan --check: a bad label at its JSON path" EXIT 2
 gur_cli_test("plan --check --json lists the issues" EXIT 2
   STDOUT ".valid.: false.*.path.: .segments\\[3\\]\\.contacts\\[1\\]."
   ARGS plan --check ${data}/plan-unknown-contact.json --json)
-gur_cli_test("plan: an unreachable goal inside the C-obstacle" EXIT 2
-  STDERR "goal .0, -30, 0. is inside the C-obstacle.*unreachable" ARGS plan --to 0,-30,0)
-gur_cli_test("plan: orientations that differ" EXIT 2
-  STDERR "one orientation" ARGS plan --to 0,-15,0.25)
+if(TARGET gur_exact)
+  gur_cli_test("plan: an unreachable goal inside the C-obstacle" EXIT 2
+    STDERR "goal .0, -30, 0. is inside the C-obstacle.*unreachable" ARGS plan --to 0,-30,0)
+  gur_cli_test("plan: orientations that differ" EXIT 2
+    STDERR "one orientation" ARGS plan --to 0,-15,0.25)
+else()
+  gur_cli_test("plan: planning needs the exact reference" EXIT 2
+    STDERR "planning needs the exact reference" ARGS plan)
+endif()
 gur_cli_test("plan: --from with two numbers" EXIT 2 STDERR "--from expects X,Y,PHI" ARGS plan --from 1,2)
 gur_cli_test("plan: a task FILE needs --from and --to" EXIT 2 STDERR "give --from and --to"
   ARGS plan ${example})
