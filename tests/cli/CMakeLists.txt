@@ -115,7 +115,7 @@ gur_cli_test("estimate --sensing refuses a negative delta naming it" EXIT 2
 gur_cli_test("estimate --sensing refuses a malformed value" EXIT 2 STDERR "--sensing expects"
   ARGS estimate --task ${example} --contact B:A.v0-B0.e5 --observations ${data}/observations.csv --sensing 0.002)
 
-# demo (the README's main job)
+# demo (the estimators alone, step by step)
 gur_cli_test("demo --help" EXIT 0 STDOUT "--seed.*--steps" ARGS demo --help)
 gur_cli_test("demo shows the uncertainty shrinking, soundly" EXIT 0
   STDOUT "seed 1.*approach.*B:A\\.v1-B0\\.e2.*insertion.*B:A\\.v0-B0\\.e5.*A:A\\.e1-B0\\.v3.*summary.*% less.*soundness: every actual vertex"
