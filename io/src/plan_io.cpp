@@ -7,6 +7,7 @@
 
 #include "file_text.hpp"
 #include "gur/io/task_io.hpp"
+#include "json_reader.hpp"
 
 namespace gur::io {
 
@@ -20,48 +21,8 @@ using gur::motion::SegmentKind;
 
 namespace {
 
-struct PlanReader {
-  std::vector<Diagnostic>& out;
-
-  void error(std::string path, const char* code, std::string message) {
-    out.push_back({Severity::error, std::move(path), code, std::move(message)});
-  }
-
-  static std::string keys(std::initializer_list<const char*> ks) {
-    std::string s;
-    for (const char* k : ks) {
-      if (!s.empty()) s += ", ";
-      s += '"';
-      s += k;
-      s += '"';
-    }
-    return s;
-  }
-
-  bool object(const Json& j, const std::string& path, const std::string& what,
-              std::initializer_list<const char*> allowed,
-              std::initializer_list<const char*> required) {
-    if (!j.is_object()) {
-      error(path, "wrong_type", "expected " + what + ", got " + describe_value(j));
-      return false;
-    }
-    for (const auto& [key, value] : j.items()) {
-      bool known = false;
-      for (const char* a : allowed) known = known || key == a;
-      if (!known) {
-        error(path_key(path, key), "unknown_key",
-              "unknown key \"" + sanitize_utf8(key) + "\"; the keys allowed here are " +
-                  keys(allowed));
-      }
-    }
-    for (const char* r : required) {
-      if (!j.contains(r)) {
-        error(path_key(path, r), "missing_key", std::string("missing required key \"") + r + "\"");
-      }
-    }
-    return true;
-  }
-
+/// The plan's own values on top of the checks the task reader makes too.
+struct PlanReader : detail::JsonReader {
   std::optional<Config> config(const Json& j, const std::string& path) {
     return config_from_json(j, out, path);
   }
@@ -180,7 +141,7 @@ std::string config_text(const Config& c) { return config_to_json(c).dump(); }
 std::optional<Plan> plan_from_json(const Json& j, std::vector<Diagnostic>& out,
                                    const std::string& base) {
   const std::size_t before = out.size();
-  PlanReader r{out};
+  PlanReader r{{out}};
   if (!r.object(j, base, "an object (a gur-plan/1 document)",
                 {"format", "task", "length", "start", "goal", "segments"},
                 {"format", "task", "length", "start", "goal", "segments"})) {
