@@ -12,8 +12,7 @@ MotionWorld::MotionWorld(std::unique_ptr<sim::World> world, const fast::Task& ac
 fast::Config MotionWorld::configuration() const { return world_->configuration(); }
 
 motion::Wrench MotionWorld::reaction() const {
-  const Wrench w = world_->average_steps() > 0 ? world_->average_reaction() : world_->reaction();
-  return {w.fx, w.fy, w.tau};
+  return world_->average_steps() > 0 ? world_->average_reaction() : world_->reaction();
 }
 
 void MotionWorld::command(const fast::Config& velocity) { world_->set_velocity(velocity); }

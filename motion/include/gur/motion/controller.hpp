@@ -79,16 +79,9 @@
 #include "gur/fast/sensing.hpp"
 #include "gur/fast/task.hpp"
 #include "gur/motion/plan.hpp"
+#include "gur/motion/wrench.hpp"
 
 namespace gur::motion {
-
-/// A wrench on A at its reference point, in {W}: force (fx, fy), torque tau
-/// about +z.
-struct Wrench {
-  double fx = 0.0;
-  double fy = 0.0;
-  double tau = 0.0;
-};
 
 /// The controller's parameters (units: the task's length unit ℓ, seconds,
 /// the simulator's force unit F).

@@ -38,6 +38,7 @@
 #include "gur/fast/geometry.hpp"
 #include "gur/fast/sensing.hpp"
 #include "gur/fast/task.hpp"
+#include "gur/motion/wrench.hpp"
 
 namespace gur::sim {
 
@@ -78,12 +79,8 @@ struct WorldOptions {
 
 /// The contact reaction on A: force (fx, fy) in {W} and torque tau about +z
 /// at A's reference point (the origin of {T}).
-struct Wrench {
-  double fx = 0.0;
-  double fy = 0.0;
-  double tau = 0.0;
-  friend constexpr bool operator==(const Wrench&, const Wrench&) = default;
-};
+/// (The controller's type: the world reports what the controller reads.)
+using Wrench = motion::Wrench;
 
 /// Which polygon and convex piece a geom of the model is.
 struct GeomOwner {
