@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gur/fast/detail/expansion.hpp"
+
 namespace gur::compare {
 
 const char* to_string(Outcome o) noexcept {
@@ -45,19 +47,14 @@ int rank(Outcome o) noexcept {
   return 3;
 }
 
-// a − b = s + t exactly (Knuth's two-sum of a and −b; no overflow for the
+// a − b = s + t exactly (fast::eft::two_diff; no overflow for the
 // magnitudes compared here, which are checked finite by the callers).
-void two_diff(double a, double b, double& s, double& t) noexcept {
-  s = a - b;
-  const double bb = s - a;
-  t = (a - (s - bb)) + (-b - bb);
-}
+using fast::eft::two_diff;
 
 // a − b rounded up (exactly a − b when that is a double).
 double difference_up(double a, double b) noexcept {
-  double s = 0.0, t = 0.0;
-  two_diff(a, b, s, t);
-  return t > 0.0 ? up(s) : s;
+  const fast::eft::Pair d = two_diff(a, b);
+  return d.lo > 0.0 ? up(d.hi) : d.hi;
 }
 
 // An upper bound on |v − y| over y ∈ [lo, hi]: max(hi − v, v − lo), rounded up.
@@ -194,16 +191,14 @@ bool finite_enclosure(const exact::Enclosure& x) noexcept {
 }  // namespace
 
 bool difference_at_most(double a, double b, double c) noexcept {
-  double s = 0.0, t = 0.0;
-  two_diff(a, b, s, t);
+  const auto [s, t] = two_diff(a, b);
   // s is a − b rounded to nearest: if s < c then a − b < c, since a − b is
   // nearer s than the next double above s, which is ≤ c.
   return s < c || (s == c && t <= 0.0);
 }
 
 bool difference_below(double a, double b, double c) noexcept {
-  double s = 0.0, t = 0.0;
-  two_diff(a, b, s, t);
+  const auto [s, t] = two_diff(a, b);
   return s < c || (s == c && t < 0.0);
 }
 

@@ -1,76 +1,14 @@
 #include "gur/fast/predicates.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstddef>
+
+#include "gur/fast/detail/expansion.hpp"
 
 namespace gur::fast {
 namespace {
 
 constexpr double kU = 0x1p-53;  // unit roundoff of binary64, round to nearest
-
-// Knuth's two-sum: s + e == a + b exactly, |e| <= ulp(s)/2. Exact for all
-// finite a, b whose sum does not overflow (no underflow issue: sums of
-// doubles are exact in the subnormal range).
-struct Pair {
-  double hi;
-  double lo;
-};
-
-inline Pair two_sum(double a, double b) noexcept {
-  const double s = a + b;
-  const double bv = s - a;
-  const double av = s - bv;
-  return {s, (a - av) + (b - bv)};
-}
-
-// Veltkamp split into two 26-bit halves; exact for |a| <= 2^996.
-inline Pair split(double a) noexcept {
-  constexpr double kSplitter = 134217729.0;  // 2^27 + 1
-  const double c = kSplitter * a;
-  const double big = c - a;
-  const double hi = c - big;
-  return {hi, a - hi};
-}
-
-// Dekker's two-product: p + e == a * b exactly, provided the product neither
-// overflows nor has an error term below the subnormal range (see the range
-// argument in orient2d_exact).
-inline Pair two_product(double a, double b) noexcept {
-  const double p = a * b;
-  const Pair as = split(a);
-  const Pair bs = split(b);
-  const double err = as.lo * bs.lo - (((p - as.hi * bs.hi) - as.lo * bs.hi) - as.hi * bs.lo);
-  return {p, err};
-}
-
-// A non-overlapping expansion of at most N components, least significant
-// first (Shewchuk's representation). grow() adds one double exactly.
-template <std::size_t N>
-struct Expansion {
-  std::array<double, N> c{};
-  std::size_t n = 0;
-
-  void grow(double b) noexcept {
-    double q = b;
-    std::size_t out = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Pair s = two_sum(q, c[i]);
-      q = s.hi;
-      if (s.lo != 0.0) c[out++] = s.lo;  // zero elimination keeps n small
-    }
-    if (q != 0.0) c[out++] = q;
-    n = out;
-  }
-
-  // The sign of a non-overlapping expansion is the sign of its most
-  // significant non-zero component.
-  Sign sign() const noexcept {
-    if (n == 0) return Sign::zero;
-    return c[n - 1] > 0.0 ? Sign::positive : Sign::negative;
-  }
-};
 
 inline bool finite(Vec2 p) noexcept { return std::isfinite(p.x) && std::isfinite(p.y); }
 
@@ -130,9 +68,10 @@ Sign orient2d_exact(Vec2 a, Vec2 b, Vec2 c) noexcept {
   const Vec2 sc = scale(c, ok);
   if (!ok) return Sign::uncertain;
 
-  Expansion<16> sum;
+  // Six two-products, each two components: at most 12 grow() calls.
+  eft::FixedExpansion<16> sum;
   auto add_product = [&sum](double x, double y, bool negate) noexcept {
-    const Pair p = two_product(x, y);
+    const eft::Pair p = eft::two_product(x, y);
     sum.grow(negate ? -p.lo : p.lo);
     sum.grow(negate ? -p.hi : p.hi);
   };
@@ -142,7 +81,9 @@ Sign orient2d_exact(Vec2 a, Vec2 b, Vec2 c) noexcept {
   add_product(sb.y, sc.x, true);
   add_product(sb.y, sa.x, false);
   add_product(sa.y, sc.x, false);
-  return sum.sign();
+  // The sign of a non-overlapping expansion is the sign of its most
+  // significant non-zero component (Sign's values are −1, 0, +1).
+  return static_cast<Sign>(sum.sign());
 }
 
 Sign orient2d(Vec2 a, Vec2 b, Vec2 c) noexcept {

@@ -11,8 +11,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "gur/fast/detail/expansion.hpp"
 #include "gur/fast/midrad.hpp"
-#include "slice_expansion.hpp"
 #include "slice_internal.hpp"
 
 namespace gur::fast::slice_detail {
@@ -33,6 +33,12 @@ struct BRing {
   // Multiplication by ±1, ±2 is exact.
   static T times(const T& a, int k) { return {a.value * k, a.err * std::abs(k)}; }
 };
+
+/// The exact tier's number: a floating-point expansion (gur/fast/detail/
+/// expansion.hpp), used only where a float decision is within its bound of a
+/// tie (whether an event polynomial is identically zero, whether it vanishes
+/// exactly at t ∈ {0, ±1} or at t = ∞). An inexact one is never trusted.
+using Expansion = eft::Expansion;
 
 /// The exact tier's ring.
 struct XRing {
