@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "gur/fast/detail/expansion.hpp"
+#include "gur/fast/midrad.hpp"
 
 namespace gur::compare {
 
@@ -30,8 +31,10 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double up(double x) noexcept { return std::nextafter(x, kInf); }
-double down(double x) noexcept { return std::nextafter(x, -kInf); }
+// One step up / down (std::nextafter): the interval module's directed
+// rounding of one rounded-to-nearest result.
+using fast::mr::step_down;
+using fast::mr::step_up;
 
 int rank(Outcome o) noexcept {
   switch (o) {
@@ -54,7 +57,7 @@ using fast::eft::two_diff;
 // a − b rounded up (exactly a − b when that is a double).
 double difference_up(double a, double b) noexcept {
   const fast::eft::Pair d = two_diff(a, b);
-  return d.lo > 0.0 ? up(d.hi) : d.hi;
+  return d.lo > 0.0 ? step_up(d.hi) : d.hi;
 }
 
 // An upper bound on |v − y| over y ∈ [lo, hi]: max(hi − v, v − lo), rounded up.
@@ -210,9 +213,9 @@ exact::Enclosure shift(const exact::Enclosure& x, int k, Period period) noexcept
   const double klo = k > 0 ? k * p.lo : k * p.hi;
   const double khi = k > 0 ? k * p.hi : k * p.lo;
   const bool exact_multiple = k == 1 || k == -1 || k == 2 || k == -2;
-  const double mlo = exact_multiple ? klo : down(klo);
-  const double mhi = exact_multiple ? khi : up(khi);
-  return {down(x.lo + mlo), up(x.hi + mhi)};
+  const double mlo = exact_multiple ? klo : step_down(klo);
+  const double mhi = exact_multiple ? khi : step_up(khi);
+  return {step_down(x.lo + mlo), step_up(x.hi + mhi)};
 }
 
 Check check_value(double v, double err, const exact::Enclosure& x0, Period period) {
@@ -239,7 +242,7 @@ Check check_value(double v, double err, const exact::Enclosure& x0, Period perio
   }
   // violation: lo − v > err or v − hi > err, exactly.
   if (!difference_at_most(x.lo, v, err) || !difference_at_most(v, x.hi, err)) {
-    return {Outcome::violation, std::max(ratio, up(1.0))};
+    return {Outcome::violation, std::max(ratio, step_up(1.0))};
   }
   if (k != 0 || has_tails(x0)) {
     // The shift by k periods widened the enclosure by rounding, or the
@@ -250,7 +253,7 @@ Check check_value(double v, double err, const exact::Enclosure& x0, Period perio
     const Outcome o = rational_outcome(v, err, lo.get(), hi.get());
     const double rr = rational_ratio(v, err, lo.get(), hi.get());
     if (o == Outcome::certified) return {o, std::min(rr, 1.0)};
-    if (o == Outcome::violation) return {o, std::max(rr, up(1.0))};
+    if (o == Outcome::violation) return {o, std::max(rr, step_up(1.0))};
   }
   return {Outcome::undecided, ratio};
 }
@@ -263,7 +266,7 @@ Check check_multiple_of_pi(double v, double err, int k) {
   const double ratio = rational_ratio(v, err, lo.get(), hi.get());
   const Outcome o = rational_outcome(v, err, lo.get(), hi.get());
   if (o == Outcome::certified) return {o, std::min(ratio, 1.0)};
-  if (o == Outcome::violation) return {o, std::max(ratio, up(1.0))};
+  if (o == Outcome::violation) return {o, std::max(ratio, step_up(1.0))};
   return {o, ratio};
 }
 
@@ -280,7 +283,7 @@ Check check_fine(double v, double err, const FineEnclosure& x) {
     // An exact match with err = 0 has ratio 0.
     return {o, err > 0.0 ? std::min(ratio, 1.0) : 0.0};
   }
-  if (o == Outcome::violation) return {o, std::max(ratio, up(1.0))};
+  if (o == Outcome::violation) return {o, std::max(ratio, step_up(1.0))};
   return {o, ratio};
 }
 
@@ -301,19 +304,19 @@ Check check_point(fast::Vec2 p, double err, const exact::EnclosedPoint& x) {
   if (!finite_enclosure(x.x) || !finite_enclosure(x.y)) return {Outcome::undecided, kNaN};
   // Upper bound of the farthest distance, lower bound of the nearest one.
   const double fx = farthest(p.x, x.x), fy = farthest(p.y, x.y);
-  const double dmax = up(std::sqrt(up(up(fx * fx) + up(fy * fy))));
+  const double dmax = step_up(std::sqrt(step_up(step_up(fx * fx) + step_up(fy * fy))));
   auto gap = [](double v, const exact::Enclosure& e) {
-    if (v < e.lo) return std::max(0.0, down(e.lo - v));
-    if (v > e.hi) return std::max(0.0, down(v - e.hi));
+    if (v < e.lo) return std::max(0.0, step_down(e.lo - v));
+    if (v > e.hi) return std::max(0.0, step_down(v - e.hi));
     return 0.0;
   };
   const double nx = gap(p.x, x.x), ny = gap(p.y, x.y);
-  const double dmin =
-      std::max(0.0, down(std::sqrt(std::max(0.0, down(down(nx * nx) + down(ny * ny))))));
+  const double dmin = std::max(
+      0.0, step_down(std::sqrt(std::max(0.0, step_down(step_down(nx * nx) + step_down(ny * ny))))));
   const bool point = x.x.lo == p.x && x.x.hi == p.x && x.y.lo == p.y && x.y.hi == p.y;
   const double ratio = err > 0.0 ? dmax / err : (point ? 0.0 : kInf);
   if (dmax <= err) return {Outcome::certified, std::min(ratio, 1.0)};
-  if (dmin > err) return {Outcome::violation, std::max(ratio, up(1.0))};
+  if (dmin > err) return {Outcome::violation, std::max(ratio, step_up(1.0))};
   // Floating point cannot tell: decide with rationals.
   Rational e2(err);
   mpq_mul(e2.get(), e2.get(), e2.get());
@@ -328,7 +331,7 @@ Check check_point(fast::Vec2 p, double err, const exact::EnclosedPoint& x) {
   nearest_square(p.x, x.x, a);
   nearest_square(p.y, x.y, b);
   mpq_add(sum.get(), a.get(), b.get());
-  if (mpq_cmp(sum.get(), e2.get()) > 0) return {Outcome::violation, std::max(ratio, up(1.0))};
+  if (mpq_cmp(sum.get(), e2.get()) > 0) return {Outcome::violation, std::max(ratio, step_up(1.0))};
   return {Outcome::undecided, ratio};
 }
 

@@ -37,8 +37,8 @@ BetaMax refused(InputStatus s) noexcept {
 
 }  // namespace
 
-// Bounds. Every quantity is composed from the midpoint-radius rules of
-// uncertainty_internal.hpp (each rule's bound derived beside it), starting
+// Bounds. Every quantity is composed from the midpoint-radius rules unc::
+// (mr::sharp of gur/fast/midrad.hpp, each rule's bound derived beside it), starting
 // from l₀ ± l0_err and the exact radii:
 //   unbounded margin m = l₀ − fl(ε_e + ε_te): two roundings,
 //     |m̃ − m| ≤ l0_err + u|ε_e + ε_te| + u|m̃| (+ the rules' slack);

@@ -2,9 +2,9 @@
 #include "gur/fast/sensing.hpp"
 
 #include <cmath>
-#include <limits>
 
 #include "gur/fast/bounds.hpp"
+#include "gur/fast/midrad.hpp"
 #include "gur/fast/uncertainty.hpp"
 
 namespace gur::fast {
@@ -40,12 +40,10 @@ SensingStatus validate(const SensingTolerance& s) noexcept {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // fl(x) rounded to nearest, then one step up (down): at least (most) the real
-// x, whatever the binade (no double lies strictly between fl(x) and x on the
-// side of the step).
-double up(double x) noexcept { return std::nextafter(x, kInf); }
-double down(double x) noexcept { return std::nextafter(x, -kInf); }
+// x, whatever the binade (gur/fast/midrad.hpp).
+using mr::step_down;
+using mr::step_up;
 
 }  // namespace
 
@@ -56,12 +54,12 @@ double down(double x) noexcept { return std::nextafter(x, -kInf); }
 SensedRadius sensed_radius(double eps, Vec2 q0, const SensingTolerance& s) noexcept {
   if (is_zero(s)) return {eps, 0.0, 0.0};
   const double h = std::hypot(q0.x, q0.y);
-  const double h_hi = up(h * (1.0 + 2.0 * kLibmRelative));
-  const double h_lo = down(h * (1.0 - kLibmRelative));
-  const double rho_hi = up(s.delta_p + up(up(h_hi + eps) * s.delta_phi));
-  const double rho_lo = down(s.delta_p + down(down(h_lo + eps) * s.delta_phi));
-  const double radius = up(eps + rho_hi);
-  const double excess = up(up(radius - eps) - rho_lo);
+  const double h_hi = step_up(h * (1.0 + 2.0 * kLibmRelative));
+  const double h_lo = step_down(h * (1.0 - kLibmRelative));
+  const double rho_hi = step_up(s.delta_p + step_up(step_up(h_hi + eps) * s.delta_phi));
+  const double rho_lo = step_down(s.delta_p + step_down(step_down(h_lo + eps) * s.delta_phi));
+  const double radius = step_up(eps + rho_hi);
+  const double excess = step_up(step_up(radius - eps) - rho_lo);
   return {radius, rho_hi, excess};
 }
 

@@ -80,30 +80,14 @@ double phi_of(double theta) {
 }
 
 // ---------------------------------------------------------------------------
-// Interval arithmetic with outward rounding (for the filters).
+// Interval arithmetic with outward rounding (for the filters): mr::Interval
+// of gur/fast/midrad.hpp.
 
-struct Iv {
-  double lo = 0.0, hi = 0.0;
-};
-double dn(double v) { return std::nextafter(v, -kInfinity); }
-double upn(double v) { return std::nextafter(v, kInfinity); }
-Iv operator+(Iv a, Iv b) { return {dn(a.lo + b.lo), upn(a.hi + b.hi)}; }
-Iv operator-(Iv a, Iv b) { return {dn(a.lo - b.hi), upn(a.hi - b.lo)}; }
-Iv operator*(Iv a, Iv b) {
-  const double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
-  return {dn(*std::min_element(p, p + 4)), upn(*std::max_element(p, p + 4))};
-}
-bool has_zero(Iv a) { return !(a.lo > 0.0 || a.hi < 0.0); }
-std::optional<Iv> operator/(Iv a, Iv b) {
-  if (has_zero(b)) return std::nullopt;
-  const double p[4] = {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi};
-  return Iv{dn(*std::min_element(p, p + 4)), upn(*std::max_element(p, p + 4))};
-}
+using Iv = mr::Interval;
 Iv iv_of(const BPoly& p, double lo, double hi) {
   const Range r = enclose(p, lo, hi);
   return {r.lo, r.hi};
 }
-bool finite(Iv a) { return std::isfinite(a.lo) && std::isfinite(a.hi); }
 
 // ---------------------------------------------------------------------------
 // The potential candidates and their polynomials, over either ring.

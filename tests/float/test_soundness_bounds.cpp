@@ -68,7 +68,7 @@ TEST_CASE("bounds: the shipped placement constants are at least their derivation
   CHECK(static_cast<LD>(kRotateInverse) <= 1.001L * std::sqrt(2.0L) * gamma_ld(6));
   // The libm model the bounds rest on: λ = 2 ulps = 4u relative.
   CHECK(static_cast<LD>(kLibmRelative) >= 4 * kU);
-  // The bound-rounding factor of the rules (uncertainty_internal.hpp):
+  // The bound-rounding factor of the rules (mr::sharp, gur/fast/midrad.hpp):
   // (1 + 16u)(1 − u)^13 > 1, so 12 roundings plus its own are covered.
   CHECK((1 + 16 * kU) * std::pow(1 - kU, 13) > 1.0L);
   // The magnitude range: products of two inputs stay normal and finite.
