@@ -91,34 +91,47 @@ Sign orient2d(Vec2 a, Vec2 b, Vec2 c) noexcept {
   return s == Sign::uncertain ? orient2d_exact(a, b, c) : s;
 }
 
-namespace {
-
-// For r collinear with [p, q]: whether r lies on the closed segment. Exact:
-// only comparisons of the input doubles.
-inline bool on_collinear_segment(Vec2 p, Vec2 q, Vec2 r) noexcept {
+bool on_collinear_segment(Vec2 p, Vec2 q, Vec2 r) noexcept {
   return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
          r.y <= std::max(p.y, q.y);
 }
+
+Sign OrientRecorder::operator()(Vec2 a, Vec2 b, Vec2 c) noexcept {
+  const Sign s = orient2d(a, b, c);
+  if (s == Sign::uncertain) {
+    uncertain = true;
+    return Sign::zero;
+  }
+  return s;
+}
+
+namespace {
 
 inline int as_int(Sign s) noexcept { return static_cast<int>(s); }
 
 }  // namespace
 
-bool segments_intersect(Vec2 p, Vec2 q, Vec2 r, Vec2 s) noexcept {
-  const Sign o1 = orient2d(p, q, r);
-  const Sign o2 = orient2d(p, q, s);
-  const Sign o3 = orient2d(r, s, p);
-  const Sign o4 = orient2d(r, s, q);
-  if (o1 == Sign::uncertain || o2 == Sign::uncertain || o3 == Sign::uncertain ||
-      o4 == Sign::uncertain) {
-    return true;
+SegmentMeet segments_meet(Vec2 p, Vec2 q, Vec2 r, Vec2 s, OrientRecorder& orient) noexcept {
+  const Sign o1 = orient(p, q, r);
+  const Sign o2 = orient(p, q, s);
+  const Sign o3 = orient(r, s, p);
+  const Sign o4 = orient(r, s, q);
+  if (as_int(o1) * as_int(o2) < 0 && as_int(o3) * as_int(o4) < 0) return SegmentMeet::cross;
+  if ((o1 == Sign::zero && on_collinear_segment(p, q, r)) ||
+      (o2 == Sign::zero && on_collinear_segment(p, q, s)) ||
+      (o3 == Sign::zero && on_collinear_segment(r, s, p)) ||
+      (o4 == Sign::zero && on_collinear_segment(r, s, q))) {
+    return SegmentMeet::touch;
   }
-  if (as_int(o1) * as_int(o2) < 0 && as_int(o3) * as_int(o4) < 0) return true;
-  if (o1 == Sign::zero && on_collinear_segment(p, q, r)) return true;
-  if (o2 == Sign::zero && on_collinear_segment(p, q, s)) return true;
-  if (o3 == Sign::zero && on_collinear_segment(r, s, p)) return true;
-  if (o4 == Sign::zero && on_collinear_segment(r, s, q)) return true;
-  return false;
+  return SegmentMeet::disjoint;
+}
+
+bool segments_intersect(Vec2 p, Vec2 q, Vec2 r, Vec2 s) noexcept {
+  // An uncertain orientation counts as intersecting; otherwise the
+  // classification is exact.
+  OrientRecorder orient;
+  const SegmentMeet m = segments_meet(p, q, r, s, orient);
+  return orient.uncertain || m != SegmentMeet::disjoint;
 }
 
 }  // namespace gur::fast

@@ -92,45 +92,11 @@ bool same_side(Vec2 w, Vec2 p, Vec2 q) noexcept {
   return cmp(p.x, w.x) == cmp(q.x, w.x) && cmp(p.y, w.y) == cmp(q.y, w.y);
 }
 
-// For r collinear with [p, q]: whether r lies on the closed segment.
-bool within(Vec2 p, Vec2 q, Vec2 r) noexcept {
-  return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
-         r.y <= std::max(p.y, q.y);
-}
-
-// orient2d that records an uncertain answer and then reads it as zero; the
-// caller checks `uncertain` before trusting any conclusion.
-struct Orient {
-  bool uncertain = false;
-  Sign operator()(Vec2 a, Vec2 b, Vec2 c) noexcept {
-    const Sign s = orient2d(a, b, c);
-    if (s == Sign::uncertain) {
-      uncertain = true;
-      return Sign::zero;
-    }
-    return s;
-  }
-};
-
-int as_int(Sign s) noexcept { return static_cast<int>(s); }
-
-enum class Meet : std::uint8_t { disjoint, cross, touch };
-
-// How closed segments [p, q] and [r, s] meet: `cross` when their relative
-// interiors cross at a single point, `touch` for every other contact (an
-// endpoint on the other segment, or a collinear overlap).
-Meet meet(Vec2 p, Vec2 q, Vec2 r, Vec2 s, Orient& orient) {
-  const Sign o1 = orient(p, q, r);
-  const Sign o2 = orient(p, q, s);
-  const Sign o3 = orient(r, s, p);
-  const Sign o4 = orient(r, s, q);
-  if (as_int(o1) * as_int(o2) < 0 && as_int(o3) * as_int(o4) < 0) return Meet::cross;
-  if ((o1 == Sign::zero && within(p, q, r)) || (o2 == Sign::zero && within(p, q, s)) ||
-      (o3 == Sign::zero && within(r, s, p)) || (o4 == Sign::zero && within(r, s, q))) {
-    return Meet::touch;
-  }
-  return Meet::disjoint;
-}
+// orient2d recording an uncertain answer (read as zero): the caller checks
+// `uncertain` before trusting any conclusion. Segment predicates are those
+// of predicates.hpp.
+using Orient = OrientRecorder;
+using Meet = SegmentMeet;
 
 // Where the supporting lines of [p, q] and [r, s] meet (floating point, for
 // messages only).
@@ -144,7 +110,7 @@ Vec2 crossing_point(Vec2 p, Vec2 q, Vec2 r, Vec2 s) {
 }
 
 bool on_segment(Vec2 p, Vec2 q, Vec2 r, Orient& orient) {
-  return orient(p, q, r) == Sign::zero && within(p, q, r);
+  return orient(p, q, r) == Sign::zero && on_collinear_segment(p, q, r);
 }
 
 // ---------------------------------------------------------------------------
@@ -254,7 +220,8 @@ class SimplicitySweep {
       const Vec2 q = v_[(shared + 1) % n_];
       bad = orient(p, s, q) == Sign::zero && same_side(s, p, q);
     } else {
-      bad = meet(v_[a], v_[(a + 1) % n_], v_[b], v_[(b + 1) % n_], orient) != Meet::disjoint;
+      bad =
+          segments_meet(v_[a], v_[(a + 1) % n_], v_[b], v_[(b + 1) % n_], orient) != Meet::disjoint;
     }
     if (bad) {
       first = std::min(a, b);
@@ -322,7 +289,7 @@ std::string describe_self_intersection(const std::vector<Vec2>& v, std::uint32_t
   if (o1 == Sign::zero && o2 == Sign::zero) {
     return prefix + edge_name(a, n) + " and " + edge_name(b, n) + " overlap along a line";
   }
-  if (meet(p, q, r, s, orient) == Meet::cross) {
+  if (segments_meet(p, q, r, s, orient) == Meet::cross) {
     return prefix + edge_name(a, n) + " and " + edge_name(b, n) + " cross at about " +
            pt(crossing_point(p, q, r, s));
   }
@@ -757,7 +724,7 @@ class LayoutCheck {
     const Vec2 b = P.vertices[(i + 1) % P.size()];
     const Vec2 c = Q.vertices[j];
     const Vec2 d = Q.vertices[(j + 1) % Q.size()];
-    const Meet m = meet(a, b, c, d, orient);
+    const Meet m = segments_meet(a, b, c, d, orient);
     if (m == Meet::disjoint) return std::nullopt;
     if (m == Meet::cross) {
       return "its edge " + std::to_string(j) + " crosses edge " + std::to_string(i) + " of " +

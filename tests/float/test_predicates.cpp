@@ -99,3 +99,24 @@ TEST_CASE("segments_intersect: crossing, touching, collinear overlap and disjoin
   CHECK_FALSE(segments_intersect({0, 0}, {2, 0}, {0, 1}, {2, 1}));  // parallel
   CHECK_FALSE(segments_intersect({0, 0}, {1, 1}, {2, 0}, {1.6, 0.5}));
 }
+
+TEST_CASE("segments_meet: cross, touch and disjoint, and an uncertain orientation is recorded",
+          "[predicates]") {
+  using gur::fast::OrientRecorder;
+  using gur::fast::SegmentMeet;
+  using gur::fast::segments_meet;
+  OrientRecorder o;
+  CHECK(segments_meet({0, 0}, {2, 2}, {0, 2}, {2, 0}, o) == SegmentMeet::cross);
+  CHECK(segments_meet({0, 0}, {2, 0}, {1, 0}, {1, 5}, o) == SegmentMeet::touch);  // T-junction
+  CHECK(segments_meet({0, 0}, {2, 0}, {1, 0}, {3, 0}, o) == SegmentMeet::touch);  // overlap
+  CHECK(segments_meet({0, 0}, {2, 0}, {3, 0}, {4, 0}, o) == SegmentMeet::disjoint);
+  CHECK_FALSE(o.uncertain);
+  // A tie whose coordinates are 2^600 apart in magnitude: outside
+  // orient2d_exact's range, so orient(p, q, r) is uncertain.
+  const Vec2 p{0, 0}, q{1, 1}, r{0x1p-600, 0x1p-600}, s{2, 0};
+  REQUIRE(orient2d(p, q, r) == Sign::uncertain);
+  OrientRecorder far;
+  (void)segments_meet(p, q, r, s, far);
+  CHECK(far.uncertain);
+  CHECK(segments_intersect(p, q, r, s));
+}

@@ -3,6 +3,8 @@
 // stage on floating-point expansions. Standard library only, no allocation.
 #pragma once
 
+#include <cstdint>
+
 #include "gur/fast/geometry.hpp"
 
 namespace gur::fast {
@@ -29,6 +31,29 @@ Sign orient2d_exact(Vec2 a, Vec2 b, Vec2 c) noexcept;
 /// positive: a, b, c turn counter-clockwise; negative: clockwise; zero:
 /// collinear.
 Sign orient2d(Vec2 a, Vec2 b, Vec2 c) noexcept;
+
+/// For r collinear with p and q: whether r lies on the closed segment
+/// [p, q]. Exact: only comparisons of the input doubles.
+bool on_collinear_segment(Vec2 p, Vec2 q, Vec2 r) noexcept;
+
+/// orient2d that records an uncertain answer and then reads it as zero, for
+/// a chain of exact decisions: the chain's conclusion holds only if
+/// `uncertain` is still false at its end.
+struct OrientRecorder {
+  bool uncertain = false;
+  Sign operator()(Vec2 a, Vec2 b, Vec2 c) noexcept;
+};
+
+/// How closed segments meet: `cross` when their relative interiors cross at
+/// a single point, `touch` for every other contact (an endpoint on the other
+/// segment, or a collinear overlap), `disjoint` when they share no point.
+enum class SegmentMeet : std::uint8_t { disjoint, cross, touch };
+
+/// How closed segments [p, q] and [r, s] meet, decided exactly from the four
+/// orientations orient(p, q, r), orient(p, q, s), orient(r, s, p),
+/// orient(r, s, q) and exact collinear-overlap tests; valid when
+/// `orient.uncertain` is false afterwards.
+SegmentMeet segments_meet(Vec2 p, Vec2 q, Vec2 r, Vec2 s, OrientRecorder& orient) noexcept;
 
 /// Whether closed segments [p, q] and [r, s] share at least one point,
 /// decided exactly (orient2d plus exact collinear-overlap tests).
