@@ -59,11 +59,13 @@ constexpr double kG2 = 2.0 * kUnitRoundoff / (1.0 - 2.0 * kUnitRoundoff);  // γ
 // The foot of a point on a segment, w = q − p with q the nearest point of
 // [a, b] to p, and D = |w|, with their bounds.
 struct Foot {
-  Vec2 e;          // fl(b − a)
-  Vec2 r;          // fl(p − a)
-  double len = 0;  // fl(hypot(e))
-  Vec2 w;          // fl(σ·e − r): q − p
-  double w_err = 0;
+  Vec2 e;            // fl(b − a)
+  Vec2 r;            // fl(p − a)
+  double len = 0;    // fl(hypot(e))
+  double nr = 0;     // fl(hypot(r))
+  double re = 0;     // fl(r·e)
+  Vec2 w;            // fl(σ·e − r): q − p
+  double w_err = 0;  // kWErr only
   Bounded D;
 };
 
@@ -85,15 +87,21 @@ struct Foot {
 //     endpoint foot, so along the straight path between the two segments
 //       |Δw| ≤ Pm + Sm·(1 + 2·D_max/ℓ_min),
 //     D_max = D̃ + err(D) and ℓ_min = |ẽ| − 2Sm the extremes along the path.
+// (w_err only with kWErr: the tapered path has no use for it.)
+template <bool kWErr = true>
 Foot foot(Vec2 a, Vec2 b, double edge_err, Vec2 p, double p_err) noexcept {
   Foot f;
   f.e = b - a;
   f.r = p - a;
   f.len = unc::hyp(f.e.x, f.e.y);
-  const double nr = unc::hyp(f.r.x, f.r.y);
+  f.nr = unc::hyp(f.r.x, f.r.y);
+  const double nr = f.nr;
   const double ne = f.len * (1.0 + kLam);  // ≥ |ẽ|
   double tau = 0.0;
-  if (f.len > 0.0) tau = dot(f.r, f.e) / dot(f.e, f.e);
+  if (f.len > 0.0) {
+    f.re = dot(f.r, f.e);
+    tau = f.re / dot(f.e, f.e);
+  }
   const double sigma = std::clamp(tau, 0.0, 1.0);
   f.w = sigma * f.e - f.r;
   const double dn = unc::hyp(f.w.x, f.w.y);
@@ -102,14 +110,16 @@ Foot foot(Vec2 a, Vec2 b, double edge_err, Vec2 p, double p_err) noexcept {
   const double pm = p_err + u * nr * (1.0 + kLam);
   const double sm = edge_err + u * ne;
   f.D = {dn, eup(round_w + kLam * dn + pm + sm)};
-  const double d_max = dn + f.D.err;
-  const double l_min = f.len * (1.0 - kLam) - 2.0 * sm;
-  if (f.len == 0.0) {
-    f.w_err = eup(round_w + pm + sm);  // the segment is a point: w = a − p
-  } else if (l_min > 0.0) {
-    f.w_err = eup(round_w + pm + sm * (1.0 + 2.0 * d_max / l_min));
-  } else {
-    f.w_err = kInfinity;
+  if constexpr (kWErr) {
+    const double d_max = dn + f.D.err;
+    const double l_min = f.len * (1.0 - kLam) - 2.0 * sm;
+    if (f.len == 0.0) {
+      f.w_err = eup(round_w + pm + sm);  // the segment is a point: w = a − p
+    } else if (l_min > 0.0) {
+      f.w_err = eup(round_w + pm + sm * (1.0 + 2.0 * d_max / l_min));
+    } else {
+      f.w_err = kInfinity;
+    }
   }
   return f;
 }
@@ -173,10 +183,25 @@ namespace {
 
 bool is_tapered(const VertexRegion& r) noexcept { return r.tapered && r.eps_a != r.eps_b; }
 
+// Radius r* = min(ε_v, ε_e, (ε_v + ε_e − D)/2): S̃ = fl(ε_v + ε_e) (u·S̃),
+// fl(S̃ − D̃) (u·|·|), the halving is exact; min is 1-Lipschitz.
+Bounded stadium_radius(double ev, double ee, const Bounded& D) noexcept {
+  const double S = ev + ee;
+  const double gap = S - D.value;
+  const double half = 0.5 * gap;
+  const double e_half = eup(0.5 * (u * S + D.err + u * std::fabs(gap)));
+  return {std::min({ev, ee, half}), e_half};
+}
+
+bool tangent(const VertexRegion& rg, const Foot& f, double s, ContactVertex& cv) noexcept;
+void taper(const VertexRegion& rg, ContactVertex& cv) noexcept;
+
 // (12)–(15) on a checked region (check(rg) == ok), into cv: every field of
-// cv is written. For a tapered region the emptiness, the estimate case and
-// the centre are taper()'s, which overwrites them: they are not computed
-// here (the radius is: taper()'s fallback bounds r* by it).
+// cv is written. A tapered region (kStadium false) shares D, s and the
+// normal width with its containing stadium (eps_e = max); its emptiness,
+// estimate case, centre and radius are tangent()'s from the foot's values,
+// or, when that certificate fails, taper()'s (whose fallback bounds r* by
+// the stadium's radius, computed only then).
 template <bool kStadium = true>
 void compute(const VertexRegion& rg, ContactVertex& cv) noexcept {
   constexpr bool stadium = kStadium;
@@ -184,7 +209,7 @@ void compute(const VertexRegion& rg, ContactVertex& cv) noexcept {
   cv.region = rg;
   const double ev = rg.eps_v;
   const double ee = rg.eps_e;
-  const Foot f = foot(rg.a, rg.b, rg.edge_err, rg.vertex, rg.vertex_err);
+  const Foot f = foot<stadium>(rg.a, rg.b, rg.edge_err, rg.vertex, rg.vertex_err);
   cv.distance = f.D;
   const double D = f.D.value;
 
@@ -194,7 +219,7 @@ void compute(const VertexRegion& rg, ContactVertex& cv) noexcept {
   // unit, Δs = Δd×r' + d×Δr, |Δd| ≤ 2|Δe|/|e|, with Δr ≤ vertex_err +
   // edge_err + u|r̃| and Δe ≤ 2·edge_err + u|ẽ|.
   {
-    const double nr = unc::hyp(f.r.x, f.r.y) * (1.0 + kLam);
+    const double nr = f.nr * (1.0 + kLam);
     const double s = f.len > 0.0 ? -cross(f.e, f.r) / f.len : 0.0;
     const double round_s = kG2 * nr * (1.0 + kLam) + (kLam + u) * std::fabs(s) * (1.0 + kLam);
     const double dr = rg.vertex_err + rg.edge_err + u * nr;
@@ -203,15 +228,7 @@ void compute(const VertexRegion& rg, ContactVertex& cv) noexcept {
     cv.offset = {s, eup(round_s + dr + (nr + dr) * turn)};
   }
 
-  // Radius r* = min(ε_v, ε_e, (ε_v + ε_e − D)/2): S̃ = fl(ε_v + ε_e) (u·S̃),
-  // fl(S̃ − D̃) (u·|·|), the halving is exact; min is 1-Lipschitz.
-  {
-    const double S = ev + ee;
-    const double gap = S - D;
-    const double half = 0.5 * gap;
-    const double e_half = eup(0.5 * (u * S + f.D.err + u * std::fabs(gap)));
-    cv.radius = {std::min({ev, ee, half}), e_half};
-  }
+  if constexpr (stadium) cv.radius = stadium_radius(ev, ee, f.D);
 
   // Emptiness. With both radii positive: the sign of r*. With a zero
   // radius r* ≤ 0 always, and the region is non-empty iff D ≤ ε_v + ε_e
@@ -288,6 +305,9 @@ void compute(const VertexRegion& rg, ContactVertex& cv) noexcept {
   }
   if constexpr (stadium) {
     if (!unc::finite(cv.estimate.p) || !std::isfinite(cv.estimate.err)) cv.estimate.err = kInfinity;
+  } else if (!tangent(rg, f, cv.offset.value, cv)) {
+    cv.radius = stadium_radius(ev, ee, f.D);
+    taper(rg, cv);
   }
 }
 
@@ -305,13 +325,15 @@ void compute(const VertexRegion& rg, ContactVertex& cv) noexcept {
 // the maximizing t, V + clamp((D + ε_v − r)/2, 0, D)·(c − V)/D, unique when
 // r_a ≠ r_b.
 //
-// How the float path computes it. A candidate from the closed forms
-// (t* = t₀ + κη/(√(1 − κ²)ℓ) clamped, ℓ = |b − a|; the right root of
-// D(t) + r(t) = ε_v when the r-cap binds), with no claim of accuracy, then
-// the first of four certificates that holds, each proving its case for every
-// input within its bounds (docs/float-uncertainty.md, "The float path"):
+// How the float path computes it. The first of four certificates that
+// holds, each proving its case for every input within its bounds
+// (docs/float-uncertainty.md, "The float path"); 2–4 start from a candidate
+// from the closed forms (t* = t₀ + κη/(√(1 − κ²)ℓ) clamped, ℓ = |b − a|;
+// the right root of D(t) + r(t) = ε_v when the r-cap binds), with no claim
+// of accuracy:
 //   1. tangent(): between with t* inside (0, 1), from the tangent line of K
-//      on V's side, with a forward bound of order u;
+//      on V's side, with a forward bound of order u, from the containing
+//      stadium's foot and offset (compute<false>() tries it first);
 //   2. at_end(): between at an end, h' pointing out of [0, 1] there;
 //   3. on_edge(): the r-cap, from F = D + r − ε_v (convex) and its root;
 //   4. the concavity certificate: g evaluated with error bounds E at t̃ and
@@ -555,68 +577,91 @@ void set_kind(ContactVertex& cv) noexcept {
   if (cv.region.eps_v == 0.0 && cv.kind != RegionKind::empty) cv.kind = RegionKind::uncertain;
 }
 
-// between with t* inside (0, 1), from the tangent line on V's side, of
-// outward normal m = −κu + √(1 − κ²)n (n the unit normal of ab towards V):
-// σ = (V − a)·m − r_a = √(1 − κ²)η − κτ − r_a (τ = (V − a)·u, η = |(V − a)·n|)
-// is the signed distance of V from it, max_t h = −σ, so r* = (ε_v − σ)/2
-// and the centre is V − ((ε_v + σ)/2)·m, valid when t* ∈ (0, 1) and
-// 0 < (ε_v + σ)/2 < D(t*) = η/√(1 − κ²) (neither cap binds), each
-// certified below. Bounds (docs/float-uncertainty.md):
+// between with t* inside (0, 1), from the tangent line on V's side, in the
+// region's own orientation (from a to b; κ = (r_b − r_a)/ℓ of either sign:
+// the formulas hold for both, and the bounds use k = |κ̃|), from what the
+// foot and the offset hold: ẽ = fl(b − a), w̃ = fl(V − a), ℓ̃ = hyp(ẽ),
+// fl(w̃·ẽ) and η̃ = |s̃| = fl(|ẽ × w̃|/ℓ̃). The tangent line has the outward
+// normal m = −κu + qn (u = e/ℓ, n the unit normal of ab towards V,
+// q = √(1 − κ²)): σ = (V − a)·m − r_a = qη − κτ − r_a (τ = (V − a)·u,
+// η = |(V − a)·n|) is the signed distance of V from it, max_t h = −σ, so
+// r* = (ε_v − σ)/2 and the centre is V − μm, μ = (ε_v + σ)/2, valid when
+// t* = (τ + κη/q)/ℓ ∈ (0, 1) and 0 < μ < D(t*) = η/q (neither cap binds),
+// each certified below. Bounds (docs/float-uncertainty.md), W = |w̃|₁,
+// N = |ẽ|₁, g = edge_err + uN, P = vertex_err + edge_err + u(W + N):
 //   σ: −max_t h moves by at most vertex_err + edge_err + radius_err under
-//     the inputs' errors (h(t) does, uniformly), and by u(|w̃|₁ + |ẽ|₁) for
-//     the roundings of w̃ = fl(V − a), ẽ = fl(b − a) taken as moves of V and
-//     b; on w̃, ẽ: η̃, τ̃ within 2u|w̃|₁ + 6u(·) (a γ₂ product, a quotient by
-//     hyp, λ = 4u), κ̃ within 6uκ, q̃ = √((1 − κ̃)(1 + κ̃)) within
-//     6uκ²/q + 3u, the products and differences 2u each;
-//   m: u, n turn by ≤ Δ_u = 2·edge_err/ℓ_lo (+2(λ + u) for ũ = ẽ/ℓ̃), κ moves
-//     by ≤ Δκ = (2·radius_err + 3u·dr + 2κ·edge_err)/ℓ_lo, q by κΔκ/q:
-//     |Δm| ≤ (1 + κ/q)Δκ + (κ + q)Δ_u + roundings;
-//   centre: vertex_err + |Δμ|(1 + E_m) + μE_m + u|p̃|₁, μ = (ε_v + σ)/2.
-bool tangent(const Oriented& o, ContactVertex& cv) noexcept {
-  const Taper& k = o.k;
-  if (!(o.len > 0.0) || !(o.kap < 0.5)) return false;
-  const double L = o.len;
-  const Vec2 w = k.v - k.a;
-  const double cr = cross(k.e, w);
-  const Vec2 uu{k.e.x / L, k.e.y / L};
-  const Vec2 nv = cr >= 0.0 ? Vec2{-uu.y, uu.x} : Vec2{uu.y, -uu.x};  // towards V
-  const double tau = dot(w, k.e) / L;
-  const double eta = o.eta;
-  const double kap = o.kap;
-  const double q = std::sqrt((1.0 - kap) * (1.0 + kap));
-  const double sigma = (q * eta - kap * tau) - k.ra;
+//     the inputs' errors (h(t) does, uniformly), and by u(W + N) for the
+//     roundings of w̃, ẽ taken as moves of V and b; on w̃, ẽ: η̃, τ̃ within
+//     2uW + 6u(·) (a γ₂ product, a quotient by hyp, λ = 4u), κ̃ within 6uk,
+//     q̃ = √((1 − κ̃)(1 + κ̃)) within 6uk²/q + 3u, the products and
+//     differences 2u each:
+//       E_σ = P + radius_err + u(4W + 12η + 12|τ| + 6ηk²/q + 2|σ| + 2r_a);
+//   m: u, n turn by ≤ Δ_u = 2g/ℓ_lo + 2(λ + u) (ũ = ẽ/ℓ̃), κ moves by
+//     ≤ Δκ = (2·radius_err + 3u|Δr| + 2kg)/ℓ_lo + 6uk, q by kΔκ/q:
+//       E_m = (1 + k/q)Δκ + (k + q)Δ_u + 6u(k + q + 1);
+//   t*ℓ = τ + κη/q: with P_m = P + WΔ_u the moves of V and a (and of the
+//     direction, |w|Δ_u), (1 + k/q)P_m + Δκ(η/q)(1 + k²/q²) +
+//     12u(|τ| + kη/q) + 4uW;  η/q: (P_m + WΔ_u)/q + ηkΔκ/q³ + 6uη/q;
+//   centre: vertex_err + E_μ(1 + E_m) + μE_m + 2u(μ|m̃|₁ + |p̃|₁).
+// Majorized, with k < 1/2 (checked): q̃ > 0.866 (1/q̃ < 1.15471, k/q̃ <
+// 0.57736, k²/q̃² < 0.33335, 1/q̃³ < 1.5397), k̃² + q̃² ≤ 1 + 5u (so k + q̃ <
+// 1.41422), and on the rounded vectors η̃ ≤ (1 + 6u)W, η̃ + |τ̃| ≤
+// (1 + 6u)·|ẽ|₁W/|ẽ| ≤ 1.41422W, √(τ̃² + η̃²) ≤ (1 + 6u)|w̃| (the γ₂ errors
+// of the cross and dot products are ≤ γ₂|ẽ||w̃| each, (ẽ×w̃)² + (ẽ·w̃)² =
+// |ẽ|²|w̃|²), |m̃|₁ ≤ 2(1 + 9u):
+//   E_σ ≤ P + radius_err + u(23W + 2|σ| + 2r_a)
+//     (4W + 12·1.41422W + 6·0.25·1.15471(1 + 6u)W = 22.70W);
+//   Δκ ≤ (2·radius_err + 3u|Δr| + 2kg)/ℓ_lo + 3u (6uk < 3u);
+//   E_m ≤ (1 + k/q)Δκ + (k + q)Δ_u + 14.49u (6u·2.41422) and 2u|m̃|₁ ≤
+//     4.0001u, so with E'_m = (1 + k/q)Δκ + (k + q)Δ_u + 20u the centre's
+//     bound is ≤ vertex_err + E_μ + (μ + E_μ)E'_m + 2u|p̃|₁ (μ > 0);
+//   t*ℓ: 1.57736(P + WΔ_u) + 1.5397WΔκ + 12u·1.15471(1 + 6u)W + 4uW, and
+//   η/q: 1.15471(P + 2WΔ_u) + 0.76985WΔκ + 6.93uW, both ≤
+//     E_t = 1.6P + W(2.32Δ_u + 1.55Δκ + 18u)
+//     (|τ̃| + 0.57736η̃ ≤ √(1 + 0.33335)·√(τ̃² + η̃²) ≤ 1.15471(1 + 6u)W).
+// Every bound is a sum of non-negative terms, at most 12 roundings deep,
+// rounded up by eup() (E'_m inside E_p's).
+bool tangent(const VertexRegion& rg, const Foot& f, double s, ContactVertex& cv) noexcept {
+  const double L = f.len;
+  if (!(L > 0.0)) return false;
+  const double dr = rg.eps_b - rg.eps_a;
+  const double kap = dr / L;
+  const double ka = std::fabs(kap);
+  if (!(ka < 0.5)) return false;
+  const Vec2 w = f.r;
+  const Vec2 uu{f.e.x / L, f.e.y / L};
+  const Vec2 nv = s <= 0.0 ? Vec2{-uu.y, uu.x} : Vec2{uu.y, -uu.x};  // towards V
+  const double tau = f.re / L;
+  const double eta = std::fabs(s);
+  const double ra = rg.eps_a;
+  const double q = std::sqrt((1.0 - ka) * (1.0 + ka));
+  const double sigma = (q * eta - kap * tau) - ra;
   const double nw = std::fabs(w.x) + std::fabs(w.y);
-  const double ne = std::fabs(k.e.x) + std::fabs(k.e.y);
-  const double l_lo = L * (1.0 - kLam) - 2.0 * k.edge_err - u * ne;
+  const double ne = std::fabs(f.e.x) + std::fabs(f.e.y);
+  const double g = rg.edge_err + u * ne;
+  const double l_lo = L * (1.0 - kLam) - 2.0 * g;
   if (!(l_lo > 0.0)) return false;
-  const double e_sigma = eup(k.vertex_err + k.edge_err + k.radius_err + u * (nw + ne) +
-                             u * (4.0 * nw + 12.0 * eta + 12.0 * std::fabs(tau) +
-                                  6.0 * eta * kap * kap / q + 2.0 * std::fabs(sigma) + 2.0 * k.ra));
-  const double d_u = eup(2.0 * (k.edge_err + u * ne) / l_lo + 2.0 * (kLam + u));
+  const double P = rg.vertex_err + rg.edge_err + u * (nw + ne);
+  const double e_sigma =
+      eup(P + rg.radius_err + u * (23.0 * nw + 2.0 * std::fabs(sigma) + 2.0 * ra));
+  const double d_u = eup(2.0 * g / l_lo + 10.0 * u);
   const double d_kap =
-      eup((2.0 * k.radius_err + 3.0 * u * k.dr + 2.0 * kap * (k.edge_err + u * ne)) / l_lo +
-          6.0 * u * kap);
-  const double e_m = eup((1.0 + kap / q) * d_kap + (kap + q) * d_u + 6.0 * u * (kap + q + 1.0));
-  // t* = (τ + κη/q)/ℓ ∈ (0, 1): the perturbation of τ + κη/q by the moves
-  // of V, a (P) and of the direction (|w|Δ_u), of κ and q, and roundings.
-  const double pm = k.vertex_err + k.edge_err + u * (nw + ne) + nw * d_u;
-  const double ts = tau + kap * eta / q;
-  const double e_ts = eup(pm * (1.0 + kap / q) + d_kap * (eta / q) * (1.0 + kap * kap / (q * q)) +
-                          12.0 * u * (std::fabs(tau) + kap * eta / q) + 4.0 * u * nw);
-  if (!(ts - e_ts > 0.0 && ts + e_ts < l_lo)) return false;
-  const double ev = k.ev;
-  const double mu = 0.5 * (ev + sigma);
-  const double e_mu = eup(0.5 * (e_sigma + u * std::fabs(ev + sigma)));
-  // Neither cap: 0 < μ < η/q.
+      eup((2.0 * rg.radius_err + 3.0 * u * std::fabs(dr) + 2.0 * ka * g) / l_lo + 3.0 * u);
+  const double kq = ka / q;
+  const double e_m = (1.0 + kq) * d_kap + (ka + q) * d_u + 20.0 * u;
+  const double e_t = eup(1.6 * P + nw * (2.32 * d_u + 1.55 * d_kap + 18.0 * u));
   const double dstar = eta / q;
-  const double e_dstar =
-      eup((pm + nw * d_u) / q + eta * kap * d_kap / (q * q * q) + 6.0 * u * dstar);
-  if (!(mu - e_mu > 0.0 && mu + e_mu < dstar - e_dstar)) return false;
+  const double ts = tau + kap * dstar;
+  if (!(ts - e_t > 0.0 && ts + e_t < l_lo)) return false;
+  const double ev = rg.eps_v;
+  const double sum = ev + sigma;
+  const double mu = 0.5 * sum;
+  const double e_mu = eup(0.5 * (e_sigma + u * std::fabs(sum)));
+  if (!(mu - e_mu > 0.0 && mu + e_mu < dstar - e_t)) return false;
   const Vec2 m{-kap * uu.x + q * nv.x, -kap * uu.y + q * nv.y};
-  const Vec2 p{k.v.x - mu * m.x, k.v.y - mu * m.y};
+  const Vec2 p{rg.vertex.x - mu * m.x, rg.vertex.y - mu * m.y};
   const double e_p =
-      eup(k.vertex_err + e_mu * (1.0 + e_m) + mu * e_m +
-          2.0 * u * (mu * (std::fabs(m.x) + std::fabs(m.y)) + std::fabs(p.x) + std::fabs(p.y)));
+      eup(rg.vertex_err + e_mu + (mu + e_mu) * e_m + 2.0 * u * (std::fabs(p.x) + std::fabs(p.y)));
   cv.estimate = {p, e_p};
   cv.radius = {0.5 * (ev - sigma), eup(0.5 * (e_sigma + u * std::fabs(ev - sigma)))};
   cv.estimate_case = EstimateCase::between;
@@ -658,10 +703,9 @@ bool at_end(const Oriented& o, const At& x, ContactVertex& cv) noexcept {
 // (compute() on rg, eps_e = max), which also gives the fallback's upper
 // bound of r*.
 void taper(const VertexRegion& rg, ContactVertex& cv) noexcept {
+  // (The common case, between with t* inside (0, 1), is tangent()'s, tried
+  // by the caller first.)
   const Oriented o = orient(rg, rg.vertex, rg.vertex_err);
-  // The common case first: between with t* inside (0, 1), from the tangent
-  // line (it certifies that neither cap binds).
-  if (o.th > 0.0 && o.th < 1.0 && tangent(o, cv)) return;
   const Taper& k = o.k;
   const double ev = k.ev;
   const At xh = at(k, o.th);
@@ -779,7 +823,6 @@ ContactVertex contact_vertex(const VertexRegion& rg) noexcept {
   ContactVertex cv;
   if (is_tapered(rg)) {
     compute<false>(rg, cv);
-    taper(rg, cv);
   } else {
     compute(rg, cv);
   }
@@ -839,7 +882,6 @@ void contact_vertex_observed(const ObservedContact& o, ContactVertex& out, doubl
   rg.eps_b = eps_b;
   rg.radius_err = radius_err;
   compute<false>(rg, out);
-  taper(rg, out);
 }
 
 }  // namespace detail

@@ -186,3 +186,44 @@ TEST_CASE("taper: a point outside the hull but inside the larger stadium is outs
   r.tapered = false;
   CHECK(contains(r, {0.0, 1.5}) == Membership::inside);
 }
+
+TEST_CASE("taper: an interior tangent maximum is certified to order u with either end the smaller",
+          "[vertex][sensing][taper]") {
+  // a = (0, 0), b = (1, 0), V = (0.4, 0.3), ε_v = 0.2, radii 0.1 and 0.15:
+  // t* ≈ 0.415 (or ≈ 0.585 mirrored) inside (0, 1), μ = (ε_v + σ)/2 ≈ 0.19 <
+  // D(t*) ≈ 0.3, so between, by the tangent line, whichever end has the
+  // smaller radius. Moved rigidly and scaled: the certificate's bounds are of
+  // order u·scale (the concavity certificate's would be of order √u), and the
+  // estimate and radius agree with the definition's.
+  std::mt19937_64 g(29);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    const double sc = std::ldexp(1.0, static_cast<int>(g() % 16) - 8);
+    const double ang = M_PI * u(g);
+    const Vec2 o{sc * u(g), sc * u(g)};
+    const auto place = [&](double x, double y) {
+      return Vec2{o.x + sc * (std::cos(ang) * x - std::sin(ang) * y),
+                  o.y + sc * (std::sin(ang) * x + std::cos(ang) * y)};
+    };
+    VertexRegion r;
+    r.a = place(0.0, 0.0);
+    r.b = place(1.0, 0.0);
+    r.vertex = place(0.4, (i % 4 < 2 ? 0.3 : -0.3));
+    r.eps_v = 0.2 * sc;
+    r.eps_a = (i % 2 ? 0.15 : 0.1) * sc;
+    r.eps_b = (i % 2 ? 0.1 : 0.15) * sc;
+    r.eps_e = 0.15 * sc;
+    r.tapered = true;
+    const ContactVertex cv = contact_vertex(r);
+    CHECK(cv.estimate_case == EstimateCase::between);
+    CHECK(cv.kind == RegionKind::nonempty);
+    CHECK(cv.estimate.err < 1e-13 * sc);
+    CHECK(cv.radius.err < 1e-13 * sc);
+    const Ref x = ld_of(r).solve();
+    const ld s = slack(r);
+    CHECK(std::fabs(static_cast<ld>(cv.radius.value) - x.r) <= static_cast<ld>(cv.radius.err) + s);
+    CHECK(std::hypot(static_cast<ld>(cv.estimate.p.x) - x.x,
+                     static_cast<ld>(cv.estimate.p.y) - x.y) <=
+          static_cast<ld>(cv.estimate.err) + s);
+  }
+}
