@@ -20,7 +20,7 @@
 // only between the window ends ±β_max themselves, which carry a tag.
 #include <vector>
 
-#include "beta_range.hpp"
+#include "contact_edge_internal.hpp"
 #include "gur/exact/sensing.hpp"
 
 namespace gur::exact {

@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "numeric.hpp"
-#include "observation.hpp"
+#include "uncertainty_internal.hpp"
 
 namespace gur::exact {
 inline namespace online {

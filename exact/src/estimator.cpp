@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "beta_range.hpp"
+#include "contact_edge_internal.hpp"
 #include "numeric.hpp"
-#include "observation.hpp"
+#include "uncertainty_internal.hpp"
 
 namespace gur::exact {
 inline namespace online {

@@ -4,7 +4,7 @@
 // docs/float-uncertainty.md, "The tapered stadium", the proofs).
 #include "gur/exact/sensing.hpp"
 #include "numeric.hpp"
-#include "observation.hpp"
+#include "uncertainty_internal.hpp"
 
 namespace gur::exact {
 inline namespace online {

@@ -8,7 +8,7 @@
 #include "gur/exact/beta_max.hpp"
 #include "gur/exact/contact_vertex.hpp"
 #include "gur/exact/uncertainty.hpp"
-#include "observation.hpp"
+#include "uncertainty_internal.hpp"
 
 namespace gur::exact {
 inline namespace online {

@@ -7,7 +7,7 @@
 
 #include "gur/exact/contact_edge.hpp"
 #include "numeric.hpp"
-#include "observation.hpp"
+#include "uncertainty_internal.hpp"
 
 namespace gur::exact {
 inline namespace online {

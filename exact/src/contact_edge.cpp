@@ -1,7 +1,7 @@
 // R_β (17)–(28) from the definition: the exact set of deviations β such that
 // a line of orientation (nominal + β) meets the three disks of every
 // observation, with |β| ≤ β_max. See contact_edge.hpp for the method.
-#include "beta_range.hpp"
+#include "contact_edge_internal.hpp"
 
 #include <CGAL/CORE_Expr.h>
 
