@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "beta_max_internal.hpp"
 #include "gur/exact/contact_edge.hpp"
 #include "numeric.hpp"
 #include "uncertainty_internal.hpp"
@@ -104,6 +105,14 @@ class RangeState {
 /// The pair constraint of (end, V) for the disk radii summing to rho, at φ_o
 /// (enclosures widened for the vertex displacement η).
 PairBound pair_bound(const Obs& o, const Q2& end, const Q& rho, mpfr_prec_t p);
+
+/// The estimated edge (29)–(30) of an observation, as intervals: the normal
+/// ψ + β_e and the offset through the vertex estimate (vx, vy) in {W}.
+struct EstimatedEdgeIv {
+  Ival psi_W, d_W, psi_T, d_T;
+  explicit EstimatedEdgeIv(mpfr_prec_t p) : psi_W(p), d_W(p), psi_T(p), d_T(p) {}
+};
+EstimatedEdgeIv estimated_edge_iv(const Obs& o, const Ival& beta_e, const Ival& vx, const Ival& vy);
 
 }  // namespace detail
 }  // namespace online

@@ -1,7 +1,14 @@
-// Type-A's reduced region under a sensing tolerance (SPEC §6) in the exact
-// reference: V_v ∩ conv(D(V_a, ε_a) ∪ D(V_b, ε_b)), its emptiness and its
-// maximum inscribed circle, as MPFI enclosures (sensing.hpp has the method;
-// docs/float-uncertainty.md, "The tapered stadium", the proofs).
+// The contact vertex (12)–(16) in the exact reference, from the definitions
+// of SPEC §3 (the derivation is in the public header contact_vertex.hpp and
+// in docs/exact-reference.md); then type-A's reduced region under a sensing
+// tolerance (SPEC §6): V_v ∩ conv(D(V_a, ε_a) ∪ D(V_b, ε_b)), its emptiness and
+// its maximum inscribed circle, as MPFI enclosures (sensing.hpp has the
+// method; docs/float-uncertainty.md, "The tapered stadium", the proofs).
+#include "gur/exact/contact_vertex.hpp"
+
+#include <cmath>
+
+#include "contact_vertex_internal.hpp"
 #include "gur/exact/sensing.hpp"
 #include "numeric.hpp"
 #include "uncertainty_internal.hpp"
@@ -9,7 +16,240 @@
 namespace gur::exact {
 inline namespace online {
 
+const char* to_string(RegionKind k) noexcept {
+  switch (k) {
+    case RegionKind::empty:
+      return "empty";
+    case RegionKind::single_point:
+      return "single_point";
+    case RegionKind::nonempty:
+      return "nonempty";
+  }
+  return "empty";
+}
+
+const char* to_string(EstimateCase k) noexcept {
+  switch (k) {
+    case EstimateCase::at_vertex:
+      return "at_vertex";
+    case EstimateCase::on_edge:
+      return "on_edge";
+    case EstimateCase::between:
+      return "between";
+  }
+  return "between";
+}
+
 using namespace detail;
+
+// ---------------------------------------------------------------------------
+// The contact vertex
+// ---------------------------------------------------------------------------
+
+namespace detail {
+namespace {
+
+// The point of the segment [a, b] nearest p (p ∈ Q(√k)²), exactly.
+QS2 nearest_on_segment(const Q2& a, const Q2& b, const QS2& p) {
+  const Q2 e = b - a;
+  const Q ee = norm2(e);
+  QS lambda = (Q(1) / ee) * dot(p - a, e);
+  if (sign(lambda) < 0) lambda = qs(Q(0));
+  if (compare(lambda, qs(Q(1))) > 0) lambda = qs(Q(1));
+  return {qs(a.x) + e.x * lambda, qs(a.y) + e.y * lambda};
+}
+
+QS2 sub(const QS2& u, const QS2& v) { return {u.x - v.x, u.y - v.y}; }
+
+const QS& min_qs(const QS& x, const QS& y) { return compare(x, y) <= 0 ? x : y; }
+
+}  // namespace
+
+VertexExact vertex_exact(const Obs& o, unsigned bits) {
+  VertexExact result;
+  ContactVertex& out = result.out;
+  out.input = o.input;
+  if (o.input != InputStatus::ok) return result;
+  const fast::Config& c_o = o.c_o;
+  const mpfr_prec_t p = o.prec;
+  out.orientation = orientation(c_o.phi, bits);
+  const Q2 e = o.b - o.a;
+  const Q ee = norm2(e);
+  const Q lambda = dot(o.v - o.a, e) / ee;
+  const Q lc = lambda < Q(0) ? Q(0) : (lambda > Q(1) ? Q(1) : lambda);
+  const Q2 q = o.a + lc * e;   // nearest point of the segment, rational
+  const Q k = norm2(o.v - q);  // D²
+  const Q& ev = o.eps_v;
+  const Q& ee_ = o.eps_e;
+  const Q sum = ev + ee_;
+  const Q diff = ev - ee_;
+  out.beyond_end = lambda < Q(0) || lambda > Q(1);
+
+  if (k > sum * sum) {
+    out.kind = RegionKind::empty;
+  } else if (k == sum * sum || sign(ev) == 0) {
+    out.kind = RegionKind::single_point;
+  } else {
+    out.kind = RegionKind::nonempty;
+  }
+
+  const QS D = qs(Q(0), Q(1), k);
+  QS2 centre;
+  QS radius;
+  const QS2 v = to_qs2(o.v);
+  const QS2 qq = to_qs2(q);
+  if (sign(diff) <= 0 && k <= diff * diff) {
+    out.estimate_case = EstimateCase::at_vertex;
+    centre = v;
+    radius = qs(ev);
+  } else if (sign(diff) >= 0 && k <= diff * diff) {
+    out.estimate_case = EstimateCase::on_edge;
+    centre = qq;
+    radius = qs(ee_);
+  } else {
+    // D > |ε_v − ε_e| ≥ 0: centre (V + q)/2 + (ε_v − ε_e)(q − V)/(2D).
+    out.estimate_case = EstimateCase::between;
+    const Q2 mid = Q(1, 2) * (o.v + q);
+    const Q2 dir = q - o.v;
+    const Q f_ = diff / (Q(2) * k);  // (ε_v − ε_e)/(2D) = f_·√k·… with 1/D = √k/k
+    centre = {qs(mid.x, f_ * dir.x, k), qs(mid.y, f_ * dir.y, k)};
+    radius = qs(sum / Q(2), Q(-1, 2), k);
+  }
+
+  // The certificate, exactly (only meaningful when the region is not empty).
+  if (out.kind != RegionKind::empty) {
+    const QS ev_r = qs(ev) - radius;
+    const QS ee_r = qs(ee_) - radius;
+    const bool nonneg = sign(radius) >= 0 && sign(ev_r) >= 0 && sign(ee_r) >= 0;
+    const QS2 cv = sub(centre, v);
+    const bool in_disk = compare(norm2(cv), ev_r * ev_r) <= 0;
+    const QS2 near = nearest_on_segment(o.a, o.b, centre);
+    const QS2 cn = sub(centre, near);
+    const bool in_stadium = compare(norm2(cn), ee_r * ee_r) <= 0;
+    const QS dual = min_qs(min_qs(qs(ev), qs(ee_)), qs(sum / Q(2)) - qs(Q(1, 2)) * D);
+    const bool optimal = compare(radius, dual) == 0;
+    const bool nearest =
+        out.estimate_case != EstimateCase::on_edge || k <= diff * diff;  // q ∈ the chord
+    out.certified = nonneg && in_disk && in_stadium && optimal && nearest;
+  }
+
+  // Enclosures at φ_o. Let η bound V's displacement (own frame).
+  //  D, s and r* are 1-Lipschitz in V (r*: a disk of radius r in the region
+  //  for V gives one of radius r − η for V', see contact_vertex.hpp).
+  //  The centre: V and q are 1-Lipschitz; between, the centre is
+  //  (V + q)/2 + ((ε_v − ε_e)/2)·û, û = (q − V)/D, and |dû| ≤ |d(q − V)|/D ≤
+  //  |dV|/D. Along the path from V(φ_t) to V(φ_o) D ≥ D_t − η, so the centre
+  //  moves by at most η + |ε_v − ε_e|·η/D_t when D_t > 2η; otherwise by at
+  //  most η + |ε_v − ε_e| when |ε_v − ε_e| < 3η (û turns at most by 2) and η
+  //  when |ε_v − ε_e| ≥ 3η (then D stays ≤ |ε_v − ε_e| on the whole path: the
+  //  centre is V or q there). The pieces join continuously.
+  const Ival& eta = o.eta;
+  const Ival Dv = sqrt(Ival(k, p));
+  out.distance = to_enclosure(widen(Dv, eta));
+  const Q cr = cross(e, o.v - o.a);  // e × (V − a) = −n·(V − a)·|e| with n = perp_cw(ê)
+  const Ival s_iv = widen(-Ival(cr, p) / sqrt(Ival(ee, p)), eta);
+  out.offset = to_enclosure(s_iv);
+  out.radius = to_enclosure(widen(Ival(radius, p), eta));
+  {
+    const Ival evi(ev, p), eei(ee_, p), zero(Q(0), p);
+    const Ival w = min(s_iv + evi, eei) - max(s_iv - evi, -eei);
+    out.normal_width = to_enclosure(max(zero, w));
+  }
+  const Q adiff = diff < Q(0) ? -diff : diff;
+  Ival wc = eta;
+  if (!o.rot.exact) {
+    const Ival two_eta = Ival(Q(2), p) * eta;
+    if ((Dv - two_eta).positive()) {
+      wc = eta + upper(Ival(adiff, p) * eta / Dv);
+    } else if ((Ival(adiff, p) - Ival(Q(3), p) * eta).negative() ||
+               (Ival(adiff, p) - Ival(Q(3), p) * eta).has_zero()) {
+      wc = eta + Ival(adiff, p);
+    }
+  }
+  const Ival delta = o.rot.delta;
+  const QS2 centre_W = own_to_W(o, centre);
+  const QS2 centre_T = own_to_T(o, centre);
+  // In the other frame the rotation adds |centre_T|·δ (|centre_W − c| = |centre_T|).
+  const Ival extra = upper(sqrt(Ival(norm2(centre_T), p)) * delta);
+  const Ival w_W = o.type == fast::ContactType::B ? wc : upper(wc + extra);
+  const Ival w_T = o.type == fast::ContactType::A ? wc : upper(wc + extra);
+  out.estimate = box(centre_W, w_W, p);
+  const IvalPoint t = ival_box(centre_T, w_T, p);
+  out.estimate_T = {to_enclosure(t.x), to_enclosure(t.y)};
+  const Ival h = sqrt(sqr(t.x) + sqr(t.y));
+  out.h = to_enclosure(h);
+  if (h.positive()) {
+    out.gamma = to_enclosure(atan2(t.y, t.x));
+  } else {
+    out.gamma = to_enclosure(join(-pi(p), pi(p)));
+  }
+  out.estimate_x = str(centre_W.x);
+  out.estimate_y = str(centre_W.y);
+  out.radius_exact = str(radius);
+
+  // Whether the decisions hold at φ_o: each margin beyond η.
+  if (o.rot.exact) {
+    out.decided_at_phi = true;
+  } else {
+    auto clear = [&](const Ival& margin) { return (abs(margin) - eta).positive(); };
+    bool ok = clear(Dv - Ival(sum, p));
+    if (sign(ev) != 0) ok = ok && true;
+    ok = ok && (k == Q(0) ? sign(adiff) != 0 && clear(Ival(adiff, p)) : clear(Dv - Ival(adiff, p)));
+    // beyond_end: the projection's distance from the normals through the ends.
+    const Ival l_iv = sqrt(Ival(ee, p));
+    const Ival proj = Ival(dot(o.v - o.a, e), p) / l_iv;  // along ê from a
+    ok = ok && clear(proj) && clear(proj - l_iv);
+    out.decided_at_phi = ok;
+  }
+  result.centre_own = centre;
+  result.radius = radius;
+  return result;
+}
+
+}  // namespace detail
+
+ContactVertex contact_vertex(const fast::ContactFeatures& f, const fast::Config& c_o,
+                             unsigned bits) {
+  return vertex_exact(place(f, c_o, bits), bits).out;
+}
+
+RegionMembership region_contains(const fast::ContactFeatures& f, const fast::Config& c_o,
+                                 fast::Vec2 pt, unsigned bits) {
+  RegionMembership out;
+  const Obs o = place(f, c_o, bits);
+  out.input = o.input;
+  if (o.input != InputStatus::ok) return out;
+  if (!std::isfinite(pt.x) || !std::isfinite(pt.y)) {
+    out.input = InputStatus::not_finite;
+    return out;
+  }
+  const mpfr_prec_t p = o.prec;
+  const Q2 pw{to_q(pt.x), to_q(pt.y)};
+  const Q2 po = o.type == fast::ContactType::B ? pw : rotate_inverse(o.rot, pw - o.c);
+  const Q2 e = o.b - o.a;
+  const Q ee = norm2(e);
+  Q lambda = dot(po - o.a, e) / ee;
+  if (lambda < Q(0)) lambda = Q(0);
+  if (lambda > Q(1)) lambda = Q(1);
+  const Q dist2 = norm2(po - (o.a + lambda * e));
+  const Q vd2 = norm2(po - o.v);
+  out.inside = vd2 <= o.eps_v * o.eps_v && dist2 <= o.eps_e * o.eps_e;
+  const Ival m1 = Ival(o.eps_v, p) - sqrt(Ival(vd2, p));
+  const Ival m2 = Ival(o.eps_e, p) - sqrt(Ival(dist2, p));
+  // At φ_o: V moves by η; for type-A p's own-frame image moves by |p − c|·δ.
+  Ival w = o.eta;
+  if (o.type == fast::ContactType::A) {
+    w = upper(w + sqrt(Ival(norm2(pw - o.c), p)) * o.rot.delta);
+  }
+  const Ival margin = widen(min(m1, m2), w);
+  out.margin = to_enclosure(margin);
+  out.decided_at_phi = o.rot.exact || margin.positive() || margin.negative();
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+// Under a sensing tolerance: type-A's tapered region
+// ---------------------------------------------------------------------------
 
 namespace {
 

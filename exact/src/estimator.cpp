@@ -1,6 +1,6 @@
-// The estimated edge (29)–(30) and the exact estimator (estimator.hpp), with
-// the exact check (at φ_t, in Q(√k)) that the modified C-face of an observed
-// contact passes through the observed position.
+// The exact estimator (estimator.hpp), with the exact check (at φ_t, in
+// Q(√k)) that the modified C-face of an observed contact passes through the
+// observed position.
 #include "gur/exact/estimator.hpp"
 
 #include <optional>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "contact_edge_internal.hpp"
+#include "contact_vertex_internal.hpp"
 #include "numeric.hpp"
 #include "uncertainty_internal.hpp"
 
@@ -30,43 +31,6 @@ const char* to_string(EstimatorStatus s) noexcept {
 
 namespace detail {
 namespace {
-
-// ---------------------------------------------------------------------------
-// (29)–(30) by interval arithmetic
-// ---------------------------------------------------------------------------
-
-struct EdgeIv {
-  Ival psi_W, d_W, psi_T, d_T;
-  explicit EdgeIv(mpfr_prec_t p) : psi_W(p), d_W(p), psi_T(p), d_T(p) {}
-};
-
-EdgeIv estimated_edge_iv(const Obs& o, const Ival& beta_e, const Ival& vx, const Ival& vy) {
-  const mpfr_prec_t p = o.prec;
-  EdgeIv out(p);
-  const Q2 N = perp_cw(o.b - o.a);
-  const Ival psi_own = atan2(Ival(N.y, p), Ival(N.x, p));
-  const Ival shift = Ival::of_double(o.c_o.phi, p) + pi(p);
-  Ival psi_W(p), psi_T(p);
-  if (o.type == fast::ContactType::B) {
-    psi_W = psi_own;
-    psi_T = psi_own - shift;  // (2) ψ_W = ψ_T + φ_o + π
-  } else {
-    psi_T = psi_own;
-    psi_W = psi_own + shift;
-  }
-  out.psi_W = reduce_angle(psi_W + beta_e);
-  out.psi_T = reduce_angle(psi_T + beta_e);
-  // The vertex estimate in {T}: R(φ_o)ᵀ(V_e − (x_o, y_o)) at the double φ_o.
-  const Ival& c = o.rot.cos_phi;
-  const Ival& s = o.rot.sin_phi;
-  const Ival dx = vx - Ival(o.c.x, p);
-  const Ival dy = vy - Ival(o.c.y, p);
-  const Ival tx = c * dx + s * dy;
-  const Ival ty = -(s * dx) + c * dy;
-  out.d_W = cos(out.psi_W) * vx + sin(out.psi_W) * vy;  // (29)
-  out.d_T = cos(out.psi_T) * tx + sin(out.psi_T) * ty;  // (30), the vertex in {T}
-  return out;
-}
 
 // ---------------------------------------------------------------------------
 // The exact check
@@ -102,24 +66,6 @@ bool passes_through(const Obs& o, const QS2& centre_own) {
 }  // namespace detail
 
 using namespace detail;
-
-EstimatedEdge estimated_edge(const fast::ContactFeatures& f, const fast::Config& c_o,
-                             const Enclosure& beta_e, const EnclosedPoint& vertex_estimate_W,
-                             unsigned bits) {
-  EstimatedEdge out;
-  const Obs o = place(f, c_o, bits);
-  out.input = o.input;
-  if (o.input != InputStatus::ok) return out;
-  const mpfr_prec_t p = o.prec;
-  const EdgeIv e =
-      estimated_edge_iv(o, of_enclosure(beta_e, p), of_enclosure(vertex_estimate_W.x, p),
-                        of_enclosure(vertex_estimate_W.y, p));
-  out.psi_W = to_enclosure(e.psi_W);
-  out.d_W = to_enclosure(e.d_W);
-  out.psi_T = to_enclosure(e.psi_T);
-  out.d_T = to_enclosure(e.d_T);
-  return out;
-}
 
 // ---------------------------------------------------------------------------
 // ContactEstimator
@@ -211,7 +157,7 @@ Evaluation evaluate_with(const fast::ContactFeatures& f, unsigned bits, mpfr_pre
   EstimatorState& st = step.state;
   st.observations = current.observations + 1;
   st.beta_e = st.beta_range.beta_e;
-  const EdgeIv e =
+  const EstimatedEdgeIv e =
       estimated_edge_iv(o, of_enclosure(st.beta_e, p), of_enclosure(ve.out.estimate.x, p),
                         of_enclosure(ve.out.estimate.y, p));
   st.edge.input = InputStatus::ok;

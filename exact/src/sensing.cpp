@@ -1,4 +1,5 @@
-// The sensing tolerance in the exact reference (sensing.hpp).
+// The sensing tolerance in the exact reference (sensing.hpp): the grown radii
+// and the grown features.
 #include "gur/exact/sensing.hpp"
 
 #include "numeric.hpp"
@@ -24,6 +25,19 @@ fast::ContactFeatures sensed_features(const fast::ContactFeatures& f,
   fast::ContactFeatures g = f;
   g.vertex.eps = sensed_radius(f.vertex.eps, f.vertex.p, s, bits).hi;
   return g;
+}
+
+SensedEdge sensed_edge(const fast::ContactFeatures& f, const fast::SensingTolerance& s,
+                       unsigned bits) {
+  SensedEdge out;
+  out.f = f;
+  out.eps_a = out.eps_b = f.edge.eps;
+  if (f.type != fast::ContactType::A || fast::is_zero(s)) return out;
+  out.active = true;
+  out.eps_a = sensed_radius(f.edge.eps, f.edge.a, s, bits).hi;
+  out.eps_b = sensed_radius(f.edge.eps, f.edge.b, s, bits).hi;
+  out.delta_phi = s.delta_phi;
+  return out;
 }
 
 }  // namespace online

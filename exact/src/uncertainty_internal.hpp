@@ -1,9 +1,7 @@
 // Private to gur::exact: one observation placed exactly, in the edge's own
-// frame, and the exact β_max data the contact-edge code needs.
+// frame (uncertainty.cpp).
 #pragma once
 
-#include "gur/exact/beta_max.hpp"
-#include "gur/exact/contact_vertex.hpp"
 #include "gur/exact/numbers.hpp"
 #include "gur/fast/task.hpp"
 #include "numeric.hpp"
@@ -56,35 +54,6 @@ IvalPoint ival_box(const QS2& p, const Ival& radius, mpfr_prec_t prec);
 /// An angle interval shifted by a multiple of 2π so that its midpoint lies
 /// in [−π, π] (an end may pass ±π: the angle is in it modulo 2π).
 Ival reduce_angle(const Ival& x);
-
-/// β_max, exactly, as the contact-edge code needs it.
-struct BetaMaxData {
-  InputStatus input = InputStatus::ok;
-  BetaMaxCase kind = BetaMaxCase::tangent;
-  Q m;                ///< l₀²
-  Q2 e;               ///< the edge vector b − a (own frame)
-  QS C;               ///< l₀·cos β_max, exactly
-  QS S2;              ///< l₀²·sin² β_max = m − C² ≥ 0
-  QS cosv;            ///< cos β_max
-  bool zero = false;  ///< β_max = 0 (ε_e = 0)
-  bool pi = false;    ///< β_max = π (unbounded)
-  Ival value;
-  Ival tangent_margin;
-  Ival unbounded_margin;
-  bool certified = false;
-  BetaMaxData();
-};
-BetaMaxData beta_max_data(const Q2& a, const Q2& b, const Q& eps_e, const Q& eps_te,
-                          mpfr_prec_t prec);
-
-/// The contact vertex of a placed observation, with the exact centre (in the
-/// own frame) and radius at φ_t.
-struct VertexExact {
-  ContactVertex out;
-  QS2 centre_own;
-  QS radius;
-};
-VertexExact vertex_exact(const Obs& o, unsigned bits);
 
 }  // namespace detail
 }  // namespace online

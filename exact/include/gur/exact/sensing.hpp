@@ -5,6 +5,12 @@
 // (docs/certification.md §5: how the campaign certifies the float path under
 // δ against them), and type-A's R_β under δ (the per-endpoint grown disks and
 // the dilation by δ_φ).
+//
+// The definitions follow float/src's layout: the grown radii and features
+// (sensed_radius, sensed_features, sensed_edge) in exact/src/sensing.cpp,
+// the sensed R_β (edge_observation, beta_range, dilated_beta_range) in
+// exact/src/contact_edge.cpp and sensed_contact_vertex in
+// exact/src/contact_vertex.cpp, each beside the paper's case.
 #pragma once
 
 #include <span>
