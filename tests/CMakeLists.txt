@@ -54,6 +54,14 @@ endif()
 if(TARGET gur_sim)
   gur_add_suite(gur_sim_tests sim gur::sim gur::exact gur::fast)
 endif()
+# docs/equations.md names only what exists: every function, quantity and test
+# file of its table (tests/docs/check_equations.py, standard library only).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME "docs: equations.md names only what exists"
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_equations.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties("docs: equations.md names only what exists" PROPERTIES LABELS docs)
+
 if(TARGET gur)
   add_subdirectory(cli)
   add_subdirectory(adversarial)
