@@ -27,18 +27,20 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "format.hpp"
 #include "gur/compare/campaign.hpp"
 #include "gur/compare/crosscheck.hpp"
 #include "gur/compare/generators.hpp"
 #include "gur/compare/report_json.hpp"
 #include "gur/compare/slice_check.hpp"
+#include "gur/io/format.hpp"
 #include "gur/io/query.hpp"
 #include "gur/io/task_io.hpp"
 #include "options.hpp"
 #include "output.hpp"
 
 namespace gur::cli {
+
+using io::strf;
 
 namespace {
 
@@ -113,7 +115,7 @@ std::string write_reproducer(const std::string& out, const cmp::Case& c, const c
     << "replay the estimator part: gur certify --replay " << base << ".json\n"
     << "                           gur eval --input " << base << ".json\n\n";
   for (const cmp::Failure& f : r.failures) {
-    n << cmp::quantity_name(f.quantity);
+    n << cmp::to_string(f.quantity);
     if (f.step >= 0) n << " (observation " << f.step << ")";
     n << ": " << f.detail << '\n';
   }
@@ -131,7 +133,7 @@ std::string write_slice_reproducer(const std::string& out, const cmp::SliceCampa
                                    const cmp::SliceReport& r) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
-  const std::string kind(cmp::slice_case_kind_name(c.kind));
+  const std::string kind(cmp::to_string(c.kind));
   const std::string base = out + "/" + kind + "-" + std::to_string(c.index);
   for (const auto& [file, text] :
        {std::pair{base + ".json", cmp::slice_case_to_query(c) + '\n'},
@@ -161,7 +163,7 @@ int replay_slice_case(const std::string& path, const cmp::SliceCampaignCase& c) 
   const cmp::SliceCount t = r.total();
   std::cout << strf(
       "%s: %s%s%s: %llu checks, %llu certified, %llu uncertain, %llu violations: %s\n",
-      path.c_str(), std::string(cmp::slice_case_kind_name(c.kind)).c_str(),
+      path.c_str(), std::string(cmp::to_string(c.kind)).c_str(),
       c.kind == cmp::SliceCaseKind::slice ? " at t = " : "",
       c.kind == cmp::SliceCaseKind::slice ? c.t.str().c_str() : "",
       static_cast<unsigned long long>(t.checks), static_cast<unsigned long long>(t.certified),
@@ -174,7 +176,7 @@ int replay_slice_case(const std::string& path, const cmp::SliceCampaignCase& c) 
 void print_failures(std::ostream& os, const cmp::Case& c, const cmp::CaseResult& r) {
   for (const cmp::Failure& f : r.failures) {
     os << "  case " << c.index << " (" << (c.generator.empty() ? "query" : c.generator) << ") "
-       << cmp::quantity_name(f.quantity);
+       << cmp::to_string(f.quantity);
     if (f.step >= 0) os << " observation " << f.step;
     os << ": " << f.detail << '\n';
   }
@@ -293,7 +295,7 @@ int run_one(const CertifyOptions& o) {
   std::cout << "\nthe worst check of each quantity:\n";
   for (std::size_t q = 0; q < cmp::kQuantityCount; ++q) {
     if (r.worst[q].empty()) continue;
-    std::cout << "  " << cmp::quantity_name(static_cast<cmp::Quantity>(q)) << ": " << r.worst[q]
+    std::cout << "  " << cmp::to_string(static_cast<cmp::Quantity>(q)) << ": " << r.worst[q]
               << '\n';
   }
   std::cout << '\n' << cmp::format_report(rep);

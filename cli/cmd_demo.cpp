@@ -17,14 +17,16 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "format.hpp"
 #include "gur/fast/actual.hpp"
 #include "gur/fast/estimator.hpp"
+#include "gur/io/format.hpp"
 #include "gur/io/query.hpp"
 #include "gur/motion/execution.hpp"
 #include "options.hpp"
 
 namespace gur::cli {
+
+using io::strf;
 
 namespace {
 

@@ -8,11 +8,13 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "format.hpp"
 #include "gur/fast/task.hpp"
+#include "gur/io/format.hpp"
 #include "gur/io/json.hpp"
 
 namespace gur::cli {
+
+using io::strf;
 
 namespace {
 

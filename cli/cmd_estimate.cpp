@@ -10,14 +10,16 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "format.hpp"
 #include "gur/fast/estimator.hpp"
+#include "gur/io/format.hpp"
 #include "gur/io/json.hpp"
 #include "gur/io/query.hpp"
 #include "gur/io/text.hpp"
 #include "options.hpp"
 
 namespace gur::cli {
+
+using io::strf;
 
 namespace {
 

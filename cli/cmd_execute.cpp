@@ -22,9 +22,9 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "execute_svg.hpp"
-#include "format.hpp"
 #include "gur/fast/actual.hpp"
 #include "gur/fast/cspace.hpp"
+#include "gur/io/format.hpp"
 #include "gur/io/plan_io.hpp"
 #include "gur/io/query.hpp"
 #include "gur/motion/controller.hpp"
@@ -36,6 +36,8 @@
 #include "output.hpp"
 
 namespace gur::cli {
+
+using io::strf;
 
 /// The text of examples/peg-in-hole.plan.json, embedded at build time.
 extern const std::string_view kDefaultPlanJson;

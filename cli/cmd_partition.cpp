@@ -11,8 +11,8 @@
 #include "budget_option.hpp"
 #include "commands.hpp"
 #include "common.hpp"
-#include "format.hpp"
 #include "gur/fast/slice_partition.hpp"
+#include "gur/io/format.hpp"
 #include "slice_view.hpp"
 
 #ifdef GUR_HAVE_EXACT
@@ -22,6 +22,8 @@
 #endif
 
 namespace gur::cli {
+
+using io::strf;
 
 namespace {
 
@@ -69,7 +71,7 @@ int run_budgeted(const PartitionOptions& o, CommandBudget& cb) {
         << "  critical orientations (phi, events; t = tan(phi/2) exactly, t = inf at phi = pi):\n";
     for (const auto& c : p.critical) {
       std::string ev;
-      for (const auto e : c.events) ev += std::string(ev.empty() ? "" : ",") + ex::name(e);
+      for (const auto e : c.events) ev += std::string(ev.empty() ? "" : ",") + ex::to_string(e);
       std::cout << strf("    %-22.17g %s\n      t = %s\n", c.t.phi, ev.c_str(), c.t.str().c_str());
     }
     std::cout << "\nC-item table:\n" << ex::citem_table(p);
@@ -89,9 +91,7 @@ int run_budgeted(const PartitionOptions& o, CommandBudget& cb) {
       if (c.checks == 0) continue;
       std::cout << strf(
           "  %-22s %6llu checks, %6llu certified, %6llu uncertain, %llu violations\n",
-          std::string(
-              gur::compare::slice_quantity_name(static_cast<gur::compare::SliceQuantity>(q)))
-              .c_str(),
+          std::string(gur::compare::to_string(static_cast<gur::compare::SliceQuantity>(q))).c_str(),
           static_cast<unsigned long long>(c.checks), static_cast<unsigned long long>(c.certified),
           static_cast<unsigned long long>(c.uncertain),
           static_cast<unsigned long long>(c.violations));

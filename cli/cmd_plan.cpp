@@ -14,8 +14,8 @@
 #include "budget_option.hpp"
 #include "commands.hpp"
 #include "common.hpp"
-#include "format.hpp"
 #include "gur/fast/cspace.hpp"
+#include "gur/io/format.hpp"
 #include "gur/io/plan_io.hpp"
 #include "gur/motion/plan_check.hpp"
 #include "options.hpp"
@@ -28,6 +28,8 @@
 #endif
 
 namespace gur::cli {
+
+using io::strf;
 
 namespace {
 

@@ -18,8 +18,8 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "eval_exact.hpp"
-#include "format.hpp"
 #include "gur/fast/slice.hpp"
+#include "gur/io/format.hpp"
 #include "gur/io/text.hpp"
 #include "options.hpp"
 #include "output.hpp"
@@ -31,6 +31,8 @@
 #endif
 
 namespace gur::cli {
+
+using io::strf;
 
 namespace {
 

@@ -194,7 +194,7 @@ OrderedJson partition_json(const ex::Partition& p) {
   OrderedJson crit = OrderedJson::array();
   for (const auto& c : p.critical) {
     OrderedJson ev = OrderedJson::array();
-    for (const auto e : c.events) ev.push_back(ex::name(e));
+    for (const auto e : c.events) ev.push_back(ex::to_string(e));
     OrderedJson j = algebraic(c.t);
     j["events"] = ev;
     crit.push_back(std::move(j));
@@ -222,11 +222,11 @@ OrderedJson check_json(const gur::compare::SliceReport& r) {
   for (std::size_t q = 0; q < gur::compare::kSliceQuantityCount; ++q) {
     const auto& c = r.counts[q];
     if (c.checks == 0) continue;
-    out[std::string(gur::compare::slice_quantity_name(
-        static_cast<gur::compare::SliceQuantity>(q)))] = {{"checks", c.checks},
-                                                          {"certified", c.certified},
-                                                          {"uncertain", c.uncertain},
-                                                          {"violations", c.violations}};
+    out[std::string(gur::compare::to_string(static_cast<gur::compare::SliceQuantity>(q)))] = {
+        {"checks", c.checks},
+        {"certified", c.certified},
+        {"uncertain", c.uncertain},
+        {"violations", c.violations}};
   }
   out["violations"] = r.violations;
   return out;

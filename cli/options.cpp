@@ -6,10 +6,12 @@
 #include <limits>
 #include <string>
 
-#include "format.hpp"
+#include "gur/io/format.hpp"
 #include "gur/io/text.hpp"
 
 namespace gur::cli {
+
+using io::strf;
 
 namespace {
 

@@ -8,13 +8,15 @@
 #include <ostream>
 #include <sstream>
 
-#include "format.hpp"
+#include "gur/io/format.hpp"
 
 #ifdef GUR_HAVE_EXACT
 #include "gur/exact/slice.hpp"
 #endif
 
 namespace gur::cli {
+
+using io::strf;
 
 namespace fast = gur::fast;
 
@@ -657,7 +659,7 @@ OJson float_partition_json(const fast::Partition& p) {
   OJson bps = OJson::array();
   for (const auto& b : p.breakpoints) {
     OJson ev = OJson::array();
-    for (const auto e : b.events) ev.push_back(fast::name(e));
+    for (const auto e : b.events) ev.push_back(fast::to_string(e));
     const char* ax = axis_name(b.exact);
     bps.push_back({{"phi", b.phi},
                    {"lo", b.lo},
@@ -712,7 +714,7 @@ void print_float_partition(std::ostream& os, const fast::Partition& p) {
   for (std::uint32_t k : crit) {
     const auto& b = p.breakpoints[k];
     std::string ev;
-    for (const auto e : b.events) ev += std::string(ev.empty() ? "" : ",") + fast::name(e);
+    for (const auto e : b.events) ev += std::string(ev.empty() ? "" : ",") + fast::to_string(e);
     const char* ax = axis_name(b.exact);
     os << strf("    %-22.17g [%.17g, %.17g] %s %s%s\n", b.phi, b.lo, b.hi,
                ax ? (std::string("= ") + ax).c_str() : "", ev.c_str(),

@@ -8,11 +8,11 @@
 #include <cmath>
 #include <ctime>
 
-#include "format.hpp"
+#include "gur/io/format.hpp"
 
 namespace gur::compare {
 
-using detail::strf;
+using io::strf;
 
 void GeneratorTally::merge(const GeneratorTally& o) {
   cases += o.cases;
@@ -208,14 +208,14 @@ std::optional<std::string> Report::inconsistency() const {
   }
   for (std::size_t q = 0; q < kQuantityCount; ++q) {
     const std::string where =
-        "quantities." + std::string(quantity_name(static_cast<Quantity>(q))) + ".";
+        "quantities." + std::string(to_string(static_cast<Quantity>(q))) + ".";
     if (auto e = tally_inconsistency(where, quantities[q], cases)) return e;
   }
   std::uint64_t generator_cases = 0;
   for (std::size_t g = 0; g < kGeneratorCount; ++g) {
     const GeneratorTally& t = generators[g];
     const std::string where =
-        "generators." + std::string(generator_name(static_cast<Generator>(g))) + ".";
+        "generators." + std::string(to_string(static_cast<Generator>(g))) + ".";
     if (auto e = too_large(where, {{"cases", t.cases}, {"checks", t.checks}})) return e;
     if (t.uncertain_cases > t.cases || t.failed_cases > t.cases || t.unresolved_cases > t.cases ||
         t.retried_cases > t.cases) {
@@ -417,7 +417,7 @@ std::string format_slice_part(const Report& r) {
               ull(c.uncertain), ull(c.violations));
   };
   for (std::size_t q = 0; q < kSliceQuantityCount; ++q) {
-    row(std::string(slice_quantity_name(static_cast<SliceQuantity>(q))), sp.quantities[q]);
+    row(std::string(to_string(static_cast<SliceQuantity>(q))), sp.quantities[q]);
   }
   row("total", sp.total());
   s += strf("\n%-16s %10s %12s %10s %12s %12s\n", "family", "cases", "uncertain", "failed",
@@ -425,7 +425,7 @@ std::string format_slice_part(const Report& r) {
   for (std::size_t f = 0; f < kSliceFamilyCount; ++f) {
     const SliceFamilyTally& t = sp.families[f];
     s += strf("%-16s %10llu %12llu %10llu %12llu %12llu\n",
-              std::string(slice_family_name(static_cast<SliceFamily>(f))).c_str(), ull(t.cases),
+              std::string(to_string(static_cast<SliceFamily>(f))).c_str(), ull(t.cases),
               ull(t.uncertain_cases), ull(t.failed_cases), ull(t.checks), ull(t.uncertain_checks));
   }
   if (!sp.failed.empty()) {
@@ -434,9 +434,8 @@ std::string format_slice_part(const Report& r) {
         "eval query)\n",
         ull(sp.failed_cases), sp.failed.size());
     for (const FailedSliceCase& f : sp.failed) {
-      s += strf("  %s case %llu (%s%s%s)\n", std::string(slice_case_kind_name(f.kind)).c_str(),
-                ull(f.index), std::string(slice_family_name(f.family)).c_str(),
-                f.t.empty() ? "" : ", t = ", f.t.c_str());
+      s += strf("  %s case %llu (%s%s%s)\n", std::string(to_string(f.kind)).c_str(), ull(f.index),
+                std::string(to_string(f.family)).c_str(), f.t.empty() ? "" : ", t = ", f.t.c_str());
       for (const std::string& x : f.findings) s += "    " + x + "\n";
     }
   }
@@ -465,7 +464,7 @@ std::string format_report(const Report& r) {
     const auto ull = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
     const std::string wc = t.worst_ratio > 0 ? strf("%llu", ull(t.worst_case)) : "-";
     s += strf("%-20s %12llu %12llu %10llu %10llu %10llu %12s %10s %10llu\n",
-              std::string(quantity_name(static_cast<Quantity>(q))).c_str(), ull(t.checks),
+              std::string(to_string(static_cast<Quantity>(q))).c_str(), ull(t.checks),
               ull(t.certified), ull(t.uncertain), ull(t.violations), ull(t.unresolved),
               ratio_text(t).c_str(), wc.c_str(), ull(t.soundness_failures));
   }
@@ -482,7 +481,7 @@ std::string format_report(const Report& r) {
   for (std::size_t g = 0; g < kGeneratorCount; ++g) {
     const GeneratorTally& t = r.generators[g];
     s += strf("%-16s %10llu %12llu %9.4f%% %10llu %10llu %12llu %10llu %10llu\n",
-              std::string(generator_name(static_cast<Generator>(g))).c_str(),
+              std::string(to_string(static_cast<Generator>(g))).c_str(),
               static_cast<unsigned long long>(t.cases),
               static_cast<unsigned long long>(t.uncertain_cases), 100.0 * t.uncertain_rate(),
               static_cast<unsigned long long>(t.failed_cases),
@@ -499,7 +498,7 @@ std::string format_report(const Report& r) {
     for (const FailedCase& f : cases) {
       for (const Failure& x : f.failures) {
         s += strf("  case %llu (%s) %s", static_cast<unsigned long long>(f.index),
-                  f.generator.c_str(), std::string(quantity_name(x.quantity)).c_str());
+                  f.generator.c_str(), std::string(to_string(x.quantity)).c_str());
         if (x.step >= 0) s += strf(" step %d", x.step);
         s += ": " + x.detail + "\n";
       }

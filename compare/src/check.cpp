@@ -20,7 +20,7 @@ const char* to_string(Outcome o) noexcept {
     case Outcome::undecided:
       return "undecided";
   }
-  return "undecided";
+  return "unknown";
 }
 
 namespace {
@@ -199,12 +199,6 @@ bool difference_at_most(double a, double b, double c) noexcept {
   // s is a − b rounded to nearest: if s < c then a − b < c, since a − b is
   // nearer s than the next double above s, which is ≤ c.
   return s < c || (s == c && t <= 0.0);
-}
-
-bool difference_below(double a, double b, double c) noexcept {
-  double s = 0.0, t = 0.0;
-  two_diff(a, b, s, t);
-  return s < c || (s == c && t < 0.0);
 }
 
 exact::Enclosure shift(const exact::Enclosure& x, int k, Period period) noexcept {

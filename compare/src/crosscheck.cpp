@@ -8,7 +8,6 @@
 #include <optional>
 #include <string>
 
-#include "format.hpp"
 #include "gur/exact/beta_max.hpp"
 #include "gur/exact/contact_edge.hpp"
 #include "gur/exact/contact_vertex.hpp"
@@ -23,13 +22,14 @@
 #include "gur/fast/estimator.hpp"
 #include "gur/fast/midrad.hpp"
 #include "gur/fast/uncertainty.hpp"
+#include "gur/io/format.hpp"
 #include "rotation.hpp"
 
 namespace gur::compare {
 
 namespace ex = gur::exact;
 namespace fa = gur::fast;
-using detail::strf;
+using io::strf;
 
 namespace {
 
@@ -1019,7 +1019,7 @@ class Run {
 
 }  // namespace
 
-std::string_view quantity_name(Quantity q) noexcept {
+std::string_view to_string(Quantity q) noexcept {
   const auto i = static_cast<std::size_t>(q);
   return i < kQuantityCount ? kNames[i].name : "unknown";
 }
@@ -1029,10 +1029,6 @@ std::optional<Quantity> quantity_from_name(std::string_view name) noexcept {
     if (name == n.name) return n.q;
   }
   return std::nullopt;
-}
-
-bool is_soundness(Quantity q) noexcept {
-  return q == Quantity::sound_status || q == Quantity::sound_vertex || q == Quantity::sound_beta;
 }
 
 void Tally::add(const Check& c) {

@@ -450,7 +450,7 @@ Case gen_scaled(std::mt19937_64& g) {
 
 }  // namespace
 
-std::string_view generator_name(Generator g) noexcept {
+std::string_view to_string(Generator g) noexcept {
   const auto i = static_cast<std::size_t>(g);
   return i < kGeneratorCount ? kGeneratorNames[i] : "unknown";
 }
@@ -585,7 +585,7 @@ Case generate(Generator gen, std::uint64_t seed, std::uint64_t index) {
       c = gen_scaled(g);
       break;
   }
-  c.generator = std::string(generator_name(gen));
+  c.generator = std::string(to_string(gen));
   c.seed = seed;
   c.index = index;
   c.sensing = draw_sensing(seed, index, c.task);

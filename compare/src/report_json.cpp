@@ -56,13 +56,12 @@ OJ slice_count_json(const SliceCount& c) {
 OJ slices_json(const SliceCampaignPart& sp) {
   OJ q = OJ::object();
   for (std::size_t i = 0; i < kSliceQuantityCount; ++i) {
-    q[std::string(slice_quantity_name(static_cast<SliceQuantity>(i)))] =
-        slice_count_json(sp.quantities[i]);
+    q[std::string(to_string(static_cast<SliceQuantity>(i)))] = slice_count_json(sp.quantities[i]);
   }
   OJ f = OJ::object();
   for (std::size_t i = 0; i < kSliceFamilyCount; ++i) {
     const SliceFamilyTally& t = sp.families[i];
-    f[std::string(slice_family_name(static_cast<SliceFamily>(i)))] = {
+    f[std::string(to_string(static_cast<SliceFamily>(i)))] = {
         {"cases", t.cases},
         {"uncertain_cases", t.uncertain_cases},
         {"failed_cases", t.failed_cases},
@@ -71,9 +70,9 @@ OJ slices_json(const SliceCampaignPart& sp) {
   }
   OJ failed = OJ::array();
   for (const FailedSliceCase& c : sp.failed) {
-    failed.push_back({{"kind", slice_case_kind_name(c.kind)},
+    failed.push_back({{"kind", to_string(c.kind)},
                       {"index", c.index},
-                      {"family", slice_family_name(c.family)},
+                      {"family", to_string(c.family)},
                       {"t", c.t},
                       {"findings", c.findings}});
   }
@@ -157,7 +156,7 @@ void read_slices(Reader& rd, const J& j, SliceCampaignPart& sp) {
   };
   if (const J* q = rd.member(j, "quantities", p); q != nullptr) {
     for (std::size_t i = 0; i < kSliceQuantityCount && rd.ok; ++i) {
-      const std::string name(slice_quantity_name(static_cast<SliceQuantity>(i)));
+      const std::string name(to_string(static_cast<SliceQuantity>(i)));
       const J* t = rd.member(*q, name.c_str(), p + ".quantities");
       if (t == nullptr) break;
       std::string qp = p;
@@ -168,7 +167,7 @@ void read_slices(Reader& rd, const J& j, SliceCampaignPart& sp) {
   }
   if (const J* f = rd.member(j, "families", p); f != nullptr) {
     for (std::size_t i = 0; i < kSliceFamilyCount && rd.ok; ++i) {
-      const std::string name(slice_family_name(static_cast<SliceFamily>(i)));
+      const std::string name(to_string(static_cast<SliceFamily>(i)));
       const J* t = rd.member(*f, name.c_str(), p + ".families");
       if (t == nullptr) break;
       std::string fp = p;
@@ -203,7 +202,7 @@ void read_slices(Reader& rd, const J& j, SliceCampaignPart& sp) {
       const std::string family = rd.text(f, "family", fp);
       bool known = false;
       for (std::size_t i = 0; i < kSliceFamilyCount; ++i) {
-        if (slice_family_name(static_cast<SliceFamily>(i)) == family) {
+        if (to_string(static_cast<SliceFamily>(i)) == family) {
           c.family = static_cast<SliceFamily>(i);
           known = true;
         }
@@ -236,11 +235,11 @@ void read_slices(Reader& rd, const J& j, SliceCampaignPart& sp) {
 std::string report_to_json(const Report& r, int indent) {
   OJ q = OJ::object();
   for (std::size_t i = 0; i < kQuantityCount; ++i) {
-    q[std::string(quantity_name(static_cast<Quantity>(i)))] = tally_json(r.quantities[i]);
+    q[std::string(to_string(static_cast<Quantity>(i)))] = tally_json(r.quantities[i]);
   }
   OJ g = OJ::object();
   for (std::size_t i = 0; i < kGeneratorCount; ++i) {
-    g[std::string(generator_name(static_cast<Generator>(i)))] = generator_json(r.generators[i]);
+    g[std::string(to_string(static_cast<Generator>(i)))] = generator_json(r.generators[i]);
   }
   auto cases_json = [](const std::vector<FailedCase>& cases) {
     OJ out = OJ::array();
@@ -248,7 +247,7 @@ std::string report_to_json(const Report& r, int indent) {
       OJ findings = OJ::array();
       for (const Failure& x : f.failures) {
         findings.push_back(
-            {{"quantity", quantity_name(x.quantity)}, {"step", x.step}, {"detail", x.detail}});
+            {{"quantity", to_string(x.quantity)}, {"step", x.step}, {"detail", x.detail}});
       }
       out.push_back({{"index", f.index}, {"generator", f.generator}, {"findings", findings}});
     }
@@ -312,7 +311,7 @@ std::optional<Report> report_from_json(std::string_view text, std::string& error
   r.cases_run = rd.count(doc, "cases_run", "");
   if (const J* q = rd.member(doc, "quantities", ""); q != nullptr) {
     for (std::size_t i = 0; i < kQuantityCount && rd.ok; ++i) {
-      const std::string name(quantity_name(static_cast<Quantity>(i)));
+      const std::string name(to_string(static_cast<Quantity>(i)));
       const J* t = rd.member(*q, name.c_str(), "quantities");
       if (t == nullptr) break;
       const std::string p = "quantities." + name;
@@ -329,7 +328,7 @@ std::optional<Report> report_from_json(std::string_view text, std::string& error
   }
   if (const J* g = rd.member(doc, "generators", ""); g != nullptr) {
     for (std::size_t i = 0; i < kGeneratorCount && rd.ok; ++i) {
-      const std::string name(generator_name(static_cast<Generator>(i)));
+      const std::string name(to_string(static_cast<Generator>(i)));
       const J* t = rd.member(*g, name.c_str(), "generators");
       if (t == nullptr) break;
       const std::string p = "generators." + name;
@@ -403,7 +402,7 @@ std::string slice_case_to_query(const SliceCampaignCase& c, int indent) {
   OJ body = OJ::object();
   if (c.kind == SliceCaseKind::slice) body["t"] = c.t.str();
   return OJ{{"task", OJ::parse(gur::io::task_to_json(c.task).dump())},
-            {std::string(slice_case_kind_name(c.kind)), body}}
+            {std::string(to_string(c.kind)), body}}
       .dump(indent);
 }
 

@@ -44,7 +44,7 @@ std::string num(double x) {
 
 }  // namespace
 
-std::string_view slice_quantity_name(SliceQuantity q) noexcept {
+std::string_view to_string(SliceQuantity q) noexcept {
   switch (q) {
     case SliceQuantity::slice_pieces:
       return "slice.pieces";
@@ -65,7 +65,7 @@ std::string_view slice_quantity_name(SliceQuantity q) noexcept {
     case SliceQuantity::count_:
       break;
   }
-  return "?";
+  return "unknown";
 }
 
 void SliceCount::merge(const SliceCount& o) noexcept {
@@ -94,7 +94,7 @@ void SliceReport::add(SliceQuantity q, bool certified, bool uncertain, const std
     ++c.violations;
     ++violation_count;
     if (violations.size() < kMaxSliceMessages) {
-      violations.push_back(std::string(slice_quantity_name(q)) + ": " + why);
+      violations.push_back(std::string(to_string(q)) + ": " + why);
     }
   }
 }

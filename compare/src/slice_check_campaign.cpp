@@ -218,7 +218,7 @@ Task partition_case(SliceFamily f, Rng& rng, std::uint64_t index) {
 
 }  // namespace
 
-std::string_view slice_family_name(SliceFamily f) noexcept {
+std::string_view to_string(SliceFamily f) noexcept {
   switch (f) {
     case SliceFamily::peg_in_hole:
       return "peg_in_hole";
@@ -235,7 +235,7 @@ std::string_view slice_family_name(SliceFamily f) noexcept {
     case SliceFamily::count_:
       break;
   }
-  return "?";
+  return "unknown";
 }
 
 SliceCampaignReport slice_campaign(const SliceCampaignOptions& options) {
@@ -247,16 +247,16 @@ SliceCampaignReport slice_campaign(const SliceCampaignOptions& options) {
     SliceReport& rep = out.families[fi];
     for (std::uint64_t i = 0; i < options.slices_per_family; ++i) {
       const SliceCase c = slice_case(f, rng, i);
-      const std::string ctx = std::string(slice_family_name(f)) + " case " + std::to_string(i) +
-                              " (seed " + std::to_string(options.seed) + ")";
+      const std::string ctx = std::string(to_string(f)) + " case " + std::to_string(i) + " (seed " +
+                              std::to_string(options.seed) + ")";
       const bool mk =
           options.minkowski && i % std::max<std::uint64_t>(options.minkowski_every, 1) == 0;
       rep.merge(check_slice(c.task, c.t, mk, ctx));
     }
     for (std::uint64_t i = 0; i < options.partitions_per_family; ++i) {
       const Task t = partition_case(f, rng, i);
-      const std::string ctx = std::string(slice_family_name(f)) + " partition " +
-                              std::to_string(i) + " (seed " + std::to_string(options.seed) + ")";
+      const std::string ctx = std::string(to_string(f)) + " partition " + std::to_string(i) +
+                              " (seed " + std::to_string(options.seed) + ")";
       rep.merge(check_partition(t, ctx));
     }
     out.total.merge(rep);
@@ -265,8 +265,10 @@ SliceCampaignReport slice_campaign(const SliceCampaignOptions& options) {
   return out;
 }
 
-std::string_view slice_case_kind_name(SliceCaseKind k) noexcept {
-  return k == SliceCaseKind::slice ? "slice" : "partition";
+std::string_view to_string(SliceCaseKind k) noexcept {
+  return k == SliceCaseKind::slice       ? "slice"
+         : k == SliceCaseKind::partition ? "partition"
+                                         : "unknown";
 }
 
 namespace {
@@ -302,8 +304,8 @@ SliceCampaignCase generate_slice_case(std::uint64_t seed, SliceCaseKind kind, st
 }
 
 std::string slice_case_context(const SliceCampaignCase& c) {
-  return std::string(slice_case_kind_name(c.kind)) + " case " + std::to_string(c.index) + " (" +
-         std::string(slice_family_name(c.family)) + ", seed " + std::to_string(c.seed) + ")";
+  return std::string(to_string(c.kind)) + " case " + std::to_string(c.index) + " (" +
+         std::string(to_string(c.family)) + ", seed " + std::to_string(c.seed) + ")";
 }
 
 SliceReport check_slice_case(const SliceCampaignCase& c) {
@@ -322,11 +324,11 @@ std::string format_slice_report(const SliceCampaignReport& r) {
   };
   os << "slice and partition cross-check (float vs exact), " << r.seconds << " s\n";
   for (std::size_t q = 0; q < kSliceQuantityCount; ++q) {
-    row(slice_quantity_name(static_cast<SliceQuantity>(q)), r.total.counts[q]);
+    row(to_string(static_cast<SliceQuantity>(q)), r.total.counts[q]);
   }
   os << " by family:\n";
   for (std::size_t f = 0; f < kSliceFamilyCount; ++f) {
-    row(slice_family_name(static_cast<SliceFamily>(f)), r.families[f].total());
+    row(to_string(static_cast<SliceFamily>(f)), r.families[f].total());
   }
   if (!r.total.violations.empty()) {
     os << " violations (" << r.total.violation_count << "):\n";

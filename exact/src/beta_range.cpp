@@ -11,10 +11,12 @@
 namespace gur::exact {
 inline namespace online {
 
-const char* to_string(PairKind k) noexcept { return k == PairKind::bounds ? "bounds" : "no_bound"; }
+const char* to_string(PairKind k) noexcept {
+  return k == PairKind::bounds ? "bounds" : k == PairKind::no_bound ? "no_bound" : "unknown";
+}
 
 const char* to_string(RangeKind k) noexcept {
-  return k == RangeKind::nonempty ? "nonempty" : "empty";
+  return k == RangeKind::nonempty ? "nonempty" : k == RangeKind::empty ? "empty" : "unknown";
 }
 
 namespace detail {

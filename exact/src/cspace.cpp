@@ -24,7 +24,7 @@ const char* to_string(CEdgeKind k) noexcept {
     case CEdgeKind::undetermined:
       return "undetermined";
   }
-  return "point";
+  return "unknown";
 }
 
 namespace detail {

@@ -25,7 +25,7 @@ const char* to_string(EstimatorStatus s) noexcept {
     case EstimatorStatus::invalid_input:
       return "invalid_input";
   }
-  return "invalid_input";
+  return "unknown";
 }
 
 namespace detail {

@@ -27,7 +27,7 @@ const char* to_string(LibmFunction f) noexcept {
     case LibmFunction::hypot:
       return "hypot";
   }
-  return "sin";
+  return "unknown";
 }
 
 namespace {

@@ -294,7 +294,7 @@ std::string run_isolated(Work work, double timeout, std::string& failure) {
 
 }  // namespace
 
-std::string_view name(MinkowskiStrategy s) noexcept {
+std::string_view to_string(MinkowskiStrategy s) noexcept {
   switch (s) {
     case MinkowskiStrategy::reduced_convolution:
       return "reduced_convolution";
@@ -307,7 +307,7 @@ std::string_view name(MinkowskiStrategy s) noexcept {
     case MinkowskiStrategy::convex_hull:
       return "convex_hull";
   }
-  return "?";
+  return "unknown";
 }
 
 bool MinkowskiCheck::all_agree() const noexcept {
@@ -322,7 +322,7 @@ std::string MinkowskiCheck::summary() const {
     return std::to_string(n) + " " + w + (n == 1 ? "" : "s");
   };
   for (const StrategyResult& r : strategies) {
-    s += std::string(name(r.strategy)) + ": ";
+    s += std::string(to_string(r.strategy)) + ": ";
     if (!r.applicable) {
       s += "not applicable\n";
       continue;

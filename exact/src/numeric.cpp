@@ -26,7 +26,7 @@ const char* to_string(InputStatus s) noexcept {
     case InputStatus::degenerate_edge:
       return "degenerate_edge";
   }
-  return "not_finite";
+  return "unknown";
 }
 
 namespace detail {

@@ -22,7 +22,7 @@ const char* to_string(BetaMaxCase c) noexcept {
     case BetaMaxCase::unbounded:
       return "unbounded";
   }
-  return "tangent";
+  return "unknown";
 }
 
 const char* to_string(RegionKind k) noexcept {
@@ -34,7 +34,7 @@ const char* to_string(RegionKind k) noexcept {
     case RegionKind::nonempty:
       return "nonempty";
   }
-  return "empty";
+  return "unknown";
 }
 
 const char* to_string(EstimateCase k) noexcept {
@@ -46,7 +46,7 @@ const char* to_string(EstimateCase k) noexcept {
     case EstimateCase::between:
       return "between";
   }
-  return "between";
+  return "unknown";
 }
 
 namespace detail {

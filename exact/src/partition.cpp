@@ -437,7 +437,7 @@ std::string AlgebraicT::str() const {
   return s + " in ]" + lo.str() + ", " + hi.str() + "[";
 }
 
-const char* name(EventKind k) noexcept {
+const char* to_string(EventKind k) noexcept {
   switch (k) {
     case EventKind::parallel_edges:
       return "parallel_edges";
@@ -450,7 +450,7 @@ const char* name(EventKind k) noexcept {
     case EventKind::half_turn:
       return "half_turn";
   }
-  return "?";
+  return "unknown";
 }
 
 Partition compute_partition(const fast::Task& task) { return compute_partition(task, {}); }

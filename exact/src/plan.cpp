@@ -44,7 +44,7 @@ const char* to_string(PlanStatus s) noexcept {
     case PlanStatus::not_connected:
       return "not_connected";
   }
-  return "invalid_request";
+  return "unknown";
 }
 
 namespace {

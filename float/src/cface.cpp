@@ -45,7 +45,7 @@ std::string_view to_string(CStatus s) noexcept {
     case CStatus::invalid_input:
       return "invalid_input";
   }
-  return "invalid_input";
+  return "unknown";
 }
 
 namespace detail {

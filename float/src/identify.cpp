@@ -25,7 +25,7 @@ const char* to_string(Compatibility c) noexcept {
     case Compatibility::uncertain:
       return "uncertain";
   }
-  return "uncertain";
+  return "unknown";
 }
 
 const char* to_string(ContactTest t) noexcept {
@@ -39,7 +39,7 @@ const char* to_string(ContactTest t) noexcept {
     case ContactTest::free_side:
       return "free_side";
   }
-  return "none";
+  return "unknown";
 }
 
 const char* to_string(FreeSide f) noexcept {
@@ -55,7 +55,7 @@ const char* to_string(FreeSide f) noexcept {
     case FreeSide::uncertain:
       return "uncertain";
   }
-  return "not_computed";
+  return "unknown";
 }
 
 const char* to_string(IdentifyStatus s) noexcept {
@@ -67,7 +67,7 @@ const char* to_string(IdentifyStatus s) noexcept {
     case IdentifyStatus::buffer_too_small:
       return "buffer_too_small";
   }
-  return "invalid_input";
+  return "unknown";
 }
 
 namespace {

@@ -22,7 +22,7 @@ const char* to_string(SensingStatus s) noexcept {
     case SensingStatus::out_of_range:
       return "out_of_range";
   }
-  return "not_finite";
+  return "unknown";
 }
 
 SensingStatus validate(const SensingTolerance& s) noexcept {

@@ -1250,7 +1250,7 @@ Partition Solver::run() {
 
 }  // namespace
 
-const char* name(EventKind k) noexcept {
+const char* to_string(EventKind k) noexcept {
   switch (k) {
     case EventKind::parallel_edges:
       return "parallel_edges";
@@ -1263,7 +1263,7 @@ const char* name(EventKind k) noexcept {
     case EventKind::half_turn:
       return "half_turn";
   }
-  return "?";
+  return "unknown";
 }
 
 std::vector<std::uint32_t> Partition::critical() const {

@@ -46,7 +46,7 @@ bool check_object(const Json& j, const std::string& path,
 OrderedJson num(double v) { return std::isfinite(v) ? OrderedJson(v) : OrderedJson(nullptr); }
 OrderedJson point(gur::fast::Vec2 p) { return OrderedJson::array({num(p.x), num(p.y)}); }
 
-const char* kind_name(QueryKind k) {
+const char* to_string(QueryKind k) noexcept {
   switch (k) {
     case QueryKind::estimate:
       return "estimate";
@@ -55,7 +55,7 @@ const char* kind_name(QueryKind k) {
     case QueryKind::partition:
       return "partition";
   }
-  return "estimate";
+  return "unknown";
 }
 
 }  // namespace
@@ -77,7 +77,7 @@ std::optional<QueryEnvelope> parse_query(std::string_view text, std::vector<Diag
   QueryEnvelope env;
   std::vector<QueryKind> kinds;
   for (QueryKind k : {QueryKind::estimate, QueryKind::slice, QueryKind::partition}) {
-    if (doc->contains(kind_name(k))) kinds.push_back(k);
+    if (doc->contains(to_string(k))) kinds.push_back(k);
   }
   if (kinds.empty()) {
     error(out, "", "missing_key",
@@ -94,7 +94,7 @@ std::optional<QueryEnvelope> parse_query(std::string_view text, std::vector<Diag
   }
   if (has_error(out)) return std::nullopt;
   env.kind = kinds.front();
-  env.body_path = kind_name(env.kind);
+  env.body_path = to_string(env.kind);
   env.body = doc->at(env.body_path);
   return env;
 }

@@ -28,7 +28,7 @@ const char* to_string(NumberError e) noexcept {
     case NumberError::not_integer:
       return "not a whole number";
   }
-  return "not a number";
+  return "unknown";
 }
 
 namespace {

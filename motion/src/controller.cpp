@@ -63,7 +63,7 @@ const char* to_string(ControlStatus s) noexcept {
     case ControlStatus::invalid_input:
       return "invalid_input";
   }
-  return "invalid_input";
+  return "unknown";
 }
 
 const char* to_string(ControllerError e) noexcept {
@@ -79,7 +79,7 @@ const char* to_string(ControllerError e) noexcept {
     case ControllerError::invalid_sensing:
       return "invalid_sensing";
   }
-  return "invalid_options";
+  return "unknown";
 }
 
 Wrench desired_wrench(Vec2 n, Vec2 p, Vec2 origin, const Config& motion, double f,

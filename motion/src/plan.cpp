@@ -9,7 +9,7 @@ const char* to_string(SegmentKind k) noexcept {
     case SegmentKind::carc:
       return "carc";
   }
-  return "free";
+  return "unknown";
 }
 
 }  // namespace gur::motion

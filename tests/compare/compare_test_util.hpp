@@ -45,7 +45,7 @@ inline std::string describe(const gur::compare::Case& c, const gur::compare::Cas
                   c.generator + "), rerun: gur certify --seed " + std::to_string(c.seed) +
                   " --case " + std::to_string(c.index) + "\n";
   for (const gur::compare::Failure& f : r.failures) {
-    s += "  " + std::string(gur::compare::quantity_name(f.quantity)) + " step " +
+    s += "  " + std::string(gur::compare::to_string(f.quantity)) + " step " +
          std::to_string(f.step) + ": " + f.detail + "\n";
   }
   return s;

@@ -195,7 +195,7 @@ TEST_CASE("cross-check property over the campaign's generators", "[crosscheck][p
     const auto g = static_cast<cmp::Generator>(*rc::gen::inRange<int>(0, cmp::kGeneratorCount));
     const cmp::Case c = cmp::generate(g, seed, index);
     const cmp::CaseResult r = cmp::cross_check(c);
-    RC_LOG() << "generator " << cmp::generator_name(g) << ": " << compare_test::describe(c, r);
+    RC_LOG() << "generator " << cmp::to_string(g) << ": " << compare_test::describe(c, r);
     for (const cmp::Failure& f : r.failures) {
       RC_ASSERT(!is_failure(f) || compare_test::known_issue(f));
     }

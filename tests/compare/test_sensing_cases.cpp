@@ -70,7 +70,7 @@ TEST_CASE(
     }
   }
   for (std::size_t g = 0; g < cmp::kGeneratorCount; ++g) {
-    INFO(cmp::generator_name(static_cast<cmp::Generator>(g)));
+    INFO(cmp::to_string(static_cast<cmp::Generator>(g)));
     CHECK(sensed[g] > 0);
   }
   CHECK(zero > 150);

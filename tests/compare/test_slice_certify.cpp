@@ -40,7 +40,7 @@ cmp::Report through_json(const cmp::Report& r) {
 TEST_CASE("slice cases: a case is a function of (seed, kind, index)", "[slice_check][campaign]") {
   for (std::uint64_t i = 0; i < 18; ++i) {
     for (const auto kind : {SliceCaseKind::slice, SliceCaseKind::partition}) {
-      INFO("case " << i << " " << cmp::slice_case_kind_name(kind));
+      INFO("case " << i << " " << cmp::to_string(kind));
       const cmp::SliceCampaignCase a = cmp::generate_slice_case(7, kind, i);
       const cmp::SliceCampaignCase b = cmp::generate_slice_case(7, kind, i);
       CHECK(a.family == static_cast<cmp::SliceFamily>(i % cmp::kSliceFamilyCount));

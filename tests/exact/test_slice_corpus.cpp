@@ -107,7 +107,7 @@ TEST_CASE("the slice corpus: every case's slice and CGAL strategy outcomes are a
     CHECK(has_channel == c.channels);
     REQUIRE(c.expect.size() == m.strategies.size());
     for (const auto& r : m.strategies) {
-      const auto it = c.expect.find(std::string(exact::name(r.strategy)));
+      const auto it = c.expect.find(std::string(exact::to_string(r.strategy)));
       REQUIRE(it != c.expect.end());
       CHECK(outcome(r) == it->second);
     }

@@ -49,7 +49,7 @@ bool known(cmp::Quantity q) {
     return l;
   }();
   std::string name(",");
-  name.append(cmp::quantity_name(q));
+  name.append(cmp::to_string(q));
   name.append(",");
   return !list.empty() && list.find(name) != std::string::npos;
 }
@@ -92,7 +92,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         f.detail.rfind("violation", 0) == 0 || f.quantity == cmp::Quantity::reference;
     std::fprintf(stderr, "fuzz_eval: %s %s (observation %d): %s\n",
                  violation ? "VIOLATION" : "unresolved",
-                 std::string(cmp::quantity_name(f.quantity)).c_str(), f.step, f.detail.c_str());
+                 std::string(cmp::to_string(f.quantity)).c_str(), f.step, f.detail.c_str());
     crash = crash || (violation && !known(f.quantity));
   }
   if (crash) {

@@ -109,10 +109,9 @@ Check check_decision(bool float_uncertain, bool exact_decided, bool equal);
 /// uncertain > certified) and the larger ratio.
 Check worse(const Check& a, const Check& b);
 
-/// Exact comparisons of doubles (a, b, c finite): whether a − b ≤ c, and
-/// whether a − b < c, in real arithmetic.
+/// An exact comparison of doubles (a, b, c finite): whether a − b ≤ c in real
+/// arithmetic.
 bool difference_at_most(double a, double b, double c) noexcept;
-bool difference_below(double a, double b, double c) noexcept;
 
 /// Enclosures of π and 2π by adjacent doubles.
 inline constexpr exact::Enclosure kPi{0x1.921fb54442d18p+1, 0x1.921fb54442d19p+1};

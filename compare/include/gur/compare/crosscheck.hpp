@@ -31,7 +31,7 @@
 
 namespace gur::compare {
 
-/// Every quantity the cross-check compares. The names (quantity_name) are
+/// Every quantity the cross-check compares. The names (to_string) are
 /// the rows of the `gur certify` report.
 enum class Quantity : std::uint8_t {
   // β_max (10)–(11), per case.
@@ -110,12 +110,9 @@ enum class Quantity : std::uint8_t {
 inline constexpr std::size_t kQuantityCount = static_cast<std::size_t>(Quantity::count_);
 
 /// "beta_max.case", "vertex.estimate", "sound.beta", …
-std::string_view quantity_name(Quantity q) noexcept;
+std::string_view to_string(Quantity q) noexcept;
 /// The quantity of a name (nullopt for an unknown one).
 std::optional<Quantity> quantity_from_name(std::string_view name) noexcept;
-/// Whether the row counts soundness checks (sound.*): their failures are
-/// soundness failures, not violations.
-bool is_soundness(Quantity q) noexcept;
 
 /// The C-space part of a case.
 struct CSpaceExtras {

@@ -58,7 +58,7 @@ enum class Generator : std::uint8_t {
 inline constexpr std::size_t kGeneratorCount = static_cast<std::size_t>(Generator::count_);
 
 /// "random", "physical", … (the names of the file comment).
-std::string_view generator_name(Generator g) noexcept;
+std::string_view to_string(Generator g) noexcept;
 std::optional<Generator> generator_from_name(std::string_view name) noexcept;
 
 /// The campaign's schedule: the generator of case `index`.

@@ -10,7 +10,7 @@
 //              an uncertain breakpoint, an item next to one);
 //   violation  the float path claimed something the exact reference
 //              refutes.
-// The campaign (slice_campaign) runs the cases of issue 5 — the peg-in-hole,
+// The campaign (slice_campaign) runs the cases of docs/cell-partition.md §9.3 — the peg-in-hole,
 // convex–convex pairs, non-convex objects making holes in CB, several
 // static objects, random simple polygons, degenerate orientations — from a
 // seed, deterministically.
@@ -32,7 +32,7 @@
 namespace gur::compare {
 
 /// The quantities of the slice and partition cross-check (the rows of its
-/// report; slice_quantity_name gives "slice.pieces", …).
+/// report; to_string gives "slice.pieces", …).
 enum class SliceQuantity : std::uint8_t {
   slice_pieces,         ///< per slice: the boundary pieces, their contacts and C-edge labels
   slice_vertices,       ///< per vertex of a piece: its exact twin (same contacts) within err
@@ -46,7 +46,7 @@ enum class SliceQuantity : std::uint8_t {
 };
 inline constexpr std::size_t kSliceQuantityCount = static_cast<std::size_t>(SliceQuantity::count_);
 
-std::string_view slice_quantity_name(SliceQuantity q) noexcept;
+std::string_view to_string(SliceQuantity q) noexcept;
 
 /// Counts of one quantity.
 struct SliceCount {
@@ -113,7 +113,7 @@ enum class SliceFamily : std::uint8_t {
   count_
 };
 inline constexpr std::size_t kSliceFamilyCount = static_cast<std::size_t>(SliceFamily::count_);
-std::string_view slice_family_name(SliceFamily f) noexcept;
+std::string_view to_string(SliceFamily f) noexcept;
 
 struct SliceCampaignOptions {
   std::uint64_t seed = 1;
@@ -144,7 +144,7 @@ SliceCampaignReport slice_campaign(const SliceCampaignOptions& options);
 /// first seven are the fixed orientations 0, 120/4799, ±1, inf, ±1/40);
 /// partition case j likewise (partition 0 is the default peg-in-hole).
 enum class SliceCaseKind : std::uint8_t { slice, partition };
-std::string_view slice_case_kind_name(SliceCaseKind k) noexcept;
+std::string_view to_string(SliceCaseKind k) noexcept;
 
 struct SliceCampaignCase {
   SliceCaseKind kind = SliceCaseKind::slice;

@@ -41,7 +41,7 @@ enum class EventKind : unsigned char {
   endpoint_on_face,  ///< a C-face segment's end (a vertex-vertex contact) on another C-face line
   half_turn,         ///< t = ∞ (φ = π), always a breakpoint of the t-line
 };
-const char* name(EventKind k) noexcept;
+const char* to_string(EventKind k) noexcept;
 
 /// An orientation where the combinatorial structure of C_contact changes:
 /// the signatures of the slice's pieces differ between the two sides, or at

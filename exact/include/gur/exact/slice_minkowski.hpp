@@ -24,7 +24,7 @@ enum class MinkowskiStrategy : unsigned char {
   small_side_angle_bisector,  ///< minkowski_sum_2 with Small_side_angle_bisector_decomposition_2
   convex_hull,                ///< convex hull of the vertex differences (A and every B_k convex)
 };
-std::string_view name(MinkowskiStrategy s) noexcept;
+std::string_view to_string(MinkowskiStrategy s) noexcept;
 
 /// A maximal straight stretch of a boundary: the union of all boundary
 /// segments on one supporting line, split only where the union has gaps.

@@ -46,7 +46,7 @@ enum class EventKind : std::uint8_t {
   endpoint_on_face,  ///< a C-face segment's end (a vertex–vertex contact) on another C-face line
   half_turn,         ///< φ = π (t = ∞), always a breakpoint of the t-line
 };
-const char* name(EventKind k) noexcept;
+const char* to_string(EventKind k) noexcept;
 
 /// An orientation that is exactly one of the axis-aligned ones, when the
 /// float path proved it (the exact tier).

@@ -1,13 +1,14 @@
-// Small text-formatting helpers for the gur commands' tables (g++ 12 has no
-// <format>).
+// printf-style formatting into a std::string (g++ 12 has no <format>): the
+// one strf of gur, for the messages of gur::io, gur::compare and the tables of
+// the gur program.
 #pragma once
 
 #include <cstdio>
 #include <string>
 
-namespace gur::cli {
+namespace gur::io {
 
-/// printf-style formatting into a std::string.
+/// printf-style formatting into a std::string ("" when the format fails).
 template <typename... Args>
 std::string strf(const char* fmt, Args... args) {
   const int n = std::snprintf(nullptr, 0, fmt, args...);
@@ -18,4 +19,4 @@ std::string strf(const char* fmt, Args... args) {
   return s;
 }
 
-}  // namespace gur::cli
+}  // namespace gur::io
