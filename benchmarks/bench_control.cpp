@@ -1,4 +1,5 @@
-// One control cycle of the compliant-motion controller (issue 13, item 8):
+// One control cycle of the compliant-motion controller (docs/execution.md,
+// "Cost of one cycle"):
 // Controller::step() on the default task's top-surface slide with the
 // sensing tolerance on — identification of the contacts the plan makes
 // possible next, the estimators fed, the modified C-arc's v_t, F_d with

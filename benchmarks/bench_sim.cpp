@@ -1,5 +1,5 @@
-// MuJoCo's step time on the default task (issue 13, item 8: "MuJoCo's step
-// time beside" the control-cycle benchmark): one World::step() of an actual
+// MuJoCo's step time on the default task, beside the control-cycle benchmark
+// (docs/execution.md, "Cost of one cycle"): one World::step() of an actual
 // default task (seed 3), A free (no contact), A pressed onto the top surface
 // (4 contact points), and A sliding along it with friction; and the
 // penetration gauge at a new orientation (a float C-slice) and at a cached

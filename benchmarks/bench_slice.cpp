@@ -8,8 +8,9 @@
 // The orientation is the rational t = tan(φ/2) nearest φ (HalfAngle::near,
 // tolerance 1e-12), so that the float slice is computed at exactly the
 // rotation the exact slice and CGAL use (its rounded cosine and sine).
-// Issue 6's target: BM_FloatSlice_* at least 100 times faster than
-// BM_CgalMinkowski_ReducedConvolution_* (CGAL's default minkowski_sum_2).
+// The target (docs/cell-partition.md §8.3): BM_FloatSlice_* at least 100
+// times faster than BM_CgalMinkowski_ReducedConvolution_* (CGAL's default
+// minkowski_sum_2).
 // minkowski_sum_2 computes the boundary only; BM_FloatSliceBoundary_* is the
 // like-for-like figure: the float slice's C_contact (candidates, crossings,
 // pieces with their contacts, G_contact) without the vertical decomposition

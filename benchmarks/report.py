@@ -12,11 +12,11 @@ its repetitions). `float/exact` divides the float operation's median by its
 exact twin's from the same run: a twin is named BM_exact_<x> (or
 BM_cgal_<x>) for the float BM_<x> (or BM_float_<x>). Throughputs
 (items_per_second, e.g. certified cases per second) are listed after the
-table, and the issue's speed targets are checked at the end. Last, the
+table, and the speed targets are checked at the end. Last, the
 float C-slice against CGAL's minkowski_sum_2 (bench_slice): per input,
 how many times faster BM_FloatSlice_<x> (the full slice) and
 BM_FloatSliceBoundary_<x> (C_contact alone, as CGAL computes only the
-boundary) are than BM_CgalMinkowski_ReducedConvolution_<x>, and issue 6's
+boundary) are than BM_CgalMinkowski_ReducedConvolution_<x>, and the
 100x target on the default task at phi = 0.05.
 
   report.py --build build/release            runs bench_online, bench_exact_online
@@ -41,7 +41,7 @@ import tempfile
 PROGRAMS = ["bench_online", "bench_exact_online", "bench_slice"]
 UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
-# (operation, limit in ns, what) — issue 6's and issue 3's targets.
+# (operation, limit in ns, what) — the targets of docs/estimator.md, "Speed".
 TARGETS = [
     ("BM_observe_typeB_default", 50.0, "observe() type-B ≤ 50 ns (issue 6)"),
     ("BM_observe_typeA_default", 50.0, "observe() type-A ≤ 50 ns (issue 6)"),
@@ -172,7 +172,7 @@ def table(ops, context):
 
 
 SLICE_REF = "BM_CgalMinkowski_ReducedConvolution_"
-SLICE_TARGET = ("Peg_Phi005", 100.0)  # issue 6: the default task's slice, >= 100x CGAL
+SLICE_TARGET = ("Peg_Phi005", 100.0)  # the default task's slice, >= 100x CGAL (docs/cell-partition.md §8.3)
 
 
 def slice_ratios(ops):

@@ -184,7 +184,7 @@ else()
     STDERR "needs the exact reference" ARGS slice --t 1/40)
 endif()
 
-# Extreme scales and bounded work (issue 11; docs/cell-partition.md §12)
+# Extreme scales and bounded work (docs/cell-partition.md §12)
 gur_cli_test("validate accepts the peg scaled by 1e300" EXIT 0 STDOUT "valid"
   ARGS validate ${data}/peg-scaled-1e300.json)
 gur_cli_test("validate refuses a coordinate above 2^1020 at its path" EXIT 2

@@ -49,7 +49,7 @@ TEST_CASE("generators: a case is a function of (seed, index)", "[campaign]") {
   for (std::uint64_t i = 0; i < 40; ++i) {
     const cmp::Case a = cmp::generate(5, i), b = cmp::generate(5, i);
     INFO("case " << i);
-    CHECK(a.generator == std::string(cmp::generator_name(cmp::generator_of(i))));
+    CHECK(a.generator == std::string(cmp::to_string(cmp::generator_of(i))));
     CHECK(a.task == b.task);
     CHECK(a.contact == b.contact);
     CHECK(a.observations == b.observations);
@@ -199,7 +199,7 @@ TEST_CASE("the CI campaign: no violation, no soundness failure", "[campaign][ci]
   // doubles, docs/certification.md), but they must stay rare.
   if (r.unresolved_cases > 0) WARN(r.unresolved_cases << " cases with unresolved comparisons");
   CHECK(all.unresolved * 10000 <= all.checks);
-  // The uncertain rate of the random generator (issue 4: below 0.1 %).
+  // The uncertain rate of the random generator (docs/certification.md §6: below 0.1 %).
   const cmp::GeneratorTally& random =
       r.generators[static_cast<std::size_t>(cmp::Generator::random)];
   CHECK(random.cases > 0);

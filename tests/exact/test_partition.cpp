@@ -186,7 +186,7 @@ TEST_CASE("random small tasks: the C-items at any orientation are the slice's pi
 }
 
 // ---------------------------------------------------------------------------
-// Extreme scales (issue 11): the task scaled by 1e±100…1e±300 has the same
+// Extreme scales (docs/cell-partition.md §12.1): the task scaled by 1e±100…1e±300 has the same
 // slices (up to the scale) and the same partition. Before, the exact sweep
 // crashed at 1e200 (interval filters overflowing).
 

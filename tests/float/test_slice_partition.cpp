@@ -210,7 +210,7 @@ TEST_CASE("float partition on random tasks", "[partition][float][random]") {
 }
 
 // ---------------------------------------------------------------------------
-// Extreme scales (issue 11): the float partition of the peg scaled by
+// Extreme scales (docs/cell-partition.md §12.1): the float partition of the peg scaled by
 // 1e±100…1e±300 is the peg's, certified (before, tiny scales never ended: no
 // root isolated, the subdivision split monotone stretches down to 2^-40).
 

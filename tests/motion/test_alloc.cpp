@@ -1,4 +1,4 @@
-// A control cycle allocates nothing (issue 13 item 2): step() through every
+// A control cycle allocates nothing (docs/execution.md, "The controller"): step() through every
 // branch — free motion, the switch, the C-arc with estimation on and off, a
 // final status — counted by tests/support/counting_allocator.cpp.
 #include <catch2/catch.hpp>

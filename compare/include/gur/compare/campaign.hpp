@@ -70,8 +70,8 @@ struct FailedSliceCase {
   std::vector<std::string> findings;
 };
 
-/// The slice and partition cross-check of a campaign (issue 5;
-/// slice_check.hpp): slice cases 0 … slice_cases − 1 and partition cases
+/// The slice and partition cross-check of a campaign (slice_check.hpp;
+/// docs/cell-partition.md §9): slice cases 0 … slice_cases − 1 and partition cases
 /// 0 … partition_cases − 1 of the seed, sharded like the on-line cases.
 struct SliceCampaignPart {
   /// The numbers of slice and partition cases of the whole campaign.

@@ -21,13 +21,16 @@
 // carries |φ_t − φ| ≤ delta into every enclosure (Orientation below). At
 // φ = 0, t = 0 and φ_t = φ exactly.
 //
-// Namespace. The on-line reference lives in the inline namespace
+// Namespace. The on-line reference (this header, angle.hpp, beta_max.hpp,
+// contact_edge.hpp, contact_vertex.hpp, cspace.hpp, estimator.hpp, libm.hpp,
+// sensing.hpp, uncertainty.hpp) lives in the inline namespace
 // gur::exact::online: callers write gur::exact::beta_max, exact::ContactVertex
-// and so on, the same names as gur::fast's; the inline namespace keeps these
-// types distinct (at link time) from the C-slice's types of gur::exact
-// (slice.hpp), one of which is also called ContactVertex. A translation unit
-// that includes both slice.hpp and the on-line headers names the on-line one
-// exact::online::ContactVertex.
+// and so on, the same names as gur::fast's. The C-slice, the partition and the
+// plan (slice.hpp, partition.hpp, convex_pieces.hpp, plan.hpp,
+// slice_minkowski.hpp) are declared in gur::exact itself. No type is named
+// alike in both parts today; the inline namespace gives the on-line part its own
+// mangled names, so that one of them may be reused by the other part later
+// without a clash at link time (exact::online::X then names the on-line one).
 #pragma once
 
 #include <cstdint>

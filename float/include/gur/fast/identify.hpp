@@ -1,4 +1,4 @@
-// Contact identification (issue 3, item 9; beyond the paper): for one
+// Contact identification (beyond the paper): for one
 // observed configuration c_o, which basic contacts of the task are
 // compatible with it under the uncertainty model (SPEC §3), and why the
 // others are excluded. docs/estimator.md, "Contact identification", states
