@@ -1,4 +1,4 @@
-// The on-line path in real time (issue 3 "Done when", issue 6): observe()
+// The on-line path in real time (docs/estimator.md, "Speed"): observe()
 // per observation (type-A and type-B, on the default task and on random
 // tasks), a whole insertion sequence, the modified C-edge plus v_t, the
 // modified C-arc update, a point of the nominal C-arc, contact
@@ -229,7 +229,7 @@ void BM_identify_default(benchmark::State& state) {
 // show where the time goes.
 struct StageInputs {
   ContactEstimator e = estimator(inputs().task, kLeftWall);
-  PreparedContact p = e.prepared();
+  PreparedContact p = gur::fast::detail::prepared(e);
   std::vector<ObservedContact> o;
   std::vector<ContactVertex> cv;
   std::vector<EdgeObservation> eo;

@@ -35,6 +35,13 @@ function(gur_add_suite name dir)
 endfunction()
 
 gur_add_suite(gur_fast_tests float gur::fast)
+# docs/estimator.md's usage example is tests/float/test_fast_example.cpp's.
+add_test(NAME "docs/estimator.md shows the usage example"
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/float/test_fast_example.cpp
+                 -DDOC=${PROJECT_SOURCE_DIR}/docs/estimator.md
+                 "-DMARKER=<!-- the example of tests/float/test_fast_example.cpp -->"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_example.cmake)
+set_tests_properties("docs/estimator.md shows the usage example" PROPERTIES LABELS float)
 gur_add_suite(gur_motion_tests motion gur::motion gur::fast)
 # The no-allocation tests count through one replaced global allocator.
 foreach(suite gur_fast_tests gur_motion_tests)

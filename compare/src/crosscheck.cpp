@@ -571,7 +571,7 @@ class Run {
 
       // This observation's contact vertex and pair bounds.
       vertex(fs.state.vertex, xv, co);
-      fa::ObservedContact fo = fa::observe_contact(est.prepared(), co);
+      fa::ObservedContact fo = fa::observe_contact(fa::detail::prepared(est), co);
       fa::EdgeObservation fe;
       if (sensed_certified_ && fo.input == fa::InputStatus::ok) {
         // The observation as the estimator grows it (estimator.cpp).
@@ -789,7 +789,7 @@ class Run {
       } else {
         vertex(fv, xv, co);
       }
-      fa::ObservedContact fo = fa::observe_contact(est.prepared(), co);
+      fa::ObservedContact fo = fa::observe_contact(fa::detail::prepared(est), co);
       if (fo.input == fa::InputStatus::ok) {
         // The observation as the estimator grows it (estimator.cpp).
         fo.eps_e = sr.eps_e;

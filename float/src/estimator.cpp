@@ -41,7 +41,7 @@ const char* to_string(EstimatorStatus s) noexcept {
     case EstimatorStatus::uncertain:
       return "uncertain";
   }
-  return "invalid_input";
+  return "unknown";
 }
 
 const char* to_string(EstimatorError e) noexcept {
@@ -59,11 +59,11 @@ const char* to_string(EstimatorError e) noexcept {
     case EstimatorError::invalid_sensing:
       return "invalid_sensing";
   }
-  return "none";
+  return "unknown";
 }
 
-EstimatorStatus observation_status(InputStatus input, RegionKind region, RangeKind range,
-                                   CStatus face) noexcept {
+EstimatorStatus detail::observation_status(InputStatus input, RegionKind region, RangeKind range,
+                                           CStatus face) noexcept {
   if (input != InputStatus::ok || face == CStatus::invalid_input) {
     return EstimatorStatus::invalid_input;
   }
@@ -231,11 +231,11 @@ EstimatorCreated ContactEstimator::from_features(const ContactFeatures& f, const
     out.message = "contact " + label(c) + ": its features are refused (" + to_string(p.input) + ")";
     return out;
   }
-  out.estimator.emplace(Key{}, c, f, p, options);
+  out.estimator = ContactEstimator(c, f, p, options);
   return out;
 }
 
-ContactEstimator::ContactEstimator(Key, const Contact& c, const ContactFeatures& f,
+ContactEstimator::ContactEstimator(const Contact& c, const ContactFeatures& f,
                                    const PreparedContact& p,
                                    const EstimatorOptions& options) noexcept
     : contact_(c), features_(f), prepared_(p), options_(options) {
@@ -389,7 +389,7 @@ void ContactEstimator::run(const Config& c, EstimatorState& n, bool n_is_state, 
     n.face_residual = cface_residual(n.face, c);
   }
   s.face = n.face.status;
-  s.status = observation_status(s.input, s.region, s.range, s.face);
+  s.status = detail::observation_status(s.input, s.region, s.range, s.face);
 }
 
 // estimated_geometry(initial_.geometry, ·, β, ·).edge_normal = R(β)·n₀, the

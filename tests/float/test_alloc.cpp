@@ -1,4 +1,4 @@
-// The hot path allocates nothing (issue 3 item 8, issue 6 item 4): a
+// The hot path allocates nothing (estimator.hpp, "Hot path"): a
 // counting global allocator around observe(), evaluate(), reset(), every
 // accessor, the C-edge and C-arc objects and identification's span entry
 // point.
@@ -78,7 +78,7 @@ TEST_CASE("the on-line hot path makes no heap allocation", "[alloc]") {
               e->edge().d_W.value + e->nominal_geometry().edge_d + e->nominal_geometry_error().d +
               static_cast<double>(e->observations()) + e->state().face_residual.err +
               static_cast<double>(e->has_estimate()) + e->features().edge.length +
-              e->prepared().l0.value + static_cast<double>(e->contact().edge);
+              detail::prepared(*e).l0.value + static_cast<double>(e->contact().edge);
     }
     // The modified C-edge, C-arc and v_t.
     const CEdgeEstimator ce(b, face);

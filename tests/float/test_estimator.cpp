@@ -451,22 +451,25 @@ TEST_CASE("estimator status names and precedence", "[estimator]") {
   using G = RegionKind;
   using R = RangeKind;
   using F = CStatus;
-  CHECK(observation_status(I::ok, G::nonempty, R::nonempty, F::ok) == EstimatorStatus::ok);
-  CHECK(observation_status(I::ok, G::single_point, R::nonempty, F::ok) == EstimatorStatus::ok);
-  CHECK(observation_status(I::not_finite, G::empty, R::empty, F::ok) ==
+  CHECK(detail::observation_status(I::ok, G::nonempty, R::nonempty, F::ok) == EstimatorStatus::ok);
+  CHECK(detail::observation_status(I::ok, G::single_point, R::nonempty, F::ok) ==
+        EstimatorStatus::ok);
+  CHECK(detail::observation_status(I::not_finite, G::empty, R::empty, F::ok) ==
         EstimatorStatus::invalid_input);
-  CHECK(observation_status(I::ok, G::nonempty, R::nonempty, F::invalid_input) ==
+  CHECK(detail::observation_status(I::ok, G::nonempty, R::nonempty, F::invalid_input) ==
         EstimatorStatus::invalid_input);
-  CHECK(observation_status(I::ok, G::empty, R::empty, F::ok) ==
+  CHECK(detail::observation_status(I::ok, G::empty, R::empty, F::ok) ==
         EstimatorStatus::inconsistent_vertex);
   // Certain findings before uncertain ones.
-  CHECK(observation_status(I::ok, G::uncertain, R::empty, F::ok) ==
+  CHECK(detail::observation_status(I::ok, G::uncertain, R::empty, F::ok) ==
         EstimatorStatus::inconsistent_beta);
-  CHECK(observation_status(I::ok, G::empty, R::uncertain, F::ok) ==
+  CHECK(detail::observation_status(I::ok, G::empty, R::uncertain, F::ok) ==
         EstimatorStatus::inconsistent_vertex);
-  CHECK(observation_status(I::ok, G::uncertain, R::nonempty, F::ok) == EstimatorStatus::uncertain);
-  CHECK(observation_status(I::ok, G::nonempty, R::uncertain, F::ok) == EstimatorStatus::uncertain);
-  CHECK(observation_status(I::ok, G::nonempty, R::nonempty, F::uncertain) ==
+  CHECK(detail::observation_status(I::ok, G::uncertain, R::nonempty, F::ok) ==
+        EstimatorStatus::uncertain);
+  CHECK(detail::observation_status(I::ok, G::nonempty, R::uncertain, F::ok) ==
+        EstimatorStatus::uncertain);
+  CHECK(detail::observation_status(I::ok, G::nonempty, R::nonempty, F::uncertain) ==
         EstimatorStatus::uncertain);
 }
 

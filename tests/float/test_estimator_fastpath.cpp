@@ -76,7 +76,7 @@ Tally run(const Task& t, const Contact& c, std::uint64_t seed, int n) {
     const BetaSet before = e.beta_range().outer;
     if (e.observe(r.c) != EstimatorStatus::ok) continue;
     ++tally.accepted;
-    const ObservedContact o = observe_contact(e.prepared(), r.c);
+    const ObservedContact o = observe_contact(detail::prepared(e), r.c);
     const RangeUpdate ru = update(reference, edge_observation(o));
     reference = ru.range;
     INFO("seed " << seed << " contact " << label(c) << " observation " << i);

@@ -1,5 +1,6 @@
-// Uses gur::fast from an installed tree: the built-in task and its contacts.
-#include <gur/fast/task.hpp>
+// Uses gur::fast from an installed tree through its umbrella header: the
+// built-in task, its contacts and one estimator.
+#include <gur/fast.hpp>
 
 #include <cstdio>
 
@@ -10,7 +11,15 @@ int main() {
     std::printf("expected 64 basic contacts, got %zu\n", contacts.size());
     return 1;
   }
-  std::printf("consumer: %s has %zu basic contacts, first %s\n", task.name.c_str(), contacts.size(),
-              gur::fast::label(contacts.front()).c_str());
+  const gur::fast::EstimatorCreated made =
+      gur::fast::ContactEstimator::create(task, contacts.front());
+  if (!made) {
+    std::printf("no estimator for %s: %s\n", gur::fast::label(contacts.front()).c_str(),
+                made.message.c_str());
+    return 1;
+  }
+  std::printf("consumer: %s has %zu basic contacts, first %s (beta_max %.3g)\n", task.name.c_str(),
+              contacts.size(), gur::fast::label(contacts.front()).c_str(),
+              made.estimator->beta_max().value.value);
   return 0;
 }

@@ -1,10 +1,10 @@
-// The on-line estimator of one basic contact (issue 3, item 8), and the
-// objects that combine the estimators of several basic contacts into the
-// modified C-edge (34), the modified C-arc (8)–(9) and its tangent v_t
-// (issue 3, item 7). Definitions: SPEC §3–§4; the building blocks are
-// uncertainty.hpp, beta_max.hpp, contact_vertex.hpp, contact_edge.hpp and
-// cspace.hpp, whose bounds every estimate carries. docs/estimator.md is the
-// user's guide.
+// The on-line estimator of one basic contact, and the objects that combine
+// the estimators of several basic contacts into the modified C-edge (34), the
+// modified C-arc (8)–(9) and its tangent v_t. Definitions: SPEC §3–§4; the
+// building blocks are uncertainty.hpp, beta_max.hpp, contact_vertex.hpp,
+// contact_edge.hpp and cspace.hpp, whose bounds every estimate carries.
+// docs/estimator.md is the user's guide; gur/fast.hpp includes this header
+// with the rest of what a controller needs.
 //
 // One ContactEstimator per basic contact. observe(c_o) takes one observed
 // contact configuration c_o = (x_o, y_o, φ_o) and returns a status:
@@ -93,14 +93,6 @@ enum class EstimatorStatus : std::uint8_t {
 
 /// "ok", "inconsistent_vertex", "inconsistent_beta", "invalid_input", "uncertain".
 const char* to_string(EstimatorStatus s) noexcept;
-
-/// The status of an observation from its decisions, in the order of
-/// precedence of the file comment: `input` ≠ ok or `face` == invalid_input
-/// → invalid_input; `region` empty → inconsistent_vertex; `range` empty →
-/// inconsistent_beta; `region` or `range` uncertain, or `face` not ok →
-/// uncertain; otherwise ok. (`face` is the status of the modified C-face.)
-EstimatorStatus observation_status(InputStatus input, RegionKind region, RangeKind range,
-                                   CStatus face) noexcept;
 
 /// Why an estimator could not be built.
 enum class EstimatorError : std::uint8_t {
@@ -203,13 +195,28 @@ struct EstimatorStep {
 };
 
 struct EstimatorCreated;
+class ContactEstimator;
 
-/// The on-line estimator of one basic contact.
+namespace detail {
+
+/// The status of an observation from its decisions, in the order of
+/// precedence of the file comment: `input` ≠ ok or `face` == invalid_input
+/// → invalid_input; `region` empty → inconsistent_vertex; `range` empty →
+/// inconsistent_beta; `region` or `range` uncertain, or `face` not ok →
+/// uncertain; otherwise ok. (`face` is the status of the modified C-face.)
+EstimatorStatus observation_status(InputStatus input, RegionKind region, RangeKind range,
+                                   CStatus face) noexcept;
+
+/// The prepared contact (prepare_contact of its features) the estimator
+/// observes with: for the cross-check and the tests, which compare
+/// observe_contact() at it with the estimator's results.
+const PreparedContact& prepared(const ContactEstimator& e) noexcept;
+
+}  // namespace detail
+
+/// The on-line estimator of one basic contact: build it with create() (or
+/// from_features()), feed it observe(), read its estimates.
 class ContactEstimator {
-  struct Key {
-    explicit Key() = default;
-  };
-
  public:
   using Status = EstimatorStatus;
 
@@ -227,10 +234,6 @@ class ContactEstimator {
   static EstimatorCreated from_features(const ContactFeatures& f, const Contact& c = {},
                                         const EstimatorOptions& options = {});
 
-  /// Used by the factories (the Key keeps it private).
-  ContactEstimator(Key, const Contact& c, const ContactFeatures& f, const PreparedContact& p,
-                   const EstimatorOptions& options) noexcept;
-
   /// Evaluates one observation and commits it when the status is ok; any
   /// other status leaves the state unchanged.
   Status observe(const Config& c_o) noexcept;
@@ -245,10 +248,8 @@ class ContactEstimator {
   const Contact& contact() const noexcept { return contact_; }
   ContactType type() const noexcept { return features_.type; }
   const ContactFeatures& features() const noexcept { return features_; }
-  const PreparedContact& prepared() const noexcept { return prepared_; }
   /// The options it was built with, and the disks they give.
   const EstimatorOptions& options() const noexcept { return options_; }
-  const SensingTolerance& sensing() const noexcept { return options_.sensing; }
   const SensedRadii& sensed_radii() const noexcept { return sensed_; }
   /// β_max (10)–(11) of the contact edge (the manufacturing tolerance's:
   /// the sensing tolerance does not change it).
@@ -296,6 +297,8 @@ class ContactEstimator {
   CFace cface_at(double phi) const noexcept;
 
  private:
+  friend const PreparedContact& detail::prepared(const ContactEstimator& e) noexcept;
+
   /// The decisions of one observation (EstimatorStep without its state).
   struct StepDecisions {
     EstimatorStatus status = EstimatorStatus::invalid_input;
@@ -308,10 +311,10 @@ class ContactEstimator {
   };
   /// libm results of the last committed observation that the next one can
   /// reuse when its inputs are bit for bit the same (β_e unchanged): the
-  /// estimated normal R(β_e)·n₀ (and its rotation error), cos/sin of the estimated edge's normal
-  /// angle in the edge's own frame (w_*), and the modified C-face's ψ_W.
-  /// Identical results either way; updated only when an observation is
-  /// committed.
+  /// estimated normal R(β_e)·n₀ (and its rotation error), cos/sin of the
+  /// estimated edge's normal angle in the edge's own frame (w_*), and the
+  /// modified C-face's ψ_W. Identical results either way; updated only when
+  /// an observation is committed.
   struct Memo {
     bool geometry_valid = false;
     double geometry_beta_e = 0.0;
@@ -323,6 +326,10 @@ class ContactEstimator {
     Vec2 face_normal;
     double face_psi = 0.0;
   };
+
+  /// Used by the factories (from_features()).
+  ContactEstimator(const Contact& c, const ContactFeatures& f, const PreparedContact& p,
+                   const EstimatorOptions& options) noexcept;
   /// The stages of one observation, into n (see estimator.cpp); memo: on
   /// entry the committed memo, on return the one this observation leaves.
   void run(const Config& c, EstimatorState& n, bool n_is_state, StepDecisions& s,
@@ -345,6 +352,10 @@ class ContactEstimator {
   EstimatorState state_;
   Memo memo_;
 };
+
+inline const PreparedContact& detail::prepared(const ContactEstimator& e) noexcept {
+  return e.prepared_;
+}
 
 /// The result of a factory: an estimator, or a typed error with a message
 /// that names what is wrong.
