@@ -19,7 +19,7 @@ const char* to_string(BetaMaxCase c) noexcept {
     case BetaMaxCase::unbounded:
       return "unbounded";
   }
-  return "tangent";
+  return "unknown";
 }
 
 namespace detail {

@@ -23,7 +23,7 @@ const char* to_string(CEdgeKind k) noexcept {
     case CEdgeKind::undetermined:
       return "undetermined";
   }
-  return "point";
+  return "unknown";
 }
 
 namespace detail {

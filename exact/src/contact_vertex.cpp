@@ -25,7 +25,7 @@ const char* to_string(RegionKind k) noexcept {
     case RegionKind::nonempty:
       return "nonempty";
   }
-  return "empty";
+  return "unknown";
 }
 
 const char* to_string(EstimateCase k) noexcept {
@@ -37,7 +37,7 @@ const char* to_string(EstimateCase k) noexcept {
     case EstimateCase::between:
       return "between";
   }
-  return "between";
+  return "unknown";
 }
 
 using namespace detail;
