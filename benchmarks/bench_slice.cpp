@@ -22,9 +22,9 @@
 
 #include "bench_stats.hpp"
 #include "gur/compare/slice_check.hpp"
-#include "gur/exact/partition.hpp"
 #include "gur/exact/slice.hpp"
 #include "gur/exact/slice_minkowski.hpp"
+#include "gur/exact/slice_partition.hpp"
 #include "gur/fast/slice.hpp"
 #include "gur/fast/slice_partition.hpp"
 #include "gur/fast/task.hpp"

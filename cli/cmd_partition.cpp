@@ -18,7 +18,7 @@
 #ifdef GUR_HAVE_EXACT
 #include "eval_exact.hpp"
 #include "gur/compare/slice_check.hpp"
-#include "gur/exact/partition.hpp"
+#include "gur/exact/slice_partition.hpp"
 #endif
 
 namespace gur::cli {
@@ -69,7 +69,7 @@ int run_budgeted(const PartitionOptions& o, CommandBudget& cb) {
         << "  critical orientations (phi, events; t = tan(phi/2) exactly, t = inf at phi = pi):\n";
     for (const auto& c : p.critical) {
       std::string ev;
-      for (const auto e : c.events) ev += std::string(ev.empty() ? "" : ",") + ex::name(e);
+      for (const auto e : c.events) ev += std::string(ev.empty() ? "" : ",") + gur::fast::name(e);
       std::cout << strf("    %-22.17g %s\n      t = %s\n", c.t.phi, ev.c_str(), c.t.str().c_str());
     }
     std::cout << "\nC-item table:\n" << ex::citem_table(p);

@@ -8,8 +8,8 @@
 
 #ifdef GUR_HAVE_EXACT
 #include "gur/compare/slice_check.hpp"
-#include "gur/exact/partition.hpp"
 #include "gur/exact/slice.hpp"
+#include "gur/exact/slice_partition.hpp"
 #include "gur/fast/slice.hpp"
 #include "gur/fast/slice_partition.hpp"
 #include "slice_view.hpp"
@@ -194,7 +194,7 @@ OrderedJson partition_json(const ex::Partition& p) {
   OrderedJson crit = OrderedJson::array();
   for (const auto& c : p.critical) {
     OrderedJson ev = OrderedJson::array();
-    for (const auto e : c.events) ev.push_back(ex::name(e));
+    for (const auto e : c.events) ev.push_back(gur::fast::name(e));
     OrderedJson j = algebraic(c.t);
     j["events"] = ev;
     crit.push_back(std::move(j));

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "gur/compare/slice_check.hpp"
-#include "gur/exact/partition.hpp"
 #include "gur/exact/slice.hpp"
+#include "gur/exact/slice_partition.hpp"
 #include "gur/fast/slice.hpp"
 #include "gur/fast/slice_partition.hpp"
 #include "gur/fast/task.hpp"

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "gur/exact/partition.hpp"
 #include "gur/exact/plan.hpp"
+#include "gur/exact/slice_partition.hpp"
 #include "gur/fast/cspace.hpp"
 #include "gur/motion/plan_check.hpp"
 

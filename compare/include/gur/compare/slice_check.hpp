@@ -23,8 +23,8 @@
 #include <string_view>
 #include <vector>
 
-#include "gur/exact/partition.hpp"
 #include "gur/exact/slice.hpp"
+#include "gur/exact/slice_partition.hpp"
 #include "gur/fast/slice.hpp"
 #include "gur/fast/slice_partition.hpp"
 #include "gur/fast/task.hpp"

@@ -33,20 +33,10 @@
 #include <vector>
 
 #include "gur/fast/budget.hpp"
+#include "gur/fast/event_kind.hpp"
 #include "gur/fast/task.hpp"
 
 namespace gur::fast {
-
-/// What makes an orientation a candidate critical orientation (SPEC §2);
-/// the same kinds as gur::exact::EventKind.
-enum class EventKind : std::uint8_t {
-  parallel_edges,    ///< an edge of A parallel to an edge of some B_k
-  concurrent_faces,  ///< three C-face lines through one point
-  coincident_faces,  ///< two parallel C-face lines becoming one
-  endpoint_on_face,  ///< a C-face segment's end (a vertex–vertex contact) on another C-face line
-  half_turn,         ///< φ = π (t = ∞), always a breakpoint of the t-line
-};
-const char* name(EventKind k) noexcept;
 
 /// An orientation that is exactly one of the axis-aligned ones, when the
 /// float path proved it (the exact tier).

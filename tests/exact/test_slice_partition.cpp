@@ -9,8 +9,8 @@
 #include <numbers>
 #include <string>
 
-#include "gur/exact/partition.hpp"
 #include "gur/exact/slice.hpp"
+#include "gur/exact/slice_partition.hpp"
 #include "gur/fast/task.hpp"
 #include "task_gen.hpp"
 

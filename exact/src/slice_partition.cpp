@@ -38,8 +38,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gur/exact/partition.hpp"
+#include "gur/exact/slice_partition.hpp"
 #include "gur/fast/budget.hpp"
+#include "slice_partition_internal.hpp"
 
 namespace gur::exact {
 
@@ -378,18 +379,6 @@ struct Root {
   EventKind kind;
 };
 
-struct Station {
-  bool breakpoint = false;
-  bool sliced = false;
-  HalfAngle t;
-  std::map<std::string, int> count;
-};
-
-struct PieceInfo {
-  PieceKind kind;
-  std::vector<fast::Contact> face, from, to;
-};
-
 AlgebraicT algebraic(const Alg& r) {
   AlgebraicT a;
   QQ q;
@@ -422,133 +411,110 @@ AlgebraicT infinity_t() {
   return a;
 }
 
-}  // namespace
+// ---------------------------------------------------------------------------
+// The stages of compute_partition.
 
-std::string AlgebraicT::str() const {
-  if (infinite) return "inf";
-  if (rational) return value.str();
-  std::string s = "root of ";
-  for (std::size_t i = 0; i < polynomial.size(); ++i) {
-    if (i) s += " + ";
-    s += polynomial[i];
-    if (i == 1) s += "*t";
-    if (i > 1) s += "*t^" + std::to_string(i);
+using partition_detail::Breakpoints;
+using partition_detail::Progress;
+using partition_detail::Station;
+
+// Like the exact slice (slice_kernel.hpp: scale_shift), and for tiny tasks
+// too (where the filters underflow and keep roots they could drop): 0 for a
+// largest magnitude in [2^−64, 2^64), else its exponent.
+int scale_shift(const fast::Task& task) {
+  double m = 0.0;
+  for (const fast::Vec2& v : task.moving.vertices)
+    m = std::max({m, std::fabs(v.x), std::fabs(v.y)});
+  for (const fast::Polygon& b : task.statics) {
+    for (const fast::Vec2& v : b.vertices) m = std::max({m, std::fabs(v.x), std::fabs(v.y)});
   }
-  return s + " in ]" + lo.str() + ", " + hi.str() + "[";
+  return m >= 0x1p64 || (m > 0 && m < 0x1p-64) ? std::ilogb(m) : 0;
 }
 
-const char* name(EventKind k) noexcept {
-  switch (k) {
-    case EventKind::parallel_edges:
-      return "parallel_edges";
-    case EventKind::concurrent_faces:
-      return "concurrent_faces";
-    case EventKind::coincident_faces:
-      return "coincident_faces";
-    case EventKind::endpoint_on_face:
-      return "endpoint_on_face";
-    case EventKind::half_turn:
-      return "half_turn";
-  }
-  return "?";
-}
+/// The real roots of event polynomials, each solve counted and checked
+/// against the budget (the zero and the constant polynomials have none).
+struct EventSolver {
+  Progress& progress;
+  PartitionStats& stats;
 
-Partition compute_partition(const fast::Task& task) { return compute_partition(task, {}); }
-
-Partition compute_partition(const fast::Task& task, const fast::Budget& budget) {
-  const auto start = std::chrono::steady_clock::now();
-  const fast::BudgetGuard guard(budget);
-  const char* stage = "parallel-edge events";
-  std::size_t done = 0, total = 0;
-  const auto begin_stage = [&](const char* name, std::size_t n) {
-    stage = name;
-    done = 0;
-    total = n;
-    guard.check(stage, done, total);
-  };
-  const auto step = [&] { guard.check(stage, ++done, total); };
-  Partition out;
-  // Validates the task (throws) and gives the structure at t = ∞.
-  const Slice at_infinity = compute_slice(task, HalfAngle::at_infinity());
-
-  // Like the exact slice (slice_kernel.hpp: scale_shift), and for tiny tasks
-  // too (where the filters underflow and keep roots they could drop): 0 for a
-  // largest magnitude in [2^−64, 2^64), else its exponent.
-  int shift = 0;
-  {
-    double m = 0.0;
-    for (const fast::Vec2& v : task.moving.vertices)
-      m = std::max({m, std::fabs(v.x), std::fabs(v.y)});
-    for (const fast::Polygon& b : task.statics) {
-      for (const fast::Vec2& v : b.vertices) m = std::max({m, std::fabs(v.x), std::fabs(v.y)});
-    }
-    if (m >= 0x1p64 || (m > 0 && m < 0x1p-64)) shift = std::ilogb(m);
-  }
-  const QPolygon a = qpolygon(task.moving, shift);
-  std::vector<QPolygon> bs;
-  for (const fast::Polygon& b : task.statics) bs.push_back(qpolygon(b, shift));
-  std::vector<Pot> pots = potential_candidates(a, bs);
-
-  // Parallel-edge roots: the cells on which the candidate sets are constant.
-  std::vector<Root> roots;
-  const auto solve = [&](const QPoly& p, std::vector<Alg>& rs) {
+  void operator()(const QPoly& p, std::vector<Alg>& rs) const {
     rs.clear();
     if (is_zero(p) || p.c.size() < 2) return;
-    guard.check(stage, done, total);
-    ++out.stats.event_polynomials;
+    progress.check();
+    ++stats.event_polynomials;
     std::vector<std::pair<Alg, int>> sol;
     ak().solve_1_object()(to_ipoly(p), std::back_inserter(sol));
     for (auto& s : sol) rs.push_back(s.first);
-  };
-  std::vector<Alg> cells_at;  // sorted distinct parallel-edge roots
-  {
-    std::vector<Alg> rs;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const PV rd = rot(a.edge(i));
-      for (const QPolygon& b : bs) {
-        for (std::size_t j = 0; j < b.size(); ++j) {
-          solve(cross(rd, b.edge(j)), rs);
-          cells_at.insert(cells_at.end(), rs.begin(), rs.end());
-        }
+  }
+};
+
+/// The cells of the parallel-edge roots, on which the candidate sets are
+/// constant: 0 = t = ∞; for q roots e_0 < … < e_{q−1}: 1 = (−∞, e_0),
+/// 2 + 2i = e_i, 3 + 2i = (e_i, e_{i+1}) with e_q = +∞.
+struct Cells {
+  std::vector<Alg> at;          ///< sorted distinct parallel-edge roots
+  std::vector<QQ> open_sample;  ///< a rational in each open cell (odd index)
+
+  std::size_t size() const { return 2 * at.size() + 2; }
+  std::size_t cell_of(const Alg& r) const {
+    const auto it = std::lower_bound(at.begin(), at.end(), r, less);
+    const std::size_t i = static_cast<std::size_t>(it - at.begin());
+    if (it != at.end() && equal(*it, r)) return 2 + 2 * i;
+    return 1 + 2 * i;
+  }
+  /// The sign of p throughout cell c.
+  int sign_in(const QPoly& p, std::size_t c) const {
+    if (c == 0) return CGAL::sign(coeff(p, 2));
+    if (c % 2 == 1) return CGAL::sign(eval(p, open_sample[c]));
+    if (is_zero(p)) return 0;
+    return ak().sign_at_1_object()(to_ipoly(p), at[(c - 2) / 2]);
+  }
+};
+
+/// The parallel-edge roots ("parallel-edge events" stage), each also an
+/// event root, and the cells between them.
+Cells parallel_edge_cells(const QPolygon& a, const std::vector<QPolygon>& bs,
+                          const EventSolver& solve, std::vector<Root>& roots) {
+  Cells cells;
+  std::vector<Alg> rs;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const PV rd = rot(a.edge(i));
+    for (const QPolygon& b : bs) {
+      for (std::size_t j = 0; j < b.size(); ++j) {
+        solve(cross(rd, b.edge(j)), rs);
+        cells.at.insert(cells.at.end(), rs.begin(), rs.end());
       }
     }
-    std::sort(cells_at.begin(), cells_at.end(), less);
-    cells_at.erase(std::unique(cells_at.begin(), cells_at.end(), equal), cells_at.end());
-    for (const Alg& r : cells_at) roots.push_back({r, EventKind::parallel_edges});
   }
-  // Cells: 0 = t = ∞; for q roots e_0 < … < e_{q−1}: 1 = (−∞, e_0), 2 + 2i = e_i,
-  // 3 + 2i = (e_i, e_{i+1}) with e_q = +∞.
-  const std::size_t ncells = 2 * cells_at.size() + 2;
-  const auto cell_of = [&](const Alg& r) -> std::size_t {
-    const auto it = std::lower_bound(cells_at.begin(), cells_at.end(), r, less);
-    const std::size_t i = static_cast<std::size_t>(it - cells_at.begin());
-    if (it != cells_at.end() && equal(*it, r)) return 2 + 2 * i;
-    return 1 + 2 * i;
-  };
-  std::vector<QQ> open_samples(ncells);
+  std::sort(cells.at.begin(), cells.at.end(), less);
+  cells.at.erase(std::unique(cells.at.begin(), cells.at.end(), equal), cells.at.end());
+  for (const Alg& r : cells.at) roots.push_back({r, EventKind::parallel_edges});
+  const std::size_t ncells = cells.size();
+  cells.open_sample.resize(ncells);
   for (std::size_t c = 1; c < ncells; c += 2) {
     const std::size_t i = (c - 1) / 2;  // the open cell before e_i
-    if (cells_at.empty()) {
-      open_samples[c] = 0;
+    if (cells.at.empty()) {
+      cells.open_sample[c] = 0;
     } else if (i == 0) {
-      open_samples[c] = floor_q(cells_at.front().low()) - 1;
-    } else if (i == cells_at.size()) {
-      open_samples[c] = ceil_q(cells_at.back().high()) + 1;
+      cells.open_sample[c] = floor_q(cells.at.front().low()) - 1;
+    } else if (i == cells.at.size()) {
+      cells.open_sample[c] = ceil_q(cells.at.back().high()) + 1;
     } else {
-      open_samples[c] = rational_between(cells_at[i - 1], cells_at[i]);
+      cells.open_sample[c] = rational_between(cells.at[i - 1], cells.at[i]);
     }
   }
-  const auto sign_in_cell = [&](const QPoly& p, std::size_t c) -> int {
-    if (c == 0) return CGAL::sign(coeff(p, 2));
-    if (c % 2 == 1) return CGAL::sign(eval(p, open_samples[c]));
-    if (is_zero(p)) return 0;
-    return ak().sign_at_1_object()(to_ipoly(p), cells_at[(c - 2) / 2]);
-  };
+  return cells;
+}
+
+/// Each potential candidate's compatibility per cell; those compatible
+/// nowhere are dropped.
+void keep_candidates(std::vector<Pot>& pots, const Cells& cells) {
+  const std::size_t ncells = cells.size();
   for (Pot& p : pots) {
     p.compat.resize(ncells);
     for (std::size_t c = 0; c < ncells; ++c) {
-      p.compat[c] = sign_in_cell(p.k1, c) >= 0 && sign_in_cell(p.k2, c) >= 0 &&
-                    (sign_in_cell(p.d1, c) > 0 || sign_in_cell(p.d2, c) > 0);
+      p.compat[c] = cells.sign_in(p.k1, c) >= 0 && cells.sign_in(p.k2, c) >= 0 &&
+                    (cells.sign_in(p.d1, c) > 0 || cells.sign_in(p.d2, c) > 0);
     }
   }
   pots.erase(std::remove_if(pots.begin(), pots.end(),
@@ -557,34 +523,42 @@ Partition compute_partition(const fast::Task& task, const fast::Budget& budget) 
                                                   [](char c) { return c != 0; });
                             }),
              pots.end());
-  out.stats.potential_candidates = pots.size();
+}
 
-  const auto share = [&](std::initializer_list<const Pot*> ps) {
-    for (std::size_t c = 0; c < ncells; ++c) {
-      if (std::all_of(ps.begin(), ps.end(), [&](const Pot* p) { return p->compat[c] != 0; })) {
-        return true;
-      }
+/// The candidates are all compatible in some cell.
+bool share(std::initializer_list<const Pot*> ps, std::size_t ncells) {
+  for (std::size_t c = 0; c < ncells; ++c) {
+    if (std::all_of(ps.begin(), ps.end(), [&](const Pot* p) { return p->compat[c] != 0; })) {
+      return true;
     }
-    return false;
-  };
-  const auto all_compatible_at = [&](const Alg& r, std::initializer_list<const Pot*> ps) {
-    const std::size_t c = cell_of(r);
-    return std::all_of(ps.begin(), ps.end(), [&](const Pot* p) { return p->compat[c] != 0; });
-  };
+  }
+  return false;
+}
+/// The candidates are all compatible at the root r.
+bool all_compatible_at(const Cells& cells, const Alg& r, std::initializer_list<const Pot*> ps) {
+  const std::size_t c = cells.cell_of(r);
+  return std::all_of(ps.begin(), ps.end(), [&](const Pot* p) { return p->compat[c] != 0; });
+}
 
+/// The events of two candidates ("pair events" stage): their lines
+/// coinciding (identically parallel ones), and an end of one segment on the
+/// other's line.
+void pair_events(const std::vector<Pot>& pots, const Cells& cells, const EventSolver& solve,
+                 Progress& progress, std::vector<Root>& roots) {
+  const std::size_t ncells = cells.size();
   std::vector<Alg> rs;
-  begin_stage("pair events (candidate contacts)", pots.size());
-  for (std::size_t i = 0; i < pots.size(); ++i, step()) {
+  progress.begin("pair events (candidate contacts)", pots.size());
+  for (std::size_t i = 0; i < pots.size(); ++i, progress.step()) {
     for (std::size_t j = i + 1; j < pots.size(); ++j) {
       const Pot& p = pots[i];
       const Pot& q = pots[j];
-      if (!share({&p, &q})) continue;
+      if (!share({&p, &q}, ncells)) continue;
       if (identically_parallel(p, q)) {
         const QPoly m1 = p.al * q.ga - q.al * p.ga;
         const QPoly m2 = p.be * q.ga - q.be * p.ga;
         solve(m1 * m1 + m2 * m2, rs);
         for (const Alg& r : rs) {
-          if (!all_compatible_at(r, {&p, &q})) continue;
+          if (!all_compatible_at(cells, r, {&p, &q})) continue;
           const I t = interval_of(r);
           const ISeg sp = iseg(p, t), sq = iseg(q, t);
           const bool before = certainly_off(sp, sq.x0, sq.y0) && certainly_off(sp, sq.x1, sq.y1) &&
@@ -601,7 +575,7 @@ Partition compute_partition(const fast::Task& task, const fast::Budget& budget) 
           const QPoly& y = end == 0 ? s.y0 : s.y1;
           solve(l.al * x + l.be * y + l.ga * kW, rs);
           for (const Alg& r : rs) {
-            if (!all_compatible_at(r, {&p, &q})) continue;
+            if (!all_compatible_at(cells, r, {&p, &q})) continue;
             const I t = interval_of(r);
             const I w = eval(kW, t);
             if (certainly_off(iseg(l, t), eval(x, t) / w, eval(y, t) / w)) continue;
@@ -611,15 +585,24 @@ Partition compute_partition(const fast::Task& task, const fast::Budget& budget) 
       }
     }
   }
-  begin_stage("triple events (candidate contacts)", pots.size());
-  for (std::size_t i = 0; i < pots.size(); ++i, step()) {
+}
+
+/// The events of three candidates ("triple events" stage): their lines
+/// through one point, kept unless the point is certainly off a segment.
+void triple_events(const std::vector<Pot>& pots, const Cells& cells, const EventSolver& solve,
+                   Progress& progress, std::vector<Root>& roots) {
+  const std::size_t ncells = cells.size();
+  std::vector<Alg> rs;
+  progress.begin("triple events (candidate contacts)", pots.size());
+  for (std::size_t i = 0; i < pots.size(); ++i, progress.step()) {
     for (std::size_t j = i + 1; j < pots.size(); ++j) {
-      if (!share({&pots[i], &pots[j]}) || identically_parallel(pots[i], pots[j])) continue;
+      if (!share({&pots[i], &pots[j]}, ncells) || identically_parallel(pots[i], pots[j])) continue;
       for (std::size_t k = j + 1; k < pots.size(); ++k) {
         const Pot& p = pots[i];
         const Pot& q = pots[j];
         const Pot& r3 = pots[k];
-        if (!share({&p, &q, &r3}) || identically_parallel(p, r3) || identically_parallel(q, r3)) {
+        if (!share({&p, &q, &r3}, ncells) || identically_parallel(p, r3) ||
+            identically_parallel(q, r3)) {
           continue;
         }
         const QPoly det = p.al * (q.be * r3.ga - r3.be * q.ga) -
@@ -627,7 +610,7 @@ Partition compute_partition(const fast::Task& task, const fast::Budget& budget) 
                           p.ga * (q.al * r3.be - r3.al * q.be);
         solve(det, rs);
         for (const Alg& r : rs) {
-          if (!all_compatible_at(r, {&p, &q, &r3})) continue;
+          if (!all_compatible_at(cells, r, {&p, &q, &r3})) continue;
           const I t = interval_of(r);
           const I al1 = eval(p.al, t), be1 = eval(p.be, t), ga1 = eval(p.ga, t);
           const I al2 = eval(q.al, t), be2 = eval(q.be, t), ga2 = eval(q.ga, t);
@@ -647,40 +630,46 @@ Partition compute_partition(const fast::Task& task, const fast::Budget& budget) 
       }
     }
   }
+}
 
-  // Distinct roots, each with the events that have it.
-  begin_stage("sorting candidate roots", roots.size());
+/// The breakpoints ("sorting candidate roots" stage): t = ∞, then the
+/// distinct roots, each with the events that have it; the stations between
+/// them, sliced at every interval's rational sample and at every rational
+/// breakpoint.
+Breakpoints breakpoints(std::vector<Root>& roots, Progress& progress, PartitionStats& stats) {
+  progress.begin("sorting candidate roots", roots.size());
   std::sort(roots.begin(), roots.end(),
             [](const Root& x, const Root& y) { return less(x.r, y.r); });
   std::vector<Alg> bps;
-  std::vector<std::vector<EventKind>> kinds;
+  Breakpoints bp;
   for (const Root& r : roots) {
     if (bps.empty() || !equal(bps.back(), r.r)) {
       bps.push_back(r.r);
-      kinds.emplace_back();
+      bp.kinds.emplace_back();
     }
-    kinds.back().push_back(r.kind);
+    bp.kinds.back().push_back(r.kind);
   }
-  for (auto& k : kinds) {
+  for (auto& k : bp.kinds) {
     std::sort(k.begin(), k.end());
     k.erase(std::unique(k.begin(), k.end()), k.end());
   }
-  out.stats.candidate_roots = bps.size();
+  stats.candidate_roots = bps.size();
   const std::size_t nb = bps.size() + 1;  // breakpoints: ∞ then the roots
 
   // Stations: breakpoint j at 2j, the interval after it at 2j + 1.
-  std::vector<Station> st(2 * nb);
-  std::vector<AlgebraicT> bp_t(nb);
-  bp_t[0] = infinity_t();
-  for (std::size_t j = 1; j < nb; ++j) bp_t[j] = algebraic(bps[j - 1]);
+  std::vector<Station>& st = bp.stations;
+  st.resize(2 * nb);
+  bp.t.resize(nb);
+  bp.t[0] = infinity_t();
+  for (std::size_t j = 1; j < nb; ++j) bp.t[j] = algebraic(bps[j - 1]);
   for (std::size_t j = 0; j < nb; ++j) {
     st[2 * j].breakpoint = true;
     if (j == 0) {
       st[0].sliced = true;
       st[0].t = HalfAngle::at_infinity();
-    } else if (bp_t[j].rational) {
+    } else if (bp.t[j].rational) {
       st[2 * j].sliced = true;
-      st[2 * j].t = HalfAngle::of(bp_t[j].value);
+      st[2 * j].t = HalfAngle::of(bp.t[j].value);
     }
     QQ sample;
     if (nb == 1) {
@@ -695,154 +684,40 @@ Partition compute_partition(const fast::Task& task, const fast::Budget& budget) 
     st[2 * j + 1].sliced = true;
     st[2 * j + 1].t = HalfAngle::of(to_rational(sample));
   }
+  return bp;
+}
 
-  std::map<std::string, PieceInfo> info;
-  begin_stage("exact slices",
-              static_cast<std::size_t>(
-                  std::count_if(st.begin(), st.end(), [](const Station& s) { return s.sliced; })));
-  for (Station& s : st) {
-    if (!s.sliced) continue;
-    step();
-    const Slice sl = s.t.infinite ? at_infinity : compute_slice(task, s.t);
-    ++out.stats.slices;
-    for (const ContactPiece& p : sl.pieces) {
-      const std::string sig = piece_signature(sl, p);
-      ++s.count[sig];
-      info.try_emplace(sig, PieceInfo{p.kind, p.contacts, sl.vertices[p.source].contacts,
-                                      sl.vertices[p.target].contacts});
-    }
-  }
-  const std::size_t ns = st.size();
-  // An irrational breakpoint continues what both neighbours show.
-  for (std::size_t j = 1; j < nb; ++j) {
-    Station& s = st[2 * j];
-    if (s.sliced) continue;
-    for (const auto& [sig, n] : st[2 * j - 1].count) {
-      const auto it = st[2 * j + 1].count.find(sig);
-      if (it != st[2 * j + 1].count.end()) s.count[sig] = std::min(n, it->second);
-    }
-  }
+}  // namespace
 
-  // Critical orientations.
-  std::vector<bool> critical(nb, false);
-  for (std::size_t j = 0; j < nb; ++j) {
-    const auto& before = st[(2 * j + ns - 1) % ns].count;
-    const auto& here = st[2 * j].count;
-    const auto& after = st[2 * j + 1].count;
-    critical[j] = before != after || (st[2 * j].sliced && (here != before || here != after));
-    if (nb == 1) critical[j] = here != after;
-    if (critical[j]) {
-      CriticalOrientation c;
-      c.t = bp_t[j];
-      c.events = j == 0 ? std::vector<EventKind>{EventKind::half_turn} : kinds[j - 1];
-      out.critical.push_back(std::move(c));
-    }
-  }
-  // One sample per interval between consecutive critical orientations.
-  {
-    std::size_t first = nb;
-    for (std::size_t j = 0; j < nb; ++j) {
-      if (critical[j]) {
-        first = j;
-        break;
-      }
-    }
-    if (first == nb) {
-      out.samples.push_back(st[1].t);
-    } else {
-      for (std::size_t m = 0; m < nb; ++m) {
-        const std::size_t j = (first + m) % nb;
-        if (critical[j]) out.samples.push_back(st[2 * j + 1].t);
-      }
-    }
-  }
+Partition compute_partition(const fast::Task& task) { return compute_partition(task, {}); }
 
-  // C-items: maximal cyclic runs of stations showing a signature.
-  for (const auto& [sig, pi] : info) {
-    int levels = 0;
-    for (const Station& s : st) {
-      const auto it = s.count.find(sig);
-      if (it != s.count.end()) levels = std::max(levels, it->second);
-    }
-    for (int level = 1; level <= levels; ++level) {
-      std::vector<bool> present(ns);
-      for (std::size_t s = 0; s < ns; ++s) {
-        const auto it = st[s].count.find(sig);
-        present[s] = it != st[s].count.end() && it->second >= level;
-      }
-      const auto make_item = [&](std::size_t sa, std::size_t sb) {
-        PartitionItem item;
-        item.kind = pi.kind;
-        item.face = pi.face;
-        item.edge_from = pi.from;
-        item.edge_to = pi.to;
-        for (std::size_t s = sa;; s = (s + 1) % ns) {
-          if (st[s].sliced) {
-            item.sample = st[s].t;
-            break;
-          }
-          if (s == sb) break;
-        }
-        return item;
-      };
-      if (std::all_of(present.begin(), present.end(), [](bool b) { return b; })) {
-        PartitionItem item = make_item(1, 1);
-        item.full_circle = true;
-        out.items.push_back(std::move(item));
-        continue;
-      }
-      std::size_t s0 = 0;
-      while (present[s0]) ++s0;
-      for (std::size_t m = 1; m <= ns; ++m) {
-        const std::size_t s = (s0 + m) % ns;
-        if (!present[s] || present[(s + ns - 1) % ns]) continue;
-        std::size_t e = s;
-        while (present[(e + 1) % ns]) e = (e + 1) % ns;
-        PartitionItem item = make_item(s, e);
-        if (s % 2 == 0) {
-          item.from = bp_t[s / 2];
-          item.from_closed = true;
-        } else {
-          item.from = bp_t[(s - 1) / 2];
-        }
-        if (e % 2 == 0) {
-          item.to = bp_t[e / 2];
-          item.to_closed = true;
-        } else {
-          item.to = bp_t[((e - 1) / 2 + 1) % nb];
-        }
-        out.items.push_back(std::move(item));
-      }
-    }
-  }
-  std::stable_sort(
-      out.items.begin(), out.items.end(), [](const PartitionItem& x, const PartitionItem& y) {
-        if (x.face != y.face) {
-          return std::lexicographical_compare(x.face.begin(), x.face.end(), y.face.begin(),
-                                              y.face.end(), contact_less);
-        }
-        return x.from.phi < y.from.phi;
-      });
+Partition compute_partition(const fast::Task& task, const fast::Budget& budget) {
+  const auto start = std::chrono::steady_clock::now();
+  const fast::BudgetGuard guard(budget);
+  Progress progress{guard};
+  Partition out;
+  // Validates the task (throws) and gives the structure at t = ∞.
+  const Slice at_infinity = compute_slice(task, HalfAngle::at_infinity());
+
+  const int shift = scale_shift(task);
+  const QPolygon a = qpolygon(task.moving, shift);
+  std::vector<QPolygon> bs;
+  for (const fast::Polygon& b : task.statics) bs.push_back(qpolygon(b, shift));
+  std::vector<Pot> pots = potential_candidates(a, bs);
+
+  const EventSolver solve{progress, out.stats};
+  std::vector<Root> roots;
+  const Cells cells = parallel_edge_cells(a, bs, solve, roots);
+  keep_candidates(pots, cells);
+  out.stats.potential_candidates = pots.size();
+  pair_events(pots, cells, solve, progress, roots);
+  triple_events(pots, cells, solve, progress, roots);
+
+  Breakpoints bp = breakpoints(roots, progress, out.stats);
+  partition_detail::partition_items(task, at_infinity, bp, progress, out);
   out.stats.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
-}
-
-std::string citem_table(const Partition& p) {
-  std::ostringstream os;
-  os.precision(17);
-  os << "kind\tface\tedge_from\tedge_to\tfrom\tto\tphi_from\tphi_to\n";
-  for (const PartitionItem& c : p.items) {
-    os << (c.kind == PieceKind::boundary ? "boundary" : "channel") << '\t' << cedge_label(c.face)
-       << '\t' << cedge_label(c.edge_from) << '\t' << cedge_label(c.edge_to) << '\t';
-    if (c.full_circle) {
-      os << "all\tall\t-3.1415926535897931\t3.1415926535897931\n";
-      continue;
-    }
-    os << (c.from_closed ? "[" : "(") << c.from.str() << '\t' << c.to.str()
-       << (c.to_closed ? "]" : ")") << '\t' << c.from.phi << '\t' << c.to.phi << '\n';
-  }
-  return os.str();
 }
 
 }  // namespace gur::exact

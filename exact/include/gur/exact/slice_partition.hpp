@@ -2,7 +2,7 @@
 // orientations as exact real algebraic numbers in t = tan(φ/2), one rational
 // sample between consecutive ones, and the C-items (SPEC §2;
 // docs/cell-partition.md §5–§6). CGAL-free header; the algebra (CGAL's
-// Algebraic_kernel_d_1 with MPFI) stays in exact/src/partition.cpp.
+// Algebraic_kernel_d_1 with MPFI) stays in exact/src/slice_partition.cpp.
 #pragma once
 
 #include <cstddef>
@@ -11,6 +11,7 @@
 
 #include "gur/exact/slice.hpp"
 #include "gur/fast/budget.hpp"
+#include "gur/fast/event_kind.hpp"
 #include "gur/fast/task.hpp"
 
 namespace gur::exact {
@@ -33,15 +34,10 @@ struct AlgebraicT {
   std::string str() const;
 };
 
-/// What makes an orientation a candidate critical orientation (SPEC §2).
-enum class EventKind : unsigned char {
-  parallel_edges,    ///< an edge of A parallel to an edge of some B_k
-  concurrent_faces,  ///< three C-face lines through one point
-  coincident_faces,  ///< two parallel C-face lines becoming one
-  endpoint_on_face,  ///< a C-face segment's end (a vertex-vertex contact) on another C-face line
-  half_turn,         ///< t = ∞ (φ = π), always a breakpoint of the t-line
-};
-const char* name(EventKind k) noexcept;
+/// What makes an orientation a candidate critical orientation (SPEC §2):
+/// the float tree's enum (gur/fast/event_kind.hpp), one definition for
+/// both trees; its names are fast::name(EventKind).
+using fast::EventKind;
 
 /// An orientation where the combinatorial structure of C_contact changes:
 /// the signatures of the slice's pieces differ between the two sides, or at
