@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace gur::cli {
 
@@ -15,6 +16,16 @@ std::string strf(const char* fmt, Args... args) {
   std::string s(static_cast<std::size_t>(n) + 1, '\0');
   std::snprintf(s.data(), s.size(), fmt, args...);
   s.resize(static_cast<std::size_t>(n));
+  return s;
+}
+
+/// The strings with `sep` between consecutive ones.
+inline std::string join(const std::vector<std::string>& xs, const char* sep) {
+  std::string s;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    if (i) s += sep;
+    s += xs[i];
+  }
   return s;
 }
 
