@@ -468,13 +468,45 @@ class Run {
 
   // --- The case ------------------------------------------------------------
 
-  void body() {
+  // What body() carries from one observation to the next: the case's
+  // features and float estimators (and its C-space partners'), the exact
+  // estimated geometry, and the observations accepted so far.
+  struct CaseState {
+    fa::ContactFeatures f;
+    fa::EstimatorCreated created;
+    std::optional<fa::ContactEstimator> est2, est3;
+    fa::ContactFeatures f2, f3;
+    ex::EnclosedGeometry xg, xg2;
+    // The reference's estimated geometry carries ψ + β_e as an enclosure by
+    // doubles, which bounds its normals to about an ulp of ψ absolutely. The
+    // tight reference of the modified normal is R(β_e) applied to the exact
+    // nominal normal (docs/certification.md, "Tightening"): n0 is the C-face
+    // normal at φ = 0 (type-B: B's normal n_B; type-A: −n_T), the modified
+    // C-face normal at φ is R(β_e)n0 (type-B) or R(φ + β_e)n0 (type-A).
+    // β_e is known to be exactly 0 before any observation and when both ends
+    // of R_β's hull are the window ±β_max; then the modified normal is the
+    // nominal one exactly.
+    ex::EnclosedPoint n0;
+    ex::Enclosure xbeta_e{0.0, 0.0};
+    bool xbeta_zero = true;
+    std::vector<fa::Config> accepted;
+
+    fa::ContactEstimator& est() { return *created.estimator; }
+    detail::FinePoint modified_normal(double phi) const {
+      const ex::Enclosure beta = xbeta_zero ? ex::Enclosure{0.0, 0.0} : xbeta_e;
+      return detail::rotated(n0, f.type == fa::ContactType::A ? phi : 0.0, beta);
+    }
+  };
+
+  // The case's estimators and exact geometry; false (a reference failure
+  // recorded) when the case cannot be run.
+  bool prepare(CaseState& cs) {
     const fa::Task& task = c_.task;
     if (!fa::in_range(task, c_.contact)) {
       fail(Quantity::reference, "the contact is out of range of the task");
-      return;
+      return false;
     }
-    fa::ContactFeatures f = fa::contact_features(task, c_.contact);
+    cs.f = fa::contact_features(task, c_.contact);
     // Under a sensing tolerance, a type-B contact is certified against the
     // exact reference at the grown radius (docs/certification.md §5):
     // ex::sensed_features() puts ε_v at the upper end ε_hi of the enclosure
@@ -487,231 +519,267 @@ class Run {
     if (!fa::is_zero(c_.sensing) && c_.contact.type == fa::ContactType::B) {
       options.sensing = c_.sensing;
     }
-    fa::EstimatorCreated created = fa::ContactEstimator::create(task, c_.contact, options);
-    if (!created) {
-      fail(Quantity::reference, "the float estimator refused the task: " + created.message);
-      return;
+    cs.created = fa::ContactEstimator::create(task, c_.contact, options);
+    if (!cs.created) {
+      fail(Quantity::reference, "the float estimator refused the task: " + cs.created.message);
+      return false;
     }
-    if (created.estimator->sensed_radii().active) {
-      const fa::ContactFeatures g = ex::sensed_features(f, c_.sensing, bits_);
-      if (g.vertex.eps <= created.estimator->sensed_radii().eps_v) {
-        f = g;
+    if (cs.created.estimator->sensed_radii().active) {
+      const fa::ContactFeatures g = ex::sensed_features(cs.f, c_.sensing, bits_);
+      if (g.vertex.eps <= cs.created.estimator->sensed_radii().eps_v) {
+        cs.f = g;
         sensed_certified_ = true;
       } else {
-        created = fa::ContactEstimator::create(task, c_.contact);
+        cs.created = fa::ContactEstimator::create(task, c_.contact);
       }
     }
-    fa::ContactEstimator& est = *created.estimator;
-    beta_max(est.beta_max(), ex::beta_max(f.edge, bits_));
+    beta_max(cs.est().beta_max(), ex::beta_max(cs.f.edge, bits_));
 
     // The C-space partners.
-    std::optional<fa::ContactEstimator> est2, est3;
-    fa::ContactFeatures f2, f3;
-    ex::EnclosedGeometry xg2;
     if (c_.cspace) {
-      const CSpaceExtras& cs = *c_.cspace;
-      if (!fa::in_range(task, cs.second) || !fa::in_range(task, cs.third)) {
+      const CSpaceExtras& extras = *c_.cspace;
+      if (!fa::in_range(task, extras.second) || !fa::in_range(task, extras.third)) {
         fail(Quantity::reference, "a C-space contact is out of range of the task");
-        return;
+        return false;
       }
-      f2 = fa::contact_features(task, cs.second);
-      f3 = fa::contact_features(task, cs.third);
-      est2 = fa::ContactEstimator::create(task, cs.second).estimator;
-      est3 = fa::ContactEstimator::create(task, cs.third).estimator;
-      if (!est2 || !est3) {
+      cs.f2 = fa::contact_features(task, extras.second);
+      cs.f3 = fa::contact_features(task, extras.third);
+      cs.est2 = fa::ContactEstimator::create(task, extras.second).estimator;
+      cs.est3 = fa::ContactEstimator::create(task, extras.third).estimator;
+      if (!cs.est2 || !cs.est3) {
         fail(Quantity::reference, "the float estimator refused a C-space contact");
-        return;
+        return false;
       }
-      xg2 = ex::enclosed_geometry(f2, bits_);
+      cs.xg2 = ex::enclosed_geometry(cs.f2, bits_);
     }
 
-    ex::EnclosedGeometry xg = ex::enclosed_geometry(f, bits_);
-    // The reference's estimated geometry carries ψ + β_e as an enclosure by
-    // doubles, which bounds its normals to about an ulp of ψ absolutely. The
-    // tight reference of the modified normal is R(β_e) applied to the exact
-    // nominal normal (docs/certification.md, "Tightening"): n0 is the C-face
-    // normal at φ = 0 (type-B: B's normal n_B; type-A: −n_T), the modified
-    // C-face normal at φ is R(β_e)n0 (type-B) or R(φ + β_e)n0 (type-A).
-    // β_e is known to be exactly 0 before any observation and when both ends
-    // of R_β's hull are the window ±β_max; then the modified normal is the
-    // nominal one exactly.
-    const ex::EnclosedPoint n0 = ex::cface(f, 0.0, bits_).normal;
-    ex::Enclosure xbeta_e{0.0, 0.0};
-    bool xbeta_zero = true;
-    auto modified_normal = [&](double phi) {
-      const ex::Enclosure beta = xbeta_zero ? ex::Enclosure{0.0, 0.0} : xbeta_e;
-      return detail::rotated(n0, f.type == fa::ContactType::A ? phi : 0.0, beta);
-    };
-    std::vector<fa::Config> accepted;
+    cs.xg = ex::enclosed_geometry(cs.f, bits_);
+    cs.n0 = ex::cface(cs.f, 0.0, bits_).normal;
+    return true;
+  }
+
+  // A refused configuration (by either path): its status compared; false
+  // when only one path refused it (the estimators' states then differ).
+  bool refused(const fa::EstimatorStep& fs, const ex::ContactVertex& xv) {
+    // The float path's magnitude limits are its own (the reference has
+    // none): then it said it does not know.
+    const bool f_limit =
+        fs.input == fa::InputStatus::out_of_range && xv.input == ex::InputStatus::ok;
+    if (f_limit) {
+      uncertain(Quantity::status);
+    } else {
+      decision(Quantity::status, false, true, fa::to_string(fs.input), ex::to_string(xv.input));
+    }
+    return (fs.input != fa::InputStatus::ok) == (xv.input != ex::InputStatus::ok);
+  }
+
+  // The observation's pair bounds, as the estimator grows them under a
+  // certified sensing tolerance (estimator.cpp).
+  void pair_bounds(CaseState& cs, const fa::Config& co) {
+    fa::ContactEstimator& est = cs.est();
+    fa::ObservedContact fo = fa::observe_contact(est.prepared(), co);
+    fa::EdgeObservation fe;
+    if (sensed_certified_ && fo.input == fa::InputStatus::ok) {
+      // The observation as the estimator grows it (estimator.cpp).
+      const fa::SensedRadii& sr = est.sensed_radii();
+      fo.eps_v = sr.eps_v;
+      fo.vertex_err = fa::mr::up(fo.vertex_err + sr.excess);
+      fe = fa::edge_observation(fo, sr.eps_a, sr.eps_b, sr.excess);
+    } else {
+      fe = fa::edge_observation(fo);
+    }
+    const ex::EdgeObservation xe = ex::edge_observation(cs.f, co, bits_);
+    pair(fe.a, xe.a, xe.decided_at_phi);
+    pair(fe.b, xe.b, xe.decided_at_phi);
+  }
+
+  // The exact decision of the step, with R_β when the region is not empty.
+  struct ExactStep {
+    ex::Status status = ex::Status::ok;
+    std::optional<ex::BetaRange> range;
+  };
+
+  // The step's status compared with the exact decision.
+  ExactStep step_status(const CaseState& cs, const fa::EstimatorStep& fs,
+                        const ex::ContactVertex& xv, const fa::Config& co) {
+    ExactStep x;
+    ex::Status& xs = x.status;
+    std::optional<ex::BetaRange>& xr = x.range;
+    bool decided = xv.decided_at_phi;
+    std::vector<fa::Config> trial = cs.accepted;
+    trial.push_back(co);
+    if (xv.kind == ex::RegionKind::empty) {
+      xs = ex::Status::inconsistent_vertex;
+    } else {
+      xr = ex::beta_range(cs.f, trial, bits_);
+      decided = decided && xr->decided_at_phi;
+      if (xr->kind == ex::RangeKind::empty) xs = ex::Status::inconsistent_beta;
+    }
+    // A float "inconsistent_beta" after an undecided region is right when
+    // R_β with this observation is empty, whatever the region is.
+    bool equal = std::string_view(fa::to_string(fs.status)) == status_name(xs);
+    if (!equal && fs.status == fa::EstimatorStatus::inconsistent_beta &&
+        xs == ex::Status::inconsistent_vertex) {
+      const ex::BetaRange r = ex::beta_range(cs.f, trial, bits_);
+      equal = r.kind == ex::RangeKind::empty;
+      decided = decided && r.decided_at_phi;
+    }
+    const Check sc = check_decision(fs.status == fa::EstimatorStatus::uncertain, decided, equal);
+    rec(Quantity::status, sc, [&] {
+      return std::string("float ") + fa::to_string(fs.status) + ", exact " + status_name(xs) +
+             (decided ? "" : " (not decided at phi)");
+    });
+    return x;
+  }
+
+  // The nominal C-face at φ_o and the residual of c_o.
+  void nominal_face(CaseState& cs, const fa::Config& co) {
+    fa::ContactEstimator& est = cs.est();
+    const fa::CFace ff = fa::cface(est.nominal_geometry(), co.phi, est.nominal_geometry_error());
+    const ex::CFace xf = ex::cface(cs.f, co.phi, bits_);
+    face(ff, xf,
+         {Quantity::cface_normal, Quantity::cface_psi, Quantity::cface_d, Quantity::cface_dpsi,
+          Quantity::cface_dd});
+    if (ff.status == fa::CStatus::ok) {
+      value(Quantity::cface_residual, fa::cface_residual(ff, co),
+            ex::cface_residual(cs.f, co, bits_).value);
+    }
+  }
+
+  // An observation both paths accepted: R_β, the estimated edge, and the
+  // modified C-face against the exact estimated geometry, as
+  // gur::exact::Estimator builds it.
+  void accepted_step(CaseState& cs, const fa::Config& co, const ex::ContactVertex& xv,
+                     const ex::BetaRange& xr) {
+    fa::ContactEstimator& est = cs.est();
+    const fa::ContactFeatures& f = cs.f;
+    ex::EnclosedGeometry& xg = cs.xg;
+    cs.accepted.push_back(co);
+    range(est.beta_range(), xr);
+    const ex::EstimatedEdge xee = ex::estimated_edge(f, co, xr.beta_e, xv.estimate, bits_);
+    edge(est.edge(), xee);
+    // The exact estimated geometry, as gur::exact::Estimator builds it.
+    xg.type = f.type;
+    if (f.type == fa::ContactType::B) {
+      xg.vertex = xv.estimate_T;
+      xg.edge_psi = xee.psi_W;
+      xg.edge_d = xee.d_W;
+    } else {
+      xg.vertex = xv.estimate;
+      xg.edge_psi = xee.psi_T;
+      xg.edge_d = xee.d_T;
+    }
+    cs.xbeta_e = xr.beta_e;
+    cs.xbeta_zero = !xr.intervals.empty() && xr.intervals.front().lo_is_window &&
+                    xr.intervals.back().hi_is_window;
+    const ex::CFace xmf = ex::cface(xg, co.phi, bits_);
+    const detail::FinePoint tight = cs.modified_normal(co.phi);
+    face(est.modified_cface(), xmf,
+         {Quantity::mcface_normal, Quantity::mcface_psi, Quantity::mcface_d, Quantity::count_,
+          Quantity::mcface_dd},
+         &tight);
+    if (est.modified_cface().status == fa::CStatus::ok) {
+      value(Quantity::mcface_residual, est.state().face_residual,
+            ex::cface_residual(xg, co, bits_));
+    } else {
+      uncertain(Quantity::mcface_residual);
+    }
+  }
+
+  // The nominal and the modified C-edge with the case's C-space partner.
+  void cspace_step(CaseState& cs, const fa::Config& co) {
+    fa::ContactEstimator& est = cs.est();
+    const fa::ContactFeatures& f = cs.f;
+    // The nominal C-edge; exactly parallel lines have det = 0 exactly,
+    // which the reference's enclosure at φ (with cos φ, sin φ enclosed)
+    // cannot show.
+    const ex::CEdge xc = ex::cedge(f, cs.f2, co.phi, bits_);
+    const bool parallel = xc.kind == ex::CEdgeKind::parallel && xc.decided_at_phi;
+    const std::optional<FineEnclosure> zero =
+        parallel ? std::optional<FineEnclosure>(FineEnclosure{}) : std::nullopt;
+    cedge(
+        fa::cedge(est.nominal_geometry(), cs.est2->nominal_geometry(), co.phi,
+                  est.nominal_geometry_error(), cs.est2->nominal_geometry_error()),
+        xc,
+        {Quantity::cedge_kind, Quantity::cedge_point, Quantity::cedge_dpoint, Quantity::cedge_det},
+        std::nullopt, true, zero);
+    // The modified C-edge: the determinant from the tightened normals,
+    // and the kind from it. With β_e = 0 exactly the modified normal is
+    // the nominal one, and so are the kind and the determinant.
+    const ex::CEdge xm = ex::cedge(cs.xg, cs.xg2, co.phi, bits_);
+    const FineEnclosure det =
+        detail::cross(cs.modified_normal(co.phi), ex::cface(cs.f2, co.phi, bits_).normal);
+    std::optional<ex::CEdgeKind> kind;
+    bool kind_decided = true;
+    std::optional<FineEnclosure> tight_det = det;
+    if (cs.xbeta_zero) {
+      kind = xc.kind;
+      kind_decided = xc.decided_at_phi && xc.kind != ex::CEdgeKind::undetermined;
+      if (parallel) tight_det = FineEnclosure{};
+    } else if (xm.kind == ex::CEdgeKind::undetermined) {
+      const ex::Enclosure d = detail::coarse(det);
+      if (d.lo > 0.0 || d.hi < 0.0) kind = ex::CEdgeKind::point;
+    }
+    cedge(fa::CEdgeEstimator(est, *cs.est2).at(co.phi), xm,
+          {Quantity::mcedge_kind, Quantity::mcedge_point, Quantity::mcedge_dpoint,
+           Quantity::mcedge_det},
+          kind, kind_decided, tight_det);
+  }
+
+  // Observation k on both paths; false when the two estimators now hold
+  // different states (the rest of the case is skipped).
+  bool observation(CaseState& cs, std::size_t k) {
     const std::size_t n = c_.observations.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      step_ = static_cast<int>(k);
-      const fa::Config& co = c_.observations[k];
-      ++out.steps_compared;
-      fa::EstimatorStep fs;
-      est.observe(co, fs);
-      const ex::ContactVertex xv = ex::contact_vertex(f, co, bits_);
+    step_ = static_cast<int>(k);
+    const fa::Config& co = c_.observations[k];
+    ++out.steps_compared;
+    fa::EstimatorStep fs;
+    cs.est().observe(co, fs);
+    const ex::ContactVertex xv = ex::contact_vertex(cs.f, co, bits_);
 
-      if (fs.input != fa::InputStatus::ok || xv.input != ex::InputStatus::ok) {
-        // A refused configuration. The float path's magnitude limits are its
-        // own (the reference has none): then it said it does not know.
-        const bool f_limit =
-            fs.input == fa::InputStatus::out_of_range && xv.input == ex::InputStatus::ok;
-        if (f_limit) {
-          uncertain(Quantity::status);
-        } else {
-          decision(Quantity::status, false, true, fa::to_string(fs.input), ex::to_string(xv.input));
-        }
-        if ((fs.input != fa::InputStatus::ok) != (xv.input != ex::InputStatus::ok)) {
-          out.steps_skipped += static_cast<std::uint32_t>(n - k - 1);
-          break;
-        }
-        continue;
-      }
-
-      // This observation's contact vertex and pair bounds.
-      vertex(fs.state.vertex, xv, co);
-      fa::ObservedContact fo = fa::observe_contact(est.prepared(), co);
-      fa::EdgeObservation fe;
-      if (sensed_certified_ && fo.input == fa::InputStatus::ok) {
-        // The observation as the estimator grows it (estimator.cpp).
-        const fa::SensedRadii& sr = est.sensed_radii();
-        fo.eps_v = sr.eps_v;
-        fo.vertex_err = fa::mr::up(fo.vertex_err + sr.excess);
-        fe = fa::edge_observation(fo, sr.eps_a, sr.eps_b, sr.excess);
-      } else {
-        fe = fa::edge_observation(fo);
-      }
-      const ex::EdgeObservation xe = ex::edge_observation(f, co, bits_);
-      pair(fe.a, xe.a, xe.decided_at_phi);
-      pair(fe.b, xe.b, xe.decided_at_phi);
-
-      // The exact decision of the step.
-      ex::Status xs = ex::Status::ok;
-      bool decided = xv.decided_at_phi;
-      std::optional<ex::BetaRange> xr;
-      std::vector<fa::Config> trial = accepted;
-      trial.push_back(co);
-      if (xv.kind == ex::RegionKind::empty) {
-        xs = ex::Status::inconsistent_vertex;
-      } else {
-        xr = ex::beta_range(f, trial, bits_);
-        decided = decided && xr->decided_at_phi;
-        if (xr->kind == ex::RangeKind::empty) xs = ex::Status::inconsistent_beta;
-      }
-      // A float "inconsistent_beta" after an undecided region is right when
-      // R_β with this observation is empty, whatever the region is.
-      bool equal = std::string_view(fa::to_string(fs.status)) == status_name(xs);
-      if (!equal && fs.status == fa::EstimatorStatus::inconsistent_beta &&
-          xs == ex::Status::inconsistent_vertex) {
-        const ex::BetaRange r = ex::beta_range(f, trial, bits_);
-        equal = r.kind == ex::RangeKind::empty;
-        decided = decided && r.decided_at_phi;
-      }
-      const Check sc = check_decision(fs.status == fa::EstimatorStatus::uncertain, decided, equal);
-      rec(Quantity::status, sc, [&] {
-        return std::string("float ") + fa::to_string(fs.status) + ", exact " + status_name(xs) +
-               (decided ? "" : " (not decided at phi)");
-      });
-
-      // The nominal C-face at φ_o and the residual of c_o.
-      const fa::CFace ff = fa::cface(est.nominal_geometry(), co.phi, est.nominal_geometry_error());
-      const ex::CFace xf = ex::cface(f, co.phi, bits_);
-      face(ff, xf,
-           {Quantity::cface_normal, Quantity::cface_psi, Quantity::cface_d, Quantity::cface_dpsi,
-            Quantity::cface_dd});
-      if (ff.status == fa::CStatus::ok) {
-        value(Quantity::cface_residual, fa::cface_residual(ff, co),
-              ex::cface_residual(f, co, bits_).value);
-      }
-
-      const bool f_ok = fs.status == fa::EstimatorStatus::ok;
-      const bool x_ok = xs == ex::Status::ok;
-      if (f_ok && x_ok) {
-        accepted.push_back(co);
-        range(est.beta_range(), *xr);
-        const ex::EstimatedEdge xee = ex::estimated_edge(f, co, xr->beta_e, xv.estimate, bits_);
-        edge(est.edge(), xee);
-        // The exact estimated geometry, as gur::exact::Estimator builds it.
-        xg.type = f.type;
-        if (f.type == fa::ContactType::B) {
-          xg.vertex = xv.estimate_T;
-          xg.edge_psi = xee.psi_W;
-          xg.edge_d = xee.d_W;
-        } else {
-          xg.vertex = xv.estimate;
-          xg.edge_psi = xee.psi_T;
-          xg.edge_d = xee.d_T;
-        }
-        xbeta_e = xr->beta_e;
-        xbeta_zero = !xr->intervals.empty() && xr->intervals.front().lo_is_window &&
-                     xr->intervals.back().hi_is_window;
-        const ex::CFace xmf = ex::cface(xg, co.phi, bits_);
-        const detail::FinePoint tight = modified_normal(co.phi);
-        face(est.modified_cface(), xmf,
-             {Quantity::mcface_normal, Quantity::mcface_psi, Quantity::mcface_d, Quantity::count_,
-              Quantity::mcface_dd},
-             &tight);
-        if (est.modified_cface().status == fa::CStatus::ok) {
-          value(Quantity::mcface_residual, est.state().face_residual,
-                ex::cface_residual(xg, co, bits_));
-        } else {
-          uncertain(Quantity::mcface_residual);
-        }
-      }
-
-      if (c_.cspace) {
-        // The nominal C-edge; exactly parallel lines have det = 0 exactly,
-        // which the reference's enclosure at φ (with cos φ, sin φ enclosed)
-        // cannot show.
-        const ex::CEdge xc = ex::cedge(f, f2, co.phi, bits_);
-        const bool parallel = xc.kind == ex::CEdgeKind::parallel && xc.decided_at_phi;
-        const std::optional<FineEnclosure> zero =
-            parallel ? std::optional<FineEnclosure>(FineEnclosure{}) : std::nullopt;
-        cedge(fa::cedge(est.nominal_geometry(), est2->nominal_geometry(), co.phi,
-                        est.nominal_geometry_error(), est2->nominal_geometry_error()),
-              xc,
-              {Quantity::cedge_kind, Quantity::cedge_point, Quantity::cedge_dpoint,
-               Quantity::cedge_det},
-              std::nullopt, true, zero);
-        // The modified C-edge: the determinant from the tightened normals,
-        // and the kind from it. With β_e = 0 exactly the modified normal is
-        // the nominal one, and so are the kind and the determinant.
-        const ex::CEdge xm = ex::cedge(xg, xg2, co.phi, bits_);
-        const FineEnclosure det =
-            detail::cross(modified_normal(co.phi), ex::cface(f2, co.phi, bits_).normal);
-        std::optional<ex::CEdgeKind> kind;
-        bool kind_decided = true;
-        std::optional<FineEnclosure> tight_det = det;
-        if (xbeta_zero) {
-          kind = xc.kind;
-          kind_decided = xc.decided_at_phi && xc.kind != ex::CEdgeKind::undetermined;
-          if (parallel) tight_det = FineEnclosure{};
-        } else if (xm.kind == ex::CEdgeKind::undetermined) {
-          const ex::Enclosure d = detail::coarse(det);
-          if (d.lo > 0.0 || d.hi < 0.0) kind = ex::CEdgeKind::point;
-        }
-        cedge(fa::CEdgeEstimator(est, *est2).at(co.phi), xm,
-              {Quantity::mcedge_kind, Quantity::mcedge_point, Quantity::mcedge_dpoint,
-               Quantity::mcedge_det},
-              kind, kind_decided, tight_det);
-      }
-
-      if (c_.physical && (fa::is_zero(c_.sensing) || sensed_certified_) &&
-          k < c_.physical->realized.size() && c_.physical->realized[k].ok) {
-        physical(c_.physical->realized[k], fs, xs, f, co, f_ok && x_ok ? &*xr : nullptr, est);
-      }
-
-      if (f_ok != x_ok) {
-        // The two estimators now hold different states.
+    if (fs.input != fa::InputStatus::ok || xv.input != ex::InputStatus::ok) {
+      if (!refused(fs, xv)) {
         out.steps_skipped += static_cast<std::uint32_t>(n - k - 1);
-        break;
+        return false;
       }
+      return true;
+    }
+
+    // This observation's contact vertex and pair bounds.
+    vertex(fs.state.vertex, xv, co);
+    pair_bounds(cs, co);
+    const ExactStep x = step_status(cs, fs, xv, co);
+    nominal_face(cs, co);
+
+    const bool f_ok = fs.status == fa::EstimatorStatus::ok;
+    const bool x_ok = x.status == ex::Status::ok;
+    if (f_ok && x_ok) accepted_step(cs, co, xv, *x.range);
+    if (c_.cspace) cspace_step(cs, co);
+
+    if (c_.physical && (fa::is_zero(c_.sensing) || sensed_certified_) &&
+        k < c_.physical->realized.size() && c_.physical->realized[k].ok) {
+      physical(c_.physical->realized[k], fs, x.status, cs.f, co, f_ok && x_ok ? &*x.range : nullptr,
+               cs.est());
+    }
+
+    if (f_ok != x_ok) {
+      // The two estimators now hold different states.
+      out.steps_skipped += static_cast<std::uint32_t>(n - k - 1);
+      return false;
+    }
+    return true;
+  }
+
+  void body() {
+    CaseState cs;
+    if (!prepare(cs)) return;
+    for (std::size_t k = 0; k < c_.observations.size(); ++k) {
+      if (!observation(cs, k)) break;
     }
     step_ = -1;
-    if (c_.cspace) citem(task, f, f2, f3, est, *est2, *est3);
-    if (!fa::is_zero(c_.sensing) && f.type == fa::ContactType::A) sensed_range_a(f);
-    if (c_.physical && !fa::is_zero(c_.sensing) && !sensed_certified_) sensed_physical(f);
+    if (c_.cspace) citem(c_.task, cs.f, cs.f2, cs.f3, cs.est(), *cs.est2, *cs.est3);
+    if (!fa::is_zero(c_.sensing) && cs.f.type == fa::ContactType::A) sensed_range_a(cs.f);
+    if (c_.physical && !fa::is_zero(c_.sensing) && !sensed_certified_) sensed_physical(cs.f);
   }
 
   // The float estimator of the case under its sensing tolerance, or none
