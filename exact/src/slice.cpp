@@ -116,176 +116,183 @@ struct Gap {
   std::uint32_t cell = 0;
 };
 
-void decompose_free(Slice& out, const std::vector<VPiece>& ps) {
-  std::vector<FT> xs;
-  for (const VPiece& p : ps) {
-    xs.push_back(p.left.x());
-    xs.push_back(p.right.x());
+// The pieces by index, and a piece's ordinate at an abscissa (none for
+// index −1: unbounded).
+struct PieceTable {
+  const std::vector<VPiece>& ps;
+
+  const VPiece& piece(std::int32_t index) const {
+    for (const VPiece& p : ps) {
+      if (p.index == index) return p;
+    }
+    throw std::logic_error("decompose_free: unknown piece");
   }
-  std::sort(xs.begin(), xs.end());
-  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  std::optional<FT> y(std::int32_t index, const FT& x) const {
+    if (index < 0) return std::nullopt;
+    const VPiece& p = piece(index);
+    return y_at(p.left, p.right, x);
+  }
+};
+
+// The boundary's vertices by abscissa, and its vertical pieces, for the
+// walls between slabs.
+struct Walls {
+  std::map<FT, std::vector<FT>> vertices;
+  std::map<FT, std::vector<std::pair<FT, FT>>> verticals;
+
+  explicit Walls(const std::vector<VPiece>& ps) {
+    for (const VPiece& p : ps) {
+      vertices[p.left.x()].push_back(p.left.y());
+      vertices[p.right.x()].push_back(p.right.y());
+      if (p.vertical) verticals[p.left.x()].push_back({p.left.y(), p.right.y()});
+    }
+  }
+};
+
+// The free gaps of the slab between xs[s − 1] and xs[s] (unbounded at the
+// ends), bottom to top, at its middle abscissa xm.
+std::vector<Gap> slab_gaps(const std::vector<VPiece>& ps, const std::vector<FT>& xs, std::size_t s,
+                           const FT& xm) {
   const std::size_t m = xs.size();
-
-  // Boundary vertices by abscissa, for the walls.
-  std::map<FT, std::vector<FT>> wall_vertices;
-  std::map<FT, std::vector<std::pair<FT, FT>>> wall_verticals;
-  for (const VPiece& p : ps) {
-    wall_vertices[p.left.x()].push_back(p.left.y());
-    wall_vertices[p.right.x()].push_back(p.right.y());
-    if (p.vertical) wall_verticals[p.left.x()].push_back({p.left.y(), p.right.y()});
+  // Active pieces: non-vertical pieces spanning the slab, bottom to top.
+  std::vector<const VPiece*> active;
+  if (s != 0 && s != m) {
+    for (const VPiece& p : ps) {
+      if (!p.vertical && p.left.x() <= xs[s - 1] && p.right.x() >= xs[s]) active.push_back(&p);
+    }
+    std::sort(active.begin(), active.end(), [&](const VPiece* a, const VPiece* b) {
+      return y_at(a->left, a->right, xm) < y_at(b->left, b->right, xm);
+    });
   }
+  std::vector<Gap> gaps;
+  for (std::size_t g = 0; g <= active.size(); ++g) {
+    Gap gap;
+    gap.bottom = g == 0 ? -1 : active[g - 1]->index;
+    gap.top = g == active.size() ? -1 : active[g]->index;
+    const bool free_b = g == 0 || active[g - 1]->free_above;
+    const bool free_t = g == active.size() || !active[g]->free_above;
+    if (free_b != free_t) {
+      throw std::logic_error("compute_slice: inconsistent free sides in the vertical sweep");
+    }
+    if (free_b) gaps.push_back(gap);
+  }
+  return gaps;
+}
 
-  const auto y_of = [&](std::int32_t piece, const FT& x) -> std::optional<FT> {
-    if (piece < 0) return std::nullopt;
-    for (const VPiece& p : ps) {
-      if (p.index == piece) return y_at(p.left, p.right, x);
-    }
-    throw std::logic_error("decompose_free: unknown piece");
-  };
-  const auto piece_of = [&](std::int32_t piece) -> const VPiece& {
-    for (const VPiece& p : ps) {
-      if (p.index == piece) return p;
-    }
-    throw std::logic_error("decompose_free: unknown piece");
-  };
+// The cells of the sweep so far, with their exact left and right abscissae
+// (none: unbounded).
+struct SweepCells {
+  std::vector<std::optional<FT>> x_left, x_right;
+};
 
-  std::vector<Gap> prev;  // free gaps of the previous slab
-  std::vector<std::optional<FT>> cell_x_right;
-  std::vector<std::optional<FT>> cell_x_left;
-  for (std::size_t s = 0; s <= m; ++s) {
-    const bool left_inf = s == 0;
-    const bool right_inf = s == m;
-    FT xm;
-    if (m == 0) {
-      xm = 0;
-    } else if (left_inf) {
-      xm = xs[0] - 1;
-    } else if (right_inf) {
-      xm = xs[m - 1] + 1;
-    } else {
-      xm = (xs[s - 1] + xs[s]) / 2;
-    }
-    // Active pieces: non-vertical pieces spanning the slab, bottom to top.
-    std::vector<const VPiece*> active;
-    if (!left_inf && !right_inf) {
-      for (const VPiece& p : ps) {
-        if (!p.vertical && p.left.x() <= xs[s - 1] && p.right.x() >= xs[s]) active.push_back(&p);
+// Each gap of slab s continues the previous slab's cell with the same
+// bounding pieces when no boundary vertex blocks the wall between them
+// (at xw), or opens a new cell.
+void continue_or_open(Slice& out, const PieceTable& pieces, Walls& walls, const std::vector<FT>& xs,
+                      std::size_t s, const FT& xm, const std::optional<FT>& xw,
+                      std::vector<Gap>& prev, std::vector<Gap>& gaps, SweepCells& sweep) {
+  const std::size_t m = xs.size();
+  const bool left_inf = s == 0;
+  const bool right_inf = s == m;
+  for (Gap& gap : gaps) {
+    bool merged = false;
+    if (xw) {
+      for (std::size_t i = 0; i < prev.size(); ++i) {
+        if (prev[i].bottom != gap.bottom || prev[i].top != gap.top) continue;
+        const std::optional<FT> yb = pieces.y(gap.bottom, *xw);
+        const std::optional<FT> yt = pieces.y(gap.top, *xw);
+        bool blocked = false;
+        for (const FT& y : walls.vertices[*xw]) {
+          if ((!yb || y > *yb) && (!yt || y < *yt)) blocked = true;
+        }
+        if (!blocked) {
+          gap.cell = prev[i].cell;
+          merged = true;
+        }
+        break;
       }
-      std::sort(active.begin(), active.end(), [&](const VPiece* a, const VPiece* b) {
-        return y_at(a->left, a->right, xm) < y_at(b->left, b->right, xm);
-      });
     }
-    std::vector<Gap> gaps;
-    for (std::size_t g = 0; g <= active.size(); ++g) {
-      Gap gap;
-      gap.bottom = g == 0 ? -1 : active[g - 1]->index;
-      gap.top = g == active.size() ? -1 : active[g]->index;
-      const bool free_b = g == 0 || active[g - 1]->free_above;
-      const bool free_t = g == active.size() || !active[g]->free_above;
-      if (free_b != free_t) {
-        throw std::logic_error("compute_slice: inconsistent free sides in the vertical sweep");
+    if (!merged) {
+      FreeCell cell;
+      cell.left_unbounded = left_inf;
+      if (!left_inf) cell.x_left = from_ft(xs[s - 1]);
+      std::optional<FT> yb = pieces.y(gap.bottom, xm);
+      std::optional<FT> yt = pieces.y(gap.top, xm);
+      FT ys;
+      if (yb && yt) {
+        ys = (*yb + *yt) / 2;
+      } else if (yb) {
+        ys = *yb + 1;
+      } else if (yt) {
+        ys = *yt - 1;
+      } else {
+        ys = 0;
       }
-      if (free_b) gaps.push_back(gap);
+      cell.sample = from_point(Point_2(xm, ys));
+      cell.bottom = gap.bottom;
+      cell.top = gap.top;
+      gap.cell = static_cast<std::uint32_t>(out.cells.size());
+      out.cells.push_back(cell);
+      sweep.x_left.push_back(left_inf ? std::nullopt : std::optional<FT>(xs[s - 1]));
+      sweep.x_right.emplace_back();
     }
+    sweep.x_right[gap.cell] = right_inf ? std::nullopt : std::optional<FT>(xs[s]);
+  }
+}
 
-    // The wall between the previous slab and this one.
-    std::optional<FT> xw;
-    if (s > 0) xw = xs[s - 1];
-    std::vector<bool> prev_continued(prev.size(), false);
-    for (Gap& gap : gaps) {
-      bool merged = false;
-      if (xw) {
-        for (std::size_t i = 0; i < prev.size(); ++i) {
-          if (prev[i].bottom != gap.bottom || prev[i].top != gap.top) continue;
-          const std::optional<FT> yb = y_of(gap.bottom, *xw);
-          const std::optional<FT> yt = y_of(gap.top, *xw);
-          bool blocked = false;
-          for (const FT& y : wall_vertices[*xw]) {
-            if ((!yb || y > *yb) && (!yt || y < *yt)) blocked = true;
-          }
-          if (!blocked) {
-            gap.cell = prev[i].cell;
-            prev_continued[i] = true;
-            merged = true;
-          }
+// Adjacency across the wall at xw between cells that do not continue: an
+// arc where their vertical extents overlap outside the vertical boundary
+// pieces.
+void wall_adjacency(Slice& out, const PieceTable& pieces, Walls& walls, const FT& xw,
+                    const std::vector<Gap>& prev, const std::vector<Gap>& gaps) {
+  const auto& verticals = walls.verticals[xw];
+  for (std::size_t i = 0; i < prev.size(); ++i) {
+    for (const Gap& gap : gaps) {
+      if (gap.cell == prev[i].cell) continue;
+      const std::optional<FT> b1 = pieces.y(prev[i].bottom, xw), t1 = pieces.y(prev[i].top, xw);
+      const std::optional<FT> b2 = pieces.y(gap.bottom, xw), t2 = pieces.y(gap.top, xw);
+      std::optional<FT> lo = b1, hi = t1;
+      if (b2 && (!lo || *b2 > *lo)) lo = b2;
+      if (t2 && (!hi || *t2 < *hi)) hi = t2;
+      if (lo && hi && !(*lo < *hi)) continue;
+      // Remove the stretches covered by vertical boundary pieces.
+      std::vector<std::pair<FT, FT>> cover;
+      for (const auto& [y0, y1] : verticals) {
+        if ((hi && y0 >= *hi) || (lo && y1 <= *lo)) continue;
+        cover.push_back({y0, y1});
+      }
+      std::sort(cover.begin(), cover.end());
+      bool open = false;
+      std::optional<FT> cursor = lo;  // everything below cursor is covered or outside
+      for (const auto& [y0, y1] : cover) {
+        if (!cursor || y0 > *cursor) {
+          open = true;
           break;
         }
+        if (y1 > *cursor) cursor = y1;
       }
-      if (!merged) {
-        FreeCell cell;
-        cell.left_unbounded = left_inf;
-        if (!left_inf) cell.x_left = from_ft(xs[s - 1]);
-        std::optional<FT> yb = y_of(gap.bottom, xm);
-        std::optional<FT> yt = y_of(gap.top, xm);
-        FT ys;
-        if (yb && yt) {
-          ys = (*yb + *yt) / 2;
-        } else if (yb) {
-          ys = *yb + 1;
-        } else if (yt) {
-          ys = *yt - 1;
-        } else {
-          ys = 0;
-        }
-        cell.sample = from_point(Point_2(xm, ys));
-        cell.bottom = gap.bottom;
-        cell.top = gap.top;
-        gap.cell = static_cast<std::uint32_t>(out.cells.size());
-        out.cells.push_back(cell);
-        cell_x_left.push_back(left_inf ? std::nullopt : std::optional<FT>(xs[s - 1]));
-        cell_x_right.emplace_back();
-      }
-      cell_x_right[gap.cell] = right_inf ? std::nullopt : std::optional<FT>(xs[s]);
-    }
-
-    // Adjacency across the wall between cells that do not continue.
-    if (xw) {
-      const auto& verticals = wall_verticals[*xw];
-      for (std::size_t i = 0; i < prev.size(); ++i) {
-        for (const Gap& gap : gaps) {
-          if (gap.cell == prev[i].cell) continue;
-          const std::optional<FT> b1 = y_of(prev[i].bottom, *xw), t1 = y_of(prev[i].top, *xw);
-          const std::optional<FT> b2 = y_of(gap.bottom, *xw), t2 = y_of(gap.top, *xw);
-          std::optional<FT> lo = b1, hi = t1;
-          if (b2 && (!lo || *b2 > *lo)) lo = b2;
-          if (t2 && (!hi || *t2 < *hi)) hi = t2;
-          if (lo && hi && !(*lo < *hi)) continue;
-          // Remove the stretches covered by vertical boundary pieces.
-          std::vector<std::pair<FT, FT>> cover;
-          for (const auto& [y0, y1] : verticals) {
-            if ((hi && y0 >= *hi) || (lo && y1 <= *lo)) continue;
-            cover.push_back({y0, y1});
-          }
-          std::sort(cover.begin(), cover.end());
-          bool open = false;
-          std::optional<FT> cursor = lo;  // everything below cursor is covered or outside
-          for (const auto& [y0, y1] : cover) {
-            if (!cursor || y0 > *cursor) {
-              open = true;
-              break;
-            }
-            if (y1 > *cursor) cursor = y1;
-          }
-          if (!open) open = !hi || !cursor || *cursor < *hi;
-          if (open) {
-            out.free_adjacency.push_back(
-                {std::min(prev[i].cell, gap.cell), std::max(prev[i].cell, gap.cell), from_ft(*xw)});
-          }
-        }
+      if (!open) open = !hi || !cursor || *cursor < *hi;
+      if (open) {
+        out.free_adjacency.push_back(
+            {std::min(prev[i].cell, gap.cell), std::max(prev[i].cell, gap.cell), from_ft(xw)});
       }
     }
-    prev = std::move(gaps);
   }
+}
 
+// The cells' right ends and corner ordinates, and one arc per pair of
+// adjacent cells (two cells can meet across several walls only if they
+// continue, which they then do not).
+void finish_cells(Slice& out, const PieceTable& pieces, const SweepCells& sweep) {
   for (std::size_t c = 0; c < out.cells.size(); ++c) {
     FreeCell& cell = out.cells[c];
-    cell.right_unbounded = !cell_x_right[c];
-    if (cell_x_right[c]) cell.x_right = from_ft(*cell_x_right[c]);
-    const std::optional<FT>& xl = cell_x_left[c];
-    const std::optional<FT>& xr = cell_x_right[c];
+    cell.right_unbounded = !sweep.x_right[c];
+    if (sweep.x_right[c]) cell.x_right = from_ft(*sweep.x_right[c]);
+    const std::optional<FT>& xl = sweep.x_left[c];
+    const std::optional<FT>& xr = sweep.x_right[c];
     const auto corner = [&](std::int32_t piece, const std::optional<FT>& x) {
       if (piece < 0 || !x) return std::numeric_limits<double>::quiet_NaN();
-      const VPiece& p = piece_of(piece);
+      const VPiece& p = pieces.piece(piece);
       return to_double_or_nan(y_at(p.left, p.right, *x));
     };
     cell.y_bottom_left = corner(cell.bottom, xl);
@@ -297,13 +304,48 @@ void decompose_free(Slice& out, const std::vector<VPiece>& ps) {
             [](const FreeAdjacency& a, const FreeAdjacency& b) {
               return std::pair(a.a, a.b) < std::pair(b.a, b.b);
             });
-  // Two cells can meet across several walls only if they continue, which
-  // they then do not; keep one arc per pair.
   out.free_adjacency.erase(std::unique(out.free_adjacency.begin(), out.free_adjacency.end(),
                                        [](const FreeAdjacency& a, const FreeAdjacency& b) {
                                          return a.a == b.a && a.b == b.b;
                                        }),
                            out.free_adjacency.end());
+}
+
+// The sweep over the slabs between consecutive vertex abscissae.
+void decompose_free(Slice& out, const std::vector<VPiece>& ps) {
+  std::vector<FT> xs;
+  for (const VPiece& p : ps) {
+    xs.push_back(p.left.x());
+    xs.push_back(p.right.x());
+  }
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  const std::size_t m = xs.size();
+
+  const PieceTable pieces{ps};
+  Walls walls(ps);
+  std::vector<Gap> prev;  // free gaps of the previous slab
+  SweepCells sweep;
+  for (std::size_t s = 0; s <= m; ++s) {
+    FT xm;
+    if (m == 0) {
+      xm = 0;
+    } else if (s == 0) {
+      xm = xs[0] - 1;
+    } else if (s == m) {
+      xm = xs[m - 1] + 1;
+    } else {
+      xm = (xs[s - 1] + xs[s]) / 2;
+    }
+    std::vector<Gap> gaps = slab_gaps(ps, xs, s, xm);
+    // The wall between the previous slab and this one.
+    std::optional<FT> xw;
+    if (s > 0) xw = xs[s - 1];
+    continue_or_open(out, pieces, walls, xs, s, xm, xw, prev, gaps, sweep);
+    if (xw) wall_adjacency(out, pieces, walls, *xw, prev, gaps);
+    prev = std::move(gaps);
+  }
+  finish_cells(out, pieces, sweep);
 }
 
 // Connected components of an undirected graph given by its arcs (Boost.Graph).
@@ -319,6 +361,40 @@ std::vector<std::uint32_t> components(std::size_t n, const Arcs& arcs, Get ends,
   std::vector<std::uint32_t> comp(n);
   count = n == 0 ? 0 : static_cast<std::size_t>(boost::connected_components(g, comp.data()));
   return comp;
+}
+
+// G_contact: pieces meeting at a vertex.
+void contact_adjacency(Slice& out) {
+  std::vector<std::vector<std::uint32_t>> at_vertex(out.vertices.size());
+  for (std::uint32_t p = 0; p < out.pieces.size(); ++p) {
+    at_vertex[out.pieces[p].source].push_back(p);
+    at_vertex[out.pieces[p].target].push_back(p);
+  }
+  for (std::uint32_t v = 0; v < at_vertex.size(); ++v) {
+    auto& list = at_vertex[v];
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      for (std::size_t j = i + 1; j < list.size(); ++j) {
+        out.contact_adjacency.push_back({list[i], list[j], v});
+      }
+    }
+  }
+}
+
+// The components of G_free (each cell's) and of G_contact.
+void count_components(Slice& out) {
+  std::size_t nfree = 0;
+  const auto comp = components(
+      out.cells.size(), out.free_adjacency,
+      [](const FreeAdjacency& a) { return std::pair(a.a, a.b); }, nfree);
+  for (std::size_t c = 0; c < out.cells.size(); ++c) out.cells[c].component = comp[c];
+  out.free_components = nfree;
+  std::size_t ncontact = 0;
+  components(
+      out.pieces.size(), out.contact_adjacency,
+      [](const ContactAdjacency& a) { return std::pair(a.a, a.b); }, ncontact);
+  out.contact_components = ncontact;
 }
 
 }  // namespace
@@ -472,22 +548,7 @@ Slice compute_slice(const fast::Task& task, const HalfAngle& t, const fast::Budg
     out.vertices[it->second].contacts = contacts_of(cands, ids);
   }
 
-  // G_contact: pieces meeting at a vertex.
-  std::vector<std::vector<std::uint32_t>> at_vertex(out.vertices.size());
-  for (std::uint32_t p = 0; p < out.pieces.size(); ++p) {
-    at_vertex[out.pieces[p].source].push_back(p);
-    at_vertex[out.pieces[p].target].push_back(p);
-  }
-  for (std::uint32_t v = 0; v < at_vertex.size(); ++v) {
-    auto& list = at_vertex[v];
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      for (std::size_t j = i + 1; j < list.size(); ++j) {
-        out.contact_adjacency.push_back({list[i], list[j], v});
-      }
-    }
-  }
+  contact_adjacency(out);
 
   // Vertical decomposition of the free interior.
   std::vector<VPiece> vps;
@@ -505,17 +566,7 @@ Slice compute_slice(const fast::Task& task, const HalfAngle& t, const fast::Budg
   guard.check("free cells", 0);
   decompose_free(out, vps);
 
-  std::size_t nfree = 0;
-  const auto comp = components(
-      out.cells.size(), out.free_adjacency,
-      [](const FreeAdjacency& a) { return std::pair(a.a, a.b); }, nfree);
-  for (std::size_t c = 0; c < out.cells.size(); ++c) out.cells[c].component = comp[c];
-  out.free_components = nfree;
-  std::size_t ncontact = 0;
-  components(
-      out.pieces.size(), out.contact_adjacency,
-      [](const ContactAdjacency& a) { return std::pair(a.a, a.b); }, ncontact);
-  out.contact_components = ncontact;
+  count_components(out);
   unscale(out, shift);
   return out;
 }
