@@ -181,7 +181,7 @@ inline Bounded libm(double v) noexcept {
 
 // ---------------------------------------------------------------------------
 // Inf-sup intervals rounded outward, for the filters of the float C-item
-// list (float/src/slice_partition.cpp: whether a point is certainly off a
+// list (float/src/slice_partition_events.cpp: whether a point is certainly off a
 // segment at a critical orientation). [lo, hi] stands for every real in it.
 // Each end of a result is the rounded-to-nearest end of the exact operation
 // moved one step outward (step_down / step_up), which contains the exact
