@@ -264,16 +264,9 @@ struct Checker {
 
   double plan_length = 1.0;
 
-  void carc_segment(const Segment& s, const std::string& path) {
-    if (s.contacts.empty()) {
-      issue(key(path, "contacts"), "a carc segment lists the contacts of its C-item");
-      return;
-    }
-    const bool ok = labels_exist(s.contacts, key(path, "contacts")) &
-                    labels_exist(s.edge_from, key(path, "edge_from")) &
-                    labels_exist(s.edge_to, key(path, "edge_to"));
-    if (!ok) return;
-    // The face at both ends.
+  /// The face at both ends of a carc segment: its contacts hold at n_i and
+  /// n_g, outside the nominal C-obstacle.
+  bool carc_ends(const Segment& s, const std::string& path) {
     bool ends = true;
     for (const auto& [q, k] : {std::pair{s.n_i, "n_i"}, std::pair{s.n_g, "n_g"}}) {
       for (const Contact& c : s.contacts) {
@@ -289,86 +282,90 @@ struct Checker {
         ends = false;
       }
     }
-    // The C-edges that bound the item. A C-edge is the intersection of the
-    // C-face with the C-face of a contact of the edge list; where every such
-    // C-face is parallel to the item's (coincident C-faces, as along the
-    // peg-in-hole's top surface at phi = 0, where the C-edge is a
-    // vertex-vertex contact), its position along the face is not checked,
-    // only that the C-faces coincide.
-    const bool rotation = s.n_i.phi != s.n_g.phi;
-    struct Pair {
-      std::size_t face = 0, edge = 0;
-      fast::CEdge cedge;
-    };
-    const auto pair_of = [&](const std::vector<Contact>& edge) -> std::optional<Pair> {
-      for (std::size_t i = 0; i < s.contacts.size(); ++i) {
-        for (std::size_t j = 0; j < edge.size(); ++j) {
-          const fast::CEdge e =
-              fast::cedge(geometry(task, s.contacts[i]), geometry(task, edge[j]), s.n_i.phi);
-          if (e.status == fast::CStatus::ok) return Pair{i, j, e};
-        }
+    return ends;
+  }
+
+  // The C-edges that bound the item. A C-edge is the intersection of the
+  // C-face with the C-face of a contact of the edge list; where every such
+  // C-face is parallel to the item's (coincident C-faces, as along the
+  // peg-in-hole's top surface at phi = 0, where the C-edge is a
+  // vertex-vertex contact), its position along the face is not checked,
+  // only that the C-faces coincide.
+  struct CEdgePair {
+    std::size_t face = 0, edge = 0;
+    fast::CEdge cedge;
+  };
+
+  /// The first contact of the face and of the edge list, in that order, that
+  /// make a C-edge at n_i's orientation.
+  std::optional<CEdgePair> cedge_pair(const Segment& s, const std::vector<Contact>& edge) const {
+    for (std::size_t i = 0; i < s.contacts.size(); ++i) {
+      for (std::size_t j = 0; j < edge.size(); ++j) {
+        const fast::CEdge e =
+            fast::cedge(geometry(task, s.contacts[i]), geometry(task, edge[j]), s.n_i.phi);
+        if (e.status == fast::CStatus::ok) return CEdgePair{i, j, e};
       }
-      return std::nullopt;
-    };
-    const auto cedge_holds = [&](const std::vector<Contact>& edge, const char* k,
-                                 const std::optional<Pair>& pr) {
-      if (edge.empty()) return;
-      if (!pr) {
-        for (std::size_t j = 0; j < edge.size(); ++j) {
-          const fast::CFace f = fast::cface(geometry(task, edge[j]), s.n_i.phi);
-          const fast::Bounded r = fast::cface_residual(f, s.n_i);
-          if (!(std::fabs(r.value) <= tol + r.err)) {
-            issue(index(key(path, k), j),
-                  "contact " + fast::label(edge[j]) + " makes no C-edge with the face " +
-                      fast::label(s.contacts[0]) + " at phi = " + num(s.n_i.phi) +
-                      " (parallel C-faces that do not coincide)");
-          }
-        }
-        return;
-      }
-      const Config q{pr->cedge.point.x, pr->cedge.point.y, s.n_i.phi};
-      for (const auto* list : {&s.contacts, &edge}) {
-        for (std::size_t j = 0; j < list->size(); ++j) {
-          const Contact& c = (*list)[j];
-          const ContactHold h = contact_holds(task, c, q, tol + pr->cedge.point_err);
-          // Contacts of the list whose C-face is the item's hold along the
-          // face, not necessarily at this C-edge.
-          if (!h.holds && list == &edge && std::fabs(h.distance) <= tol) continue;
-          if (!h.holds) {
-            issue(list == &edge ? index(key(path, k), j) : key(path, k),
-                  "at the C-edge " + text(q) + " of " + fast::label(s.contacts[pr->face]) +
-                      " and " + fast::label(edge[pr->edge]) + ": " + hold_failure(c, h, tol));
-          }
-        }
-      }
-    };
-    const std::optional<Pair> from_pair = pair_of(s.edge_from);
-    const std::optional<Pair> to_pair = pair_of(s.edge_to);
-    cedge_holds(s.edge_from, "edge_from", from_pair);
-    cedge_holds(s.edge_to, "edge_to", to_pair);
-    std::optional<fast::CItem> item;
-    if (from_pair && to_pair && from_pair->face == to_pair->face) {
-      item = fast::CItem{geometry(task, s.contacts[from_pair->face]),
-                         geometry(task, s.edge_from[from_pair->edge]),
-                         geometry(task, s.edge_to[to_pair->edge])};
     }
-    if (item && !rotation) {
-      for (const auto& [q, k] : {std::pair{s.n_i, "n_i"}, std::pair{s.n_g, "n_g"}}) {
-        const fast::CAlpha a = fast::citem_alpha(*item, q, std::numeric_limits<double>::infinity());
-        if (a.status != fast::CStatus::ok) continue;
-        const fast::CEdge e1 = fast::cedge(item->face, item->first, q.phi);
-        const fast::CEdge e2 = fast::cedge(item->face, item->second, q.phi);
-        const double len = fast::norm(e2.point - e1.point);
-        const double slack = len > 0.0 ? (tol + a.alpha.err * len) / len : 0.0;
-        if (a.alpha.value < -slack || a.alpha.value > 1.0 + slack) {
-          issue(key(path, k), std::string(k) + " " + text(q) +
-                                  " is not between the C-item's C-edges (alpha = " +
-                                  num(a.alpha.value) + ", outside [0, 1])");
+    return std::nullopt;
+  }
+
+  /// The contacts of the face and of the edge list hold at their C-edge
+  /// (or, with no C-edge, the edge list's C-faces coincide with the face).
+  void cedge_holds(const Segment& s, const std::string& path, const std::vector<Contact>& edge,
+                   const char* k, const std::optional<CEdgePair>& pr) {
+    if (edge.empty()) return;
+    if (!pr) {
+      for (std::size_t j = 0; j < edge.size(); ++j) {
+        const fast::CFace f = fast::cface(geometry(task, edge[j]), s.n_i.phi);
+        const fast::Bounded r = fast::cface_residual(f, s.n_i);
+        if (!(std::fabs(r.value) <= tol + r.err)) {
+          issue(index(key(path, k), j),
+                "contact " + fast::label(edge[j]) + " makes no C-edge with the face " +
+                    fast::label(s.contacts[0]) + " at phi = " + num(s.n_i.phi) +
+                    " (parallel C-faces that do not coincide)");
+        }
+      }
+      return;
+    }
+    const Config q{pr->cedge.point.x, pr->cedge.point.y, s.n_i.phi};
+    for (const auto* list : {&s.contacts, &edge}) {
+      for (std::size_t j = 0; j < list->size(); ++j) {
+        const Contact& c = (*list)[j];
+        const ContactHold h = contact_holds(task, c, q, tol + pr->cedge.point_err);
+        // Contacts of the list whose C-face is the item's hold along the
+        // face, not necessarily at this C-edge.
+        if (!h.holds && list == &edge && std::fabs(h.distance) <= tol) continue;
+        if (!h.holds) {
+          issue(list == &edge ? index(key(path, k), j) : key(path, k),
+                "at the C-edge " + text(q) + " of " + fast::label(s.contacts[pr->face]) + " and " +
+                    fast::label(edge[pr->edge]) + ": " + hold_failure(c, h, tol));
         }
       }
     }
-    if (!ends) return;
-    // Interior points.
+  }
+
+  /// A translating carc's ends lie between the C-item's C-edges.
+  void carc_between(const Segment& s, const std::string& path, const fast::CItem& item) {
+    for (const auto& [q, k] : {std::pair{s.n_i, "n_i"}, std::pair{s.n_g, "n_g"}}) {
+      const fast::CAlpha a = fast::citem_alpha(item, q, std::numeric_limits<double>::infinity());
+      if (a.status != fast::CStatus::ok) continue;
+      const fast::CEdge e1 = fast::cedge(item.face, item.first, q.phi);
+      const fast::CEdge e2 = fast::cedge(item.face, item.second, q.phi);
+      const double len = fast::norm(e2.point - e1.point);
+      const double slack = len > 0.0 ? (tol + a.alpha.err * len) / len : 0.0;
+      if (a.alpha.value < -slack || a.alpha.value > 1.0 + slack) {
+        issue(key(path, k), std::string(k) + " " + text(q) +
+                                " is not between the C-item's C-edges (alpha = " +
+                                num(a.alpha.value) + ", outside [0, 1])");
+      }
+    }
+  }
+
+  /// Interior points: the contacts hold together from n_i to n_g, outside
+  /// the nominal C-obstacle, and no other contact holds; the first failure
+  /// is the only issue.
+  void carc_interior(const Segment& s, const std::string& path,
+                     const std::optional<fast::CItem>& item, bool rotation) {
     std::optional<fast::CArc> arc;
     if (rotation && item) {
       const fast::CArcResult r =
@@ -408,6 +405,32 @@ struct Checker {
         }
       }
     }
+  }
+
+  void carc_segment(const Segment& s, const std::string& path) {
+    if (s.contacts.empty()) {
+      issue(key(path, "contacts"), "a carc segment lists the contacts of its C-item");
+      return;
+    }
+    const bool ok = labels_exist(s.contacts, key(path, "contacts")) &
+                    labels_exist(s.edge_from, key(path, "edge_from")) &
+                    labels_exist(s.edge_to, key(path, "edge_to"));
+    if (!ok) return;
+    const bool ends = carc_ends(s, path);
+    const bool rotation = s.n_i.phi != s.n_g.phi;
+    const std::optional<CEdgePair> from_pair = cedge_pair(s, s.edge_from);
+    const std::optional<CEdgePair> to_pair = cedge_pair(s, s.edge_to);
+    cedge_holds(s, path, s.edge_from, "edge_from", from_pair);
+    cedge_holds(s, path, s.edge_to, "edge_to", to_pair);
+    std::optional<fast::CItem> item;
+    if (from_pair && to_pair && from_pair->face == to_pair->face) {
+      item = fast::CItem{geometry(task, s.contacts[from_pair->face]),
+                         geometry(task, s.edge_from[from_pair->edge]),
+                         geometry(task, s.edge_to[to_pair->edge])};
+    }
+    if (item && !rotation) carc_between(s, path, *item);
+    if (!ends) return;
+    carc_interior(s, path, item, rotation);
   }
 
   void run(const Plan& plan) {
