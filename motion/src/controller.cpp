@@ -179,6 +179,14 @@ struct Controller::Impl {
     has_previous = false;
   }
 
+  // --- construction (Controller::create): each stage returns the message of
+  // its refusal of the plan, empty if it accepts it
+  std::string gather_contacts(const fast::Task& nominal, const Plan& plan);
+  std::string create_estimators(const fast::Task& nominal, const ControllerOptions& options);
+  std::string build_segments(const Plan& plan, const ControllerOptions& options,
+                             double largest_eps);
+  void build_arcs(const Plan& plan);
+
   Command step(const Config& c, const Wrench& f, double t) noexcept;
   fast::Compatibility verdict_of(std::size_t i) const noexcept;
   ControlStatus decide(const SegmentData& s, const Config& c, const Wrench& f,
@@ -258,6 +266,126 @@ void append_unique(std::vector<std::size_t>& v, std::size_t i) {
 
 }  // namespace
 
+namespace {
+
+/// The largest vertex tolerance of the task, moving polygon and statics.
+double largest_vertex_eps(const fast::Task& nominal) {
+  double largest = 0.0;
+  for (double e : nominal.moving.eps) largest = std::max(largest, e);
+  for (const fast::Polygon& poly : nominal.statics) {
+    for (double e : poly.eps) largest = std::max(largest, e);
+  }
+  return largest;
+}
+
+}  // namespace
+
+/// Every distinct contact the plan names, in order of first appearance.
+std::string Controller::Impl::gather_contacts(const fast::Task& nominal, const Plan& plan) {
+  for (std::size_t s = 0; s < plan.segments.size(); ++s) {
+    const Segment& seg = plan.segments[s];
+    const std::string where = "segment " + std::to_string(s) + ": ";
+    if (seg.kind == SegmentKind::carc && seg.contacts.empty()) {
+      return where + "a carc needs the contacts of its C-item";
+    }
+    if (seg.kind == SegmentKind::free && !seg.contacts.empty()) {
+      return where + "a free segment has no contacts";
+    }
+    if (!finite(seg.n_i) || !finite(seg.n_g)) {
+      return where + "n_i and n_g must be finite";
+    }
+    for (const auto* list : {&seg.contacts, &seg.edge_from, &seg.edge_to}) {
+      for (const Contact& c : *list) {
+        if (!fast::in_range(nominal, c)) {
+          return where + "contact " + fast::label(c) + " is not in the task";
+        }
+        if (index_of(c) == kNone) contacts.push_back(c);
+      }
+    }
+  }
+  return {};
+}
+
+/// One estimator per contact, its index among the identifier's contacts,
+/// and the per-cycle caches sized.
+std::string Controller::Impl::create_estimators(const fast::Task& nominal,
+                                                const ControllerOptions& options) {
+  const auto all = identifier->contacts();
+  estimators.reserve(contacts.size());  // CArcEstimator holds their addresses
+  for (const Contact& c : contacts) {
+    auto e = fast::ContactEstimator::create(nominal, c, fast::EstimatorOptions{options.sensing});
+    if (!e) return fast::label(c) + ": " + e.message;
+    estimators.push_back(*e.estimator);
+    identifier_index.push_back(
+        static_cast<std::size_t>(std::find(all.begin(), all.end(), c) - all.begin()));
+  }
+  verdict.assign(contacts.size(), fast::Compatibility::uncertain);
+  verdict_stamp.assign(contacts.size(), 0);
+  normal.assign(contacts.size(), Vec2{});
+  normal_stamp.assign(contacts.size(), 0);
+  return {};
+}
+
+/// Per segment: its face, the contacts that end it, those of the next
+/// segment, its direction and margin, and a carc's bounding C-edges.
+std::string Controller::Impl::build_segments(const Plan& plan, const ControllerOptions& options,
+                                             double largest_eps) {
+  const std::size_t n = plan.segments.size();
+  segments.resize(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    const Segment& seg = plan.segments[s];
+    SegmentData& d = segments[s];
+    d.kind = seg.kind;
+    d.last = s + 1 == n;
+    for (const Contact& c : seg.contacts) append_unique(d.face, index_of(c));
+    auto not_face = [&](std::size_t i) {
+      return std::find(d.face.begin(), d.face.end(), i) == d.face.end();
+    };
+    for (const Contact& c : seg.edge_to) {
+      if (std::size_t i = index_of(c); not_face(i)) append_unique(d.ends, i);
+    }
+    if (!d.last) {
+      for (const Contact& c : plan.segments[s + 1].contacts) {
+        std::size_t i = index_of(c);
+        append_unique(d.next, i);
+        if (not_face(i)) append_unique(d.ends, i);
+      }
+    }
+    const Vec3 delta = scaled_delta(seg.n_i, seg.n_g, L);
+    d.span = norm(delta);
+    d.margin = 2.0 * largest_eps + options.sensing.delta_p + L * options.sensing.delta_phi;
+    if (d.span > 0.0) d.direction = {delta.x / d.span, delta.y / d.span, delta.z / d.span};
+    if (seg.kind == SegmentKind::free && !(d.span > 0.0)) {
+      return "segment " + std::to_string(s) + ": a free segment needs n_i ≠ n_g";
+    }
+    if (seg.kind == SegmentKind::carc) {
+      for (const Contact& c : seg.edge_from) {
+        if (std::size_t i = index_of(c); not_face(i) && d.first == kNone) d.first = i;
+      }
+      for (const Contact& c : seg.edge_to) {
+        if (std::size_t i = index_of(c); not_face(i) && d.second == kNone) d.second = i;
+      }
+      const bool translation = seg.n_i.phi == seg.n_g.phi;
+      if ((d.first == kNone || d.second == kNone) && !translation) {
+        return "segment " + std::to_string(s) +
+               ": a rotating C-arc needs the contacts of both C-edges that bound its C-item";
+      }
+    }
+  }
+  return {};
+}
+
+/// The C-arc estimator of each carc with both bounding C-edges.
+void Controller::Impl::build_arcs(const Plan& plan) {
+  for (SegmentData& d : segments) {
+    if (d.kind == SegmentKind::carc && d.first != kNone && d.second != kNone) {
+      const std::size_t s = static_cast<std::size_t>(&d - segments.data());
+      d.arc.emplace(estimators[d.face.front()], estimators[d.first], estimators[d.second],
+                    plan.segments[s].n_i, plan.segments[s].n_g, L);
+    }
+  }
+}
+
 ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan,
                                      const ControllerOptions& options) {
   if (std::string m = check_options(options); !m.empty()) {
@@ -282,102 +410,17 @@ ControllerCreated Controller::create(const fast::Task& nominal, const Plan& plan
   if (!identifier) return failure(ControllerError::invalid_task, identifier.message);
   impl->identifier.emplace(std::move(*identifier.identifier));
 
-  double largest_eps = 0.0;
-  for (double e : nominal.moving.eps) largest_eps = std::max(largest_eps, e);
-  for (const fast::Polygon& poly : nominal.statics) {
-    for (double e : poly.eps) largest_eps = std::max(largest_eps, e);
+  const double eps = largest_vertex_eps(nominal);
+  if (std::string m = impl->gather_contacts(nominal, plan); !m.empty()) {
+    return failure(ControllerError::invalid_plan, m);
   }
-  // Every distinct contact the plan names, in order of first appearance.
-  for (std::size_t s = 0; s < plan.segments.size(); ++s) {
-    const Segment& seg = plan.segments[s];
-    const std::string where = "segment " + std::to_string(s) + ": ";
-    if (seg.kind == SegmentKind::carc && seg.contacts.empty()) {
-      return failure(ControllerError::invalid_plan,
-                     where + "a carc needs the contacts of its C-item");
-    }
-    if (seg.kind == SegmentKind::free && !seg.contacts.empty()) {
-      return failure(ControllerError::invalid_plan, where + "a free segment has no contacts");
-    }
-    if (!finite(seg.n_i) || !finite(seg.n_g)) {
-      return failure(ControllerError::invalid_plan, where + "n_i and n_g must be finite");
-    }
-    for (const auto* list : {&seg.contacts, &seg.edge_from, &seg.edge_to}) {
-      for (const Contact& c : *list) {
-        if (!fast::in_range(nominal, c)) {
-          return failure(ControllerError::invalid_plan,
-                         where + "contact " + fast::label(c) + " is not in the task");
-        }
-        if (impl->index_of(c) == kNone) impl->contacts.push_back(c);
-      }
-    }
+  if (std::string m = impl->create_estimators(nominal, options); !m.empty()) {
+    return failure(ControllerError::invalid_plan, m);
   }
-  const auto all = impl->identifier->contacts();
-  impl->estimators.reserve(impl->contacts.size());  // CArcEstimator holds their addresses
-  for (const Contact& c : impl->contacts) {
-    auto e = fast::ContactEstimator::create(nominal, c, fast::EstimatorOptions{options.sensing});
-    if (!e) return failure(ControllerError::invalid_plan, fast::label(c) + ": " + e.message);
-    impl->estimators.push_back(*e.estimator);
-    impl->identifier_index.push_back(
-        static_cast<std::size_t>(std::find(all.begin(), all.end(), c) - all.begin()));
+  if (std::string m = impl->build_segments(plan, options, eps); !m.empty()) {
+    return failure(ControllerError::invalid_plan, m);
   }
-  impl->verdict.assign(impl->contacts.size(), fast::Compatibility::uncertain);
-  impl->verdict_stamp.assign(impl->contacts.size(), 0);
-  impl->normal.assign(impl->contacts.size(), Vec2{});
-  impl->normal_stamp.assign(impl->contacts.size(), 0);
-
-  const std::size_t n = plan.segments.size();
-  impl->segments.resize(n);
-  for (std::size_t s = 0; s < n; ++s) {
-    const Segment& seg = plan.segments[s];
-    SegmentData& d = impl->segments[s];
-    d.kind = seg.kind;
-    d.last = s + 1 == n;
-    for (const Contact& c : seg.contacts) append_unique(d.face, impl->index_of(c));
-    auto not_face = [&](std::size_t i) {
-      return std::find(d.face.begin(), d.face.end(), i) == d.face.end();
-    };
-    for (const Contact& c : seg.edge_to) {
-      if (std::size_t i = impl->index_of(c); not_face(i)) append_unique(d.ends, i);
-    }
-    if (!d.last) {
-      for (const Contact& c : plan.segments[s + 1].contacts) {
-        std::size_t i = impl->index_of(c);
-        append_unique(d.next, i);
-        if (not_face(i)) append_unique(d.ends, i);
-      }
-    }
-    const Vec3 delta = scaled_delta(seg.n_i, seg.n_g, impl->L);
-    d.span = norm(delta);
-    d.margin = 2.0 * largest_eps + options.sensing.delta_p + impl->L * options.sensing.delta_phi;
-    if (d.span > 0.0) d.direction = {delta.x / d.span, delta.y / d.span, delta.z / d.span};
-    if (seg.kind == SegmentKind::free && !(d.span > 0.0)) {
-      return failure(ControllerError::invalid_plan,
-                     "segment " + std::to_string(s) + ": a free segment needs n_i ≠ n_g");
-    }
-    if (seg.kind == SegmentKind::carc) {
-      for (const Contact& c : seg.edge_from) {
-        if (std::size_t i = impl->index_of(c); not_face(i) && d.first == kNone) d.first = i;
-      }
-      for (const Contact& c : seg.edge_to) {
-        if (std::size_t i = impl->index_of(c); not_face(i) && d.second == kNone) d.second = i;
-      }
-      const bool translation = seg.n_i.phi == seg.n_g.phi;
-      if ((d.first == kNone || d.second == kNone) && !translation) {
-        return failure(
-            ControllerError::invalid_plan,
-            "segment " + std::to_string(s) +
-                ": a rotating C-arc needs the contacts of both C-edges that bound its C-item");
-      }
-    }
-  }
-  for (SegmentData& d : impl->segments) {
-    if (d.kind == SegmentKind::carc && d.first != kNone && d.second != kNone) {
-      const std::size_t s = static_cast<std::size_t>(&d - impl->segments.data());
-      d.arc.emplace(impl->estimators[d.face.front()], impl->estimators[d.first],
-                    impl->estimators[d.second], plan.segments[s].n_i, plan.segments[s].n_g,
-                    impl->L);
-    }
-  }
+  impl->build_arcs(plan);
   ControllerCreated r;
   r.controller.reset(new Controller(std::move(impl)));
   return r;
