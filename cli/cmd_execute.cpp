@@ -306,23 +306,9 @@ bool make_setup(const ExecuteOptions& o, Setup& s) {
   return true;
 }
 
-int run_execute(const ExecuteOptions& o) {
-  auto task = load_task(o.task_file, std::cerr);
-  if (!task) return kExitBadInput;
-  auto plan = load_plan(o, *task);
-  if (!plan) return kExitBadInput;
-  if (!o.svg_dir.empty()) {
-    if (const std::string why = check_output_dir(o.svg_dir); !why.empty()) {
-      std::cerr << "gur execute: --svg: " << why << '\n';
-      return kExitBadInput;
-    }
-  }
-  Setup s;
-  s.nominal = task->task;
-  s.task_source = task->source;
-  s.plan = *plan;
-  if (!make_setup(o, s)) return kExitBadInput;
-
+/// The N runs, over the jobs' threads, each reported on standard error as
+/// it ends unless quiet.
+std::vector<RunResult> run_all(const ExecuteOptions& o, const Setup& s) {
   const std::size_t n = static_cast<std::size_t>(o.runs);
   std::vector<RunResult> results(n);
   std::atomic<std::size_t> next{0}, done{0};
@@ -356,13 +342,19 @@ int run_execute(const ExecuteOptions& o) {
   for (std::size_t j = 1; j < jobs; ++j) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  return results;
+}
 
-  for (const RunResult& r : results) {
-    if (!r.error.empty()) {
-      std::cerr << "gur execute: run with seed " << r.seed << ": " << r.error << '\n';
-      return kExitFailed;
-    }
-  }
+/// What the report states of the runs: the summary per mode, their
+/// difference, and the largest penetration of either mode.
+struct Outcome {
+  motion::ModeSummary with, without, diff;
+  bool both = false;
+  double penetration = 0.0;
+  bool covered = false;  ///< the sensing tolerance covers the reading error and the penetration
+};
+
+Outcome outcome_of(const Setup& s, const std::vector<RunResult>& results) {
   std::vector<RunMetrics> with, without;
   double penetration = 0.0;
   for (const RunResult& r : results) {
@@ -372,70 +364,113 @@ int run_execute(const ExecuteOptions& o) {
       without.push_back(*r.without),
           penetration = std::max(penetration, r.without->penetration_max);
   }
-  const motion::ModeSummary sw = motion::summarize(with), so = motion::summarize(without);
-  const bool both = s.with && s.without;
-  const motion::ModeSummary diff = motion::difference(with, without);
+  Outcome out;
+  out.with = motion::summarize(with);
+  out.without = motion::summarize(without);
+  out.both = s.with && s.without;
+  out.diff = motion::difference(with, without);
+  out.penetration = penetration;
+  // Necessary for soundness: δ covers the reading error plus the penetration.
+  out.covered = penetration + s.execution.reading.delta_p <= s.controller.sensing.delta_p &&
+                s.execution.reading.delta_phi <= s.controller.sensing.delta_phi;
+  return out;
+}
 
-  if (!o.svg_dir.empty()) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const RunResult& r = results[i];
-      ExecutionPicture pic{s.nominal, r.actual,          s.plan, r.trace_with, r.trace_without,
-                           r.seed,    s.controller.force};
-      const std::string path = o.svg_dir + "/run-" + std::to_string(i) + ".svg";
-      if (const std::string why = write_file_atomic(path, execution_svg(pic)); !why.empty()) {
-        std::cerr << "gur execute: " << why << '\n';
-        return kExitFailed;
-      }
+/// DIR/run-I.svg per run; false, with the message written, if one cannot be.
+bool write_svgs(const ExecuteOptions& o, const Setup& s, const std::vector<RunResult>& results) {
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const RunResult& r = results[i];
+    ExecutionPicture pic{s.nominal, r.actual,          s.plan, r.trace_with, r.trace_without,
+                         r.seed,    s.controller.force};
+    const std::string path = o.svg_dir + "/run-" + std::to_string(i) + ".svg";
+    if (const std::string why = write_file_atomic(path, execution_svg(pic)); !why.empty()) {
+      std::cerr << "gur execute: " << why << '\n';
+      return false;
     }
   }
+  return true;
+}
 
+void print_json(const ExecuteOptions& o, const Setup& s, const std::vector<RunResult>& results,
+                const Outcome& out) {
+  OJson j;
+  j["task"] = s.nominal.name;
+  OJson runs = OJson::array();
+  for (const RunResult& r : results) {
+    OJson x;
+    x["seed"] = r.seed;
+    if (r.with) x["with"] = metrics_json(*r.with);
+    if (r.without) x["without"] = metrics_json(*r.without);
+    runs.push_back(x);
+  }
+  j["runs"] = runs;
+  OJson summary;
+  if (s.with) summary["with"] = summary_json(out.with);
+  if (s.without) summary["without"] = summary_json(out.without);
+  if (out.both) summary["difference"] = summary_json(out.diff);
+  j["summary"] = summary;
+  j["penetration_max"] = out.penetration;
+  OJson settings;
+  settings["seed"] = o.seed;
+  settings["mu"] = o.mu;
+  settings["sensing"] = {{"delta_p", s.controller.sensing.delta_p},
+                         {"delta_phi", s.controller.sensing.delta_phi}};
+  settings["reading"] = {{"delta_p", s.execution.reading.delta_p},
+                         {"delta_phi", s.execution.reading.delta_phi}};
+  settings["speed"] = s.controller.speed;
+  settings["force"] = s.controller.force;
+  settings["period"] = s.execution.period;
+  settings["timestep"] = s.world.timestep;
+  settings["sensing_covers_penetration"] = out.covered;
+  j["settings"] = settings;
+  std::cout << j.dump(2) << '\n';
+}
+
+void print_text(const ExecuteOptions& o, const Setup& s, std::size_t n, const Outcome& out) {
   const double delta_p = s.controller.sensing.delta_p;
-  // Necessary for soundness: δ covers the reading error plus the penetration.
-  const bool covered = penetration + s.execution.reading.delta_p <= delta_p &&
-                       s.execution.reading.delta_phi <= s.controller.sensing.delta_phi;
-  if (o.json) {
-    OJson j;
-    j["task"] = s.nominal.name;
-    OJson runs = OJson::array();
-    for (const RunResult& r : results) {
-      OJson x;
-      x["seed"] = r.seed;
-      if (r.with) x["with"] = metrics_json(*r.with);
-      if (r.without) x["without"] = metrics_json(*r.without);
-      runs.push_back(x);
+  std::cout << "gur execute: " << s.nominal.name << " (" << s.task_source << "), "
+            << s.plan.segments.size() << " segments, " << n << " actual geometries (seed " << o.seed
+            << "), mu " << o.mu << ", sensing (" << delta_p << ", "
+            << s.controller.sensing.delta_phi << ")\n\n";
+  print_table(std::cout, s.with ? &out.with : nullptr, s.without ? &out.without : nullptr,
+              out.both ? &out.diff : nullptr);
+  std::cout << "\npenetration_max " << out.penetration << " (readings err by at most "
+            << s.execution.reading.delta_p << "; the sensing tolerance's delta_p " << delta_p
+            << (out.covered ? " covers both)"
+                            : " does NOT cover both: soundness is not guaranteed)")
+            << '\n';
+}
+
+int run_execute(const ExecuteOptions& o) {
+  auto task = load_task(o.task_file, std::cerr);
+  if (!task) return kExitBadInput;
+  auto plan = load_plan(o, *task);
+  if (!plan) return kExitBadInput;
+  if (!o.svg_dir.empty()) {
+    if (const std::string why = check_output_dir(o.svg_dir); !why.empty()) {
+      std::cerr << "gur execute: --svg: " << why << '\n';
+      return kExitBadInput;
     }
-    j["runs"] = runs;
-    OJson summary;
-    if (s.with) summary["with"] = summary_json(sw);
-    if (s.without) summary["without"] = summary_json(so);
-    if (both) summary["difference"] = summary_json(diff);
-    j["summary"] = summary;
-    j["penetration_max"] = penetration;
-    OJson settings;
-    settings["seed"] = o.seed;
-    settings["mu"] = o.mu;
-    settings["sensing"] = {{"delta_p", s.controller.sensing.delta_p},
-                           {"delta_phi", s.controller.sensing.delta_phi}};
-    settings["reading"] = {{"delta_p", s.execution.reading.delta_p},
-                           {"delta_phi", s.execution.reading.delta_phi}};
-    settings["speed"] = s.controller.speed;
-    settings["force"] = s.controller.force;
-    settings["period"] = s.execution.period;
-    settings["timestep"] = s.world.timestep;
-    settings["sensing_covers_penetration"] = covered;
-    j["settings"] = settings;
-    std::cout << j.dump(2) << '\n';
+  }
+  Setup s;
+  s.nominal = task->task;
+  s.task_source = task->source;
+  s.plan = *plan;
+  if (!make_setup(o, s)) return kExitBadInput;
+
+  const std::vector<RunResult> results = run_all(o, s);
+  for (const RunResult& r : results) {
+    if (!r.error.empty()) {
+      std::cerr << "gur execute: run with seed " << r.seed << ": " << r.error << '\n';
+      return kExitFailed;
+    }
+  }
+  const Outcome out = outcome_of(s, results);
+  if (!o.svg_dir.empty() && !write_svgs(o, s, results)) return kExitFailed;
+  if (o.json) {
+    print_json(o, s, results, out);
   } else {
-    std::cout << "gur execute: " << s.nominal.name << " (" << s.task_source << "), "
-              << s.plan.segments.size() << " segments, " << n << " actual geometries (seed "
-              << o.seed << "), mu " << o.mu << ", sensing (" << delta_p << ", "
-              << s.controller.sensing.delta_phi << ")\n\n";
-    print_table(std::cout, s.with ? &sw : nullptr, s.without ? &so : nullptr,
-                both ? &diff : nullptr);
-    std::cout << "\npenetration_max " << penetration << " (readings err by at most "
-              << s.execution.reading.delta_p << "; the sensing tolerance's delta_p " << delta_p
-              << (covered ? " covers both)" : " does NOT cover both: soundness is not guaranteed)")
-              << '\n';
+    print_text(o, s, results.size(), out);
   }
   return finish_stdout(kExitOk);
 }
