@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -163,93 +164,88 @@ TrackRecord run_track(const Task& nominal, const Task& actual, const Track& tr, 
   return rec;
 }
 
-int run_demo(const DemoOptions& o) {
-  if (o.steps < 1 || o.steps > 10000) {
-    std::cerr << "gur demo: --steps must be between 1 and 10000, got " << o.steps << '\n';
-    return kExitBadInput;
-  }
+/// The sensing tolerance of --sensing (zero if not given); nullopt, with
+/// the message written, if it is refused.
+std::optional<gur::fast::SensingTolerance> demo_sensing(const DemoOptions& o) {
   gur::fast::SensingTolerance sensing;
   if (!o.sensing.empty()) {
     std::vector<double> dp;
     if (!parse_number_list(o.sensing, 2, dp)) {
       std::cerr << "gur demo: --sensing expects DELTA_P,DELTA_PHI (mm and radians), got \""
                 << o.sensing << "\"\n";
-      return kExitBadInput;
+      return std::nullopt;
     }
     sensing = {dp[0], dp[1]};
     std::string key;
     if (const std::string why = gur::io::sensing_refusal(sensing, key); !why.empty()) {
       std::cerr << "gur demo: --sensing (" << key << "): " << why << '\n';
-      return kExitBadInput;
+      return std::nullopt;
     }
   }
-  gur::motion::ReadingNoise noise(sensing, o.seed);
-  const Task nominal = gur::fast::default_task();
-  const gur::fast::ActualTask actual = gur::fast::draw_actual_task(nominal, o.seed);
-  const auto check = gur::fast::check_tolerances(nominal, actual.task);
+  return sensing;
+}
 
+/// What the demo shows, for the JSON and the text report alike.
+struct DemoRun {
+  gur::fast::SensingTolerance sensing;
+  gur::fast::ToleranceCheck check;
   std::vector<TrackRecord> records;
-  int counter = 0;
-  for (const Track& tr : kTracks)
-    records.push_back(run_track(nominal, actual.task, tr, o.steps, sensing, noise, counter));
-
   bool all_sound = true;
-  for (const auto& r : records) {
-    for (const auto& s : r.steps) all_sound = all_sound && s.beta_sound && s.vertex_sound;
-  }
+};
 
-  if (o.json) {
-    OJson tracks = OJson::array();
-    for (const auto& r : records) {
-      OJson steps = OJson::array();
-      for (const auto& s : r.steps) {
-        steps.push_back({{"step", s.step},
-                         {"status", s.status},
-                         {"observation", {s.c.x, s.c.y, s.c.phi}},
-                         {"beta_width", s.beta_width},
-                         {"beta_error", s.beta_error},
-                         {"beta_sound", s.beta_sound},
-                         {"region_width", s.region_width},
-                         {"vertex_error_nominal", s.vertex_err_nominal},
-                         {"vertex_error_estimate", s.vertex_err_estimate},
-                         {"vertex_sound", s.vertex_sound},
-                         {"cface_error_nominal", s.predict_nominal},
-                         {"cface_error_modified", s.predict_modified}});
-      }
-      tracks.push_back({{"phase", r.track->phase},
-                        {"contact", gur::fast::label(r.track->contact)},
-                        {"description", r.track->what},
-                        {"beta_max", r.beta_max},
-                        {"beta_actual", r.beta_actual},
-                        {"steps", steps}});
+void print_demo_json(const DemoOptions& o, const DemoRun& d) {
+  OJson tracks = OJson::array();
+  for (const auto& r : d.records) {
+    OJson steps = OJson::array();
+    for (const auto& s : r.steps) {
+      steps.push_back({{"step", s.step},
+                       {"status", s.status},
+                       {"observation", {s.c.x, s.c.y, s.c.phi}},
+                       {"beta_width", s.beta_width},
+                       {"beta_error", s.beta_error},
+                       {"beta_sound", s.beta_sound},
+                       {"region_width", s.region_width},
+                       {"vertex_error_nominal", s.vertex_err_nominal},
+                       {"vertex_error_estimate", s.vertex_err_estimate},
+                       {"vertex_sound", s.vertex_sound},
+                       {"cface_error_nominal", s.predict_nominal},
+                       {"cface_error_modified", s.predict_modified}});
     }
-    std::cout << OJson{{"seed", o.seed},
-                       {"sensing",
-                        {{"delta_p", sensing.delta_p}, {"delta_phi", sensing.delta_phi}}},
-                       {"actual_vertex_ratio", check.vertex_ratio},
-                       {"actual_length_ratio", check.length_ratio},
-                       {"tracks", tracks},
-                       {"sound", all_sound}}
-                     .dump(2)
-              << '\n';
-    return all_sound ? kExitOk : kExitFailed;
+    tracks.push_back({{"phase", r.track->phase},
+                      {"contact", gur::fast::label(r.track->contact)},
+                      {"description", r.track->what},
+                      {"beta_max", r.beta_max},
+                      {"beta_actual", r.beta_actual},
+                      {"steps", steps}});
   }
+  std::cout << OJson{{"seed", o.seed},
+                     {"sensing",
+                      {{"delta_p", d.sensing.delta_p}, {"delta_phi", d.sensing.delta_phi}}},
+                     {"actual_vertex_ratio", d.check.vertex_ratio},
+                     {"actual_length_ratio", d.check.length_ratio},
+                     {"tracks", tracks},
+                     {"sound", d.all_sound}}
+                   .dump(2)
+            << '\n';
+}
 
+/// The heading and, per track, its table of steps.
+void print_demo_steps(const DemoOptions& o, const DemoRun& d) {
   std::cout << "gur demo: on-line uncertainty reduction on the built-in peg-in-hole (seed "
             << o.seed << ")\n";
   std::cout << strf(
       "actual geometry drawn inside the tolerances: vertices up to %.0f%% of eps from nominal, "
       "edge lengths up to %.0f%% of 2 eps_t\n",
-      100 * check.vertex_ratio, 100 * check.length_ratio);
+      100 * d.check.vertex_ratio, 100 * d.check.length_ratio);
   std::cout << "units: lengths in mm, angles in mrad; 'nominal' = no estimation, 'est' = "
                "gur's estimate\n";
-  if (!gur::fast::is_zero(sensing)) {
+  if (!gur::fast::is_zero(d.sensing)) {
     std::cout << strf(
         "readings within the sensing tolerance delta_p = %g mm, delta_phi = %g mrad of the actual "
         "configuration (uniform; the estimators take that tolerance)\n",
-        sensing.delta_p, 1e3 * sensing.delta_phi);
+        d.sensing.delta_p, 1e3 * d.sensing.delta_phi);
   }
-  for (const auto& r : records) {
+  for (const auto& r : d.records) {
     std::cout << "\n[" << r.track->phase << "] " << gur::fast::label(r.track->contact) << ": "
               << r.track->what << "\n";
     std::cout << strf("  beta_max = %.3f mrad, actual beta = %+.4f mrad\n", 1e3 * r.beta_max,
@@ -271,9 +267,12 @@ int run_demo(const DemoOptions& o) {
           s.beta_sound && s.vertex_sound ? "yes" : "NO");
     }
   }
+}
 
+/// The closing summary: per track, the reduction from first to last step.
+void print_demo_summary(const DemoRun& d) {
   std::cout << "\nsummary\n";
-  for (const auto& r : records) {
+  for (const auto& r : d.records) {
     const auto& st = r.steps;
     const std::size_t n = st.size();
     const std::size_t half = n / 2;
@@ -290,10 +289,40 @@ int run_demo(const DemoOptions& o) {
         mean(st, &StepRecord::predict_nominal, half, n),
         mean(st, &StepRecord::predict_modified, half, n), accepted, n);
   }
-  std::cout << (all_sound ? "  soundness: every actual vertex was in its reduced region and every "
-                            "actual beta in R_beta\n"
-                          : "  SOUNDNESS FAILURE: see the rows marked NO\n");
-  return all_sound ? kExitOk : kExitFailed;
+  std::cout << (d.all_sound ? "  soundness: every actual vertex was in its reduced region and "
+                              "every actual beta in R_beta\n"
+                            : "  SOUNDNESS FAILURE: see the rows marked NO\n");
+}
+
+int run_demo(const DemoOptions& o) {
+  if (o.steps < 1 || o.steps > 10000) {
+    std::cerr << "gur demo: --steps must be between 1 and 10000, got " << o.steps << '\n';
+    return kExitBadInput;
+  }
+  const std::optional<gur::fast::SensingTolerance> sensing = demo_sensing(o);
+  if (!sensing) return kExitBadInput;
+  DemoRun d;
+  d.sensing = *sensing;
+  gur::motion::ReadingNoise noise(d.sensing, o.seed);
+  const Task nominal = gur::fast::default_task();
+  const gur::fast::ActualTask actual = gur::fast::draw_actual_task(nominal, o.seed);
+  d.check = gur::fast::check_tolerances(nominal, actual.task);
+
+  int counter = 0;
+  for (const Track& tr : kTracks)
+    d.records.push_back(run_track(nominal, actual.task, tr, o.steps, d.sensing, noise, counter));
+
+  for (const auto& r : d.records) {
+    for (const auto& s : r.steps) d.all_sound = d.all_sound && s.beta_sound && s.vertex_sound;
+  }
+
+  if (o.json) {
+    print_demo_json(o, d);
+  } else {
+    print_demo_steps(o, d);
+    print_demo_summary(d);
+  }
+  return d.all_sound ? kExitOk : kExitFailed;
 }
 
 }  // namespace
