@@ -212,6 +212,51 @@ IdentifierCreated ContactIdentifier::create(const Task& task, const EstimatorOpt
   return out;
 }
 
+namespace {
+
+// Stage 1 of classify() and region_verdict(): V_v ∩ E(0) of the (grown)
+// observation.
+ContactVertex vertex_test(const ObservedContact& o, const SensedRadii& sr) noexcept {
+  ContactVertex cv;
+  if (sr.active) {
+    detail::sensed_vertex(o, sr, cv);
+  } else {
+    detail::contact_vertex_observed(o, cv);
+  }
+  return cv;
+}
+
+// update(), or under δ_φ (type-A) the dilated update.
+RangeUpdate update_of(const SensedRadii& sr, const BetaRange& old,
+                      const EdgeObservation& obs) noexcept {
+  if (sr.delta_phi > 0.0) {
+    RangeUpdate r;
+    r.input = obs.input;
+    r.kind = detail::update_into_dilated(old, obs, sr.delta_phi, r.range);
+    return r;
+  }
+  return update(old, obs);
+}
+
+// Stage 2's exclusion: by how much, the lines meeting the three disks
+// without the β_max cap.
+void report_range_excluded(const SensedRadii& sr, const EdgeObservation& eo,
+                           ContactVerdict& v) noexcept {
+  BetaMax unbounded;
+  unbounded.kind = BetaMaxCase::unbounded;
+  unbounded.value = {kPi, 1.3e-16};
+  const RangeUpdate wide = update_of(sr, BetaRange::initial(unbounded), eo);
+  double nearest = kInfinity;
+  for (std::uint8_t k = 0; k < wide.range.outer.n; ++k) {
+    nearest =
+        std::min(nearest, gap(0.0, 0.0, wide.range.outer.iv[k].lo, wide.range.outer.iv[k].hi));
+  }
+  v.verdict = Compatibility::excluded;
+  v.test = ContactTest::orientation_range;
+  v.amount = std::isfinite(nearest) ? std::max(0.0, nearest - v.beta_max) : kInfinity;
+  v.threshold = v.beta_max;
+}
+
 // The free-side condition (docs/estimator.md). At the contact the vertex
 // polygon's wedge, rays at θ_out + β_o and θ_out + α + β_i (in {W}), must lie
 // in the half-plane on the outer side of the contact edge, whose outward
@@ -222,6 +267,66 @@ IdentifierCreated ContactIdentifier::create(const Task& task, const EstimatorOpt
 // which is empty for a wedge wider than π + b_in + b_out. In {W}: type-B
 // θ_out = θ_out,T + φ and ν = ψ (B's edge); type-A θ_out is B's and
 // ν = ψ_T + φ: x = y + φ, resp. y − φ, with y precomputed.
+// Sets v.free_side (excluded, fits or uncertain), v.required and, when
+// excluded, v.amount and v.threshold; range is stage 2's R_β.
+void free_side_test(const ContactIdentifier::Entry& e, const BetaRange& range, double phi,
+                    const SensingTolerance& sensing, ContactVerdict& v) noexcept {
+  // φ reduced modulo 2π exactly (docs/float-cspace.md, "Reduction of an
+  // input angle"): r is within e_φ = ½ulp(r)·(1 + 2⁻⁵¹) + 2⁻¹³⁵ < 2.3·10⁻¹⁶
+  // of φ − 2πk, whatever the size of φ, and e_φ = 0 for |φ| ≤ π_d.
+  const Bounded red = reduce_two_pi(phi);
+  const double r = red.value;
+  const double e_phi = red.err;
+  const double x = reduce_pm_pi(e.y + e.phi_sign * r);
+  // With the upper bounds of the two β_max (an enclosure for exclusion)
+  // and with their lower bounds (a subset, for "fits").
+  const double lo = x + e.alpha - e.b_in - kPi;
+  const double hi = x + e.b_out;
+  const double lo_in = x + e.alpha - e.b_in_lo - kPi;
+  const double hi_in = x + e.b_out_lo;
+  // Under δ the actual φ is within δ_φ of φ_o: x within δ_φ more.
+  const double slack = sensing.delta_phi > 0.0
+                           ? std::nextafter(kAngleSlack + e_phi + sensing.delta_phi, kInfinity)
+                           : kAngleSlack + e_phi;
+  // The copy nearest to 0, for the report.
+  const double mid = 0.5 * (lo + hi);
+  const double shift = -kTwoPi * std::nearbyint(mid / kTwoPi);
+  v.required = {lo + shift, hi + shift};
+  if (lo - hi > 2.0 * slack) {
+    v.free_side = FreeSide::excluded;
+    v.amount = e.alpha - e.b_in - e.b_out - kPi;
+    v.threshold = kPi;
+    return;
+  }
+  double nearest = kInfinity;
+  bool fits = false;
+  for (int k = -2; k <= 2; ++k) {
+    const double lk = lo + k * kTwoPi;
+    const double hk = hi + k * kTwoPi;
+    for (std::uint8_t j = 0; j < range.outer.n; ++j) {
+      nearest = std::min(nearest, gap(lk, hk, range.outer.iv[j].lo, range.outer.iv[j].hi));
+    }
+    const double lk_in = lo_in + k * kTwoPi;
+    const double hk_in = hi_in + k * kTwoPi;
+    for (std::uint8_t j = 0; j < range.inner.n; ++j) {
+      const double a = std::max(lk_in + slack, range.inner.iv[j].lo);
+      const double b = std::min(hk_in - slack, range.inner.iv[j].hi);
+      if (a <= b) fits = true;
+    }
+  }
+  if (nearest > 2.0 * slack) {
+    v.free_side = FreeSide::excluded;
+    v.amount = nearest;
+    v.threshold = 0.0;
+  } else {
+    v.free_side = fits ? FreeSide::fits : FreeSide::uncertain;
+  }
+}
+
+}  // namespace
+
+// The three tests (docs/estimator.md): the vertex region, the orientation
+// range, and the free side (derived above free_side_test()).
 ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c) const noexcept {
   return classify(index, c, std::isfinite(c.phi) ? Rotation::of(c.phi) : Rotation{});
 }
@@ -234,12 +339,7 @@ Compatibility ContactIdentifier::region_verdict(std::size_t index, const Config&
   const SensedRadii& sr = e.sensed;
   if (sr.active) detail::grow(o, sr);
   // The same stage as classify()'s test 1.
-  ContactVertex cv;
-  if (sr.active) {
-    detail::sensed_vertex(o, sr, cv);
-  } else {
-    detail::contact_vertex_observed(o, cv);
-  }
+  const ContactVertex cv = vertex_test(o, sr);
   switch (cv.kind) {
     case RegionKind::empty:
       return Compatibility::excluded;
@@ -265,12 +365,7 @@ ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c,
   if (sr.active) detail::grow(o, sr);  // SPEC §6 (docs/estimator.md)
 
   // 1. V_v ∩ E(0).
-  ContactVertex cv;
-  if (sr.active) {
-    detail::sensed_vertex(o, sr, cv);
-  } else {
-    detail::contact_vertex_observed(o, cv);
-  }
+  const ContactVertex cv = vertex_test(o, sr);
   v.region = cv.kind;
   v.distance = cv.distance;
   v.radius_sum = o.eps_v + o.eps_e;
@@ -287,33 +382,10 @@ ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c,
   // 2. R_β of this observation alone.
   const EdgeObservation eo =
       sr.active ? edge_observation(o, sr.eps_a, sr.eps_b, sr.excess) : edge_observation(o);
-  // update(), or under δ_φ (type-A) the dilated update.
-  auto update_of = [&sr](const BetaRange& old, const EdgeObservation& obs) noexcept {
-    if (sr.delta_phi > 0.0) {
-      RangeUpdate r;
-      r.input = obs.input;
-      r.kind = detail::update_into_dilated(old, obs, sr.delta_phi, r.range);
-      return r;
-    }
-    return update(old, obs);
-  };
-  const RangeUpdate ru = update_of(e.initial, eo);
+  const RangeUpdate ru = update_of(sr, e.initial, eo);
   v.range = ru.kind;
   if (ru.kind == RangeKind::empty) {
-    // By how much: the lines meeting the three disks without the β_max cap.
-    BetaMax unbounded;
-    unbounded.kind = BetaMaxCase::unbounded;
-    unbounded.value = {kPi, 1.3e-16};
-    const RangeUpdate wide = update_of(BetaRange::initial(unbounded), eo);
-    double nearest = kInfinity;
-    for (std::uint8_t k = 0; k < wide.range.outer.n; ++k) {
-      nearest =
-          std::min(nearest, gap(0.0, 0.0, wide.range.outer.iv[k].lo, wide.range.outer.iv[k].hi));
-    }
-    v.verdict = Compatibility::excluded;
-    v.test = ContactTest::orientation_range;
-    v.amount = std::isfinite(nearest) ? std::max(0.0, nearest - v.beta_max) : kInfinity;
-    v.threshold = v.beta_max;
+    report_range_excluded(sr, eo, v);
     return v;
   }
   v.range_hull = {ru.range.outer.lo(), ru.range.outer.hi()};
@@ -326,57 +398,7 @@ ContactVerdict ContactIdentifier::classify(std::size_t index, const Config& c,
   if (eo.a.kind != PairKind::bounds || eo.b.kind != PairKind::bounds) {
     v.free_side = FreeSide::not_applicable;
   } else {
-    // φ reduced modulo 2π exactly (docs/float-cspace.md, "Reduction of an
-    // input angle"): r is within e_φ = ½ulp(r)·(1 + 2⁻⁵¹) + 2⁻¹³⁵ < 2.3·10⁻¹⁶
-    // of φ − 2πk, whatever the size of φ, and e_φ = 0 for |φ| ≤ π_d.
-    const Bounded red = reduce_two_pi(c.phi);
-    const double r = red.value;
-    const double e_phi = red.err;
-    const double x = reduce_pm_pi(e.y + e.phi_sign * r);
-    // With the upper bounds of the two β_max (an enclosure for exclusion)
-    // and with their lower bounds (a subset, for "fits").
-    const double lo = x + e.alpha - e.b_in - kPi;
-    const double hi = x + e.b_out;
-    const double lo_in = x + e.alpha - e.b_in_lo - kPi;
-    const double hi_in = x + e.b_out_lo;
-    // Under δ the actual φ is within δ_φ of φ_o: x within δ_φ more.
-    const double slack = sensing_.delta_phi > 0.0
-                             ? std::nextafter(kAngleSlack + e_phi + sensing_.delta_phi, kInfinity)
-                             : kAngleSlack + e_phi;
-    // The copy nearest to 0, for the report.
-    const double mid = 0.5 * (lo + hi);
-    const double shift = -kTwoPi * std::nearbyint(mid / kTwoPi);
-    v.required = {lo + shift, hi + shift};
-    if (lo - hi > 2.0 * slack) {
-      v.free_side = FreeSide::excluded;
-      v.amount = e.alpha - e.b_in - e.b_out - kPi;
-      v.threshold = kPi;
-    } else {
-      double nearest = kInfinity;
-      bool fits = false;
-      for (int k = -2; k <= 2; ++k) {
-        const double lk = lo + k * kTwoPi;
-        const double hk = hi + k * kTwoPi;
-        for (std::uint8_t j = 0; j < ru.range.outer.n; ++j) {
-          nearest =
-              std::min(nearest, gap(lk, hk, ru.range.outer.iv[j].lo, ru.range.outer.iv[j].hi));
-        }
-        const double lk_in = lo_in + k * kTwoPi;
-        const double hk_in = hi_in + k * kTwoPi;
-        for (std::uint8_t j = 0; j < ru.range.inner.n; ++j) {
-          const double a = std::max(lk_in + slack, ru.range.inner.iv[j].lo);
-          const double b = std::min(hk_in - slack, ru.range.inner.iv[j].hi);
-          if (a <= b) fits = true;
-        }
-      }
-      if (nearest > 2.0 * slack) {
-        v.free_side = FreeSide::excluded;
-        v.amount = nearest;
-        v.threshold = 0.0;
-      } else {
-        v.free_side = fits ? FreeSide::fits : FreeSide::uncertain;
-      }
-    }
+    free_side_test(e, ru.range, c.phi, sensing_, v);
     if (v.free_side == FreeSide::excluded) {
       v.verdict = Compatibility::excluded;
       v.test = ContactTest::free_side;
