@@ -109,14 +109,18 @@ FloatRotation float_rotation(const exact::Slice& s) {
   return {{s.cos.value, s.sin.value}, std::max(s.cos.hi - s.cos.lo, s.sin.hi - s.sin.lo)};
 }
 
-SliceReport check_slice(const exact::Slice& ex, const fast::Slice& fl, const std::string& context) {
-  SliceReport rep;
-  const std::string where =
-      (context.empty() ? std::string() : context + ", ") + "t = " + ex.t.str();
-  const bool pieces_uncertain = fl.uncertain_decisions > fl.uncertain_cell_decisions;
-  const bool cells_uncertain = fl.uncertain;
+namespace {
 
-  // Pieces: the multisets of signatures.
+// Pieces: the multisets of signatures. Returns whether they are equal (and
+// unique) and the float piece → exact piece map.
+struct PieceMatch {
+  bool equal = false;
+  std::vector<std::int64_t> piece_map;  // float piece → exact piece
+};
+
+PieceMatch check_pieces(const exact::Slice& ex, const fast::Slice& fl, const std::string& where,
+                        bool pieces_uncertain, SliceReport& rep) {
+  PieceMatch m;
   std::multiset<std::string> es, fs;
   std::map<std::string, std::uint32_t> exact_piece;  // signature → exact piece
   for (std::uint32_t i = 0; i < ex.pieces.size(); ++i) {
@@ -126,16 +130,16 @@ SliceReport check_slice(const exact::Slice& ex, const fast::Slice& fl, const std
     es.insert(sig);
     exact_piece.emplace(sig, i);
   }
-  std::vector<std::int64_t> piece_map(fl.pieces.size(), -1);  // float piece → exact piece
+  m.piece_map.assign(fl.pieces.size(), -1);
   for (std::size_t i = 0; i < fl.pieces.size(); ++i) {
     const std::string sig = float_signature(fl, fl.pieces[i]);
     fs.insert(sig);
     const auto it = exact_piece.find(sig);
-    if (it != exact_piece.end()) piece_map[i] = it->second;
+    if (it != exact_piece.end()) m.piece_map[i] = it->second;
   }
-  bool pieces_equal = es == fs;
+  m.equal = es == fs;
   std::string why;
-  if (!pieces_equal) {
+  if (!m.equal) {
     std::vector<std::string> only_e, only_f;
     std::set_difference(es.begin(), es.end(), fs.begin(), fs.end(), std::back_inserter(only_e));
     std::set_difference(fs.begin(), fs.end(), es.begin(), es.end(), std::back_inserter(only_f));
@@ -146,14 +150,18 @@ SliceReport check_slice(const exact::Slice& ex, const fast::Slice& fl, const std
   }
   // Signatures identify pieces only when they are unique (always at a
   // certified slice: two segments cross at most once).
-  if (pieces_equal && exact_piece.size() != es.size()) {
-    pieces_equal = false;
+  if (m.equal && exact_piece.size() != es.size()) {
+    m.equal = false;
     why = where + ": two exact pieces with one signature";
   }
-  rep.add(SliceQuantity::slice_pieces, pieces_equal, pieces_uncertain, why);
+  rep.add(SliceQuantity::slice_pieces, m.equal, pieces_uncertain, why);
+  return m;
+}
 
-  // Vertices of the float pieces: an exact twin with the same contacts,
-  // within the bound.
+// Vertices of the float pieces: an exact twin with the same contacts,
+// within the bound.
+void check_vertices(const exact::Slice& ex, const fast::Slice& fl, const std::string& where,
+                    bool pieces_uncertain, SliceReport& rep) {
   std::vector<char> used(fl.vertices.size(), 0);
   for (const auto& p : fl.pieces) used[p.source] = used[p.target] = 1;
   for (std::size_t v = 0; v < fl.vertices.size(); ++v) {
@@ -174,19 +182,14 @@ SliceReport check_slice(const exact::Slice& ex, const fast::Slice& fl, const std
     }
     rep.add(SliceQuantity::slice_vertices, ok, pieces_uncertain, vwhy);
   }
+}
 
-  if (cells_uncertain) {
-    const std::size_t n = std::max(fl.cells.size(), std::size_t{1});
-    for (std::size_t i = 0; i < n; ++i) rep.add(SliceQuantity::slice_cells, false, true);
-    rep.add(SliceQuantity::slice_free_graph, false, true);
-    rep.add(SliceQuantity::slice_contact_graph, false, true);
-    return rep;
-  }
-  // Without the piece correspondence (a violation already counted) the
-  // cells cannot be matched.
-  if (!pieces_equal) return rep;
-
-  // Cells: bottom and top pieces mapped, walls within the bound.
+// Cells: bottom and top pieces mapped, walls within the bound. Returns the
+// float cell → exact cell map (−1: no twin).
+std::vector<std::int64_t> check_cells(const exact::Slice& ex, const fast::Slice& fl,
+                                      const std::string& where,
+                                      const std::vector<std::int64_t>& piece_map,
+                                      SliceReport& rep) {
   const auto wall_matches = [&](bool fl_unbounded, double x, double err, bool ex_unbounded,
                                 const exact::Rational& xr) {
     if (fl_unbounded || ex_unbounded) return fl_unbounded == ex_unbounded;
@@ -221,45 +224,75 @@ SliceReport check_slice(const exact::Slice& ex, const fast::Slice& fl, const std
               where + ": exact cell " + std::to_string(e) + " has no float twin");
     }
   }
+  return cell_map;
+}
 
-  // G_free: the arcs through the cell correspondence, and the components.
-  {
-    std::set<std::pair<std::int64_t, std::int64_t>> fa, ea;
-    for (const auto& a : fl.free_adjacency) {
-      fa.insert(ordered(cell_map[a.a], cell_map[a.b]));
-    }
-    for (const auto& a : ex.free_adjacency) {
-      ea.insert(ordered(a.a, a.b));
-    }
-    const bool ok = fa == ea && fl.free_components == ex.free_components;
-    rep.add(SliceQuantity::slice_free_graph, ok, false,
-            where + ": G_free differs (" + std::to_string(fa.size()) + " float arcs, " +
-                std::to_string(ea.size()) + " exact; components " +
-                std::to_string(fl.free_components) + " / " + std::to_string(ex.free_components) +
-                ")");
+// G_free: the arcs through the cell correspondence, and the components.
+void check_free_graph(const exact::Slice& ex, const fast::Slice& fl, const std::string& where,
+                      const std::vector<std::int64_t>& cell_map, SliceReport& rep) {
+  std::set<std::pair<std::int64_t, std::int64_t>> fa, ea;
+  for (const auto& a : fl.free_adjacency) {
+    fa.insert(ordered(cell_map[a.a], cell_map[a.b]));
   }
-  // G_contact: arcs between mapped pieces at vertices with the same label.
-  {
-    std::set<std::tuple<std::int64_t, std::int64_t, std::string>> fa, ea;
-    for (const auto& a : fl.contact_adjacency) {
-      const auto [x, y] = ordered(piece_map[a.a], piece_map[a.b]);
-      fa.insert({x, y, exact::cedge_label(fl.vertices[a.vertex].contacts)});
-    }
-    for (const auto& a : ex.contact_adjacency) {
-      if (ex.pieces[a.a].kind != exact::PieceKind::boundary ||
-          ex.pieces[a.b].kind != exact::PieceKind::boundary) {
-        continue;
-      }
-      const auto [x, y] = ordered(a.a, a.b);
-      ea.insert({x, y, exact::cedge_label(ex.vertices[a.vertex].contacts)});
-    }
-    const bool ok = fa == ea && fl.contact_components == ex.contact_components;
-    rep.add(SliceQuantity::slice_contact_graph, ok, false,
-            where + ": G_contact differs (" + std::to_string(fa.size()) + " float arcs, " +
-                std::to_string(ea.size()) + " exact; components " +
-                std::to_string(fl.contact_components) + " / " +
-                std::to_string(ex.contact_components) + ")");
+  for (const auto& a : ex.free_adjacency) {
+    ea.insert(ordered(a.a, a.b));
   }
+  const bool ok = fa == ea && fl.free_components == ex.free_components;
+  rep.add(SliceQuantity::slice_free_graph, ok, false,
+          where + ": G_free differs (" + std::to_string(fa.size()) + " float arcs, " +
+              std::to_string(ea.size()) + " exact; components " +
+              std::to_string(fl.free_components) + " / " + std::to_string(ex.free_components) +
+              ")");
+}
+
+// G_contact: arcs between mapped pieces at vertices with the same label.
+void check_contact_graph(const exact::Slice& ex, const fast::Slice& fl, const std::string& where,
+                         const std::vector<std::int64_t>& piece_map, SliceReport& rep) {
+  std::set<std::tuple<std::int64_t, std::int64_t, std::string>> fa, ea;
+  for (const auto& a : fl.contact_adjacency) {
+    const auto [x, y] = ordered(piece_map[a.a], piece_map[a.b]);
+    fa.insert({x, y, exact::cedge_label(fl.vertices[a.vertex].contacts)});
+  }
+  for (const auto& a : ex.contact_adjacency) {
+    if (ex.pieces[a.a].kind != exact::PieceKind::boundary ||
+        ex.pieces[a.b].kind != exact::PieceKind::boundary) {
+      continue;
+    }
+    const auto [x, y] = ordered(a.a, a.b);
+    ea.insert({x, y, exact::cedge_label(ex.vertices[a.vertex].contacts)});
+  }
+  const bool ok = fa == ea && fl.contact_components == ex.contact_components;
+  rep.add(SliceQuantity::slice_contact_graph, ok, false,
+          where + ": G_contact differs (" + std::to_string(fa.size()) + " float arcs, " +
+              std::to_string(ea.size()) + " exact; components " +
+              std::to_string(fl.contact_components) + " / " +
+              std::to_string(ex.contact_components) + ")");
+}
+
+}  // namespace
+
+SliceReport check_slice(const exact::Slice& ex, const fast::Slice& fl, const std::string& context) {
+  SliceReport rep;
+  const std::string where =
+      (context.empty() ? std::string() : context + ", ") + "t = " + ex.t.str();
+  const bool pieces_uncertain = fl.uncertain_decisions > fl.uncertain_cell_decisions;
+  const bool cells_uncertain = fl.uncertain;
+
+  const PieceMatch pieces = check_pieces(ex, fl, where, pieces_uncertain, rep);
+  check_vertices(ex, fl, where, pieces_uncertain, rep);
+  if (cells_uncertain) {
+    const std::size_t n = std::max(fl.cells.size(), std::size_t{1});
+    for (std::size_t i = 0; i < n; ++i) rep.add(SliceQuantity::slice_cells, false, true);
+    rep.add(SliceQuantity::slice_free_graph, false, true);
+    rep.add(SliceQuantity::slice_contact_graph, false, true);
+    return rep;
+  }
+  // Without the piece correspondence (a violation already counted) the
+  // cells cannot be matched.
+  if (!pieces.equal) return rep;
+  const std::vector<std::int64_t> cell_map = check_cells(ex, fl, where, pieces.piece_map, rep);
+  check_free_graph(ex, fl, where, cell_map, rep);
+  check_contact_graph(ex, fl, where, pieces.piece_map, rep);
   return rep;
 }
 

@@ -181,24 +181,16 @@ std::vector<Run> runs_of(const std::vector<std::map<std::string, int>>& counts) 
   return out;
 }
 
-}  // namespace
+using SignatureCount = std::map<std::string, int>;
 
-SliceReport check_partition(const fast::Task& task, const exact::Partition& ex,
-                            const fast::Partition& fl, const std::string& context) {
-  SliceReport rep;
-  const std::string where = context.empty() ? std::string("partition") : context;
-
-  // The exact critical orientations, as φ enclosures.
-  const std::size_t nc = ex.critical.size();
-  std::vector<PhiRange> crit(nc);
-  for (std::size_t k = 0; k < nc; ++k) crit[k] = phi_range(ex.critical[k].t);
-
-  // The exact generic signatures per interval, from exact slices at the
-  // exact samples; the float slices there are compared too.
-  std::vector<std::map<std::string, int>> ecount;
+// The exact generic signatures per interval, from exact slices at the
+// exact samples; the float slices there are compared too.
+std::vector<SignatureCount> sample_signatures(const fast::Task& task, const exact::Partition& ex,
+                                              const std::string& where, SliceReport& rep) {
+  std::vector<SignatureCount> ecount;
   for (const exact::HalfAngle& t : ex.samples) {
     const exact::Slice s = exact::compute_slice(task, t);
-    std::map<std::string, int> c;
+    SignatureCount c;
     for (const exact::ContactPiece& p : s.pieces) {
       ++c[generic_sig(p.kind == exact::PieceKind::boundary ? "boundary" : "channel", p.contacts,
                       s.vertices[p.source].contacts, s.vertices[p.target].contacts)];
@@ -207,26 +199,28 @@ SliceReport check_partition(const fast::Task& task, const exact::Partition& ex,
     const FloatRotation fr = float_rotation(s);
     rep.merge(check_slice(s, fast::compute_slice(task, fr.r, fr.err), where + " sample"));
   }
-  // With no critical orientation the one sample is the whole circle.
-  const bool no_critical = nc == 0;
-  std::vector<bool> sides_differ(nc, false);
-  for (std::size_t k = 0; k < nc; ++k) {
-    sides_differ[k] = ecount[(k + nc - 1) % nc] != ecount[k];
-  }
+  return ecount;
+}
 
-  // Float critical breakpoints: each holds an exact critical orientation.
-  const std::size_t nb = fl.breakpoints.size();
-  for (std::size_t b = 0; b < nb; ++b) {
-    const fast::Breakpoint& bp = fl.breakpoints[b];
+// Float critical breakpoints: each holds an exact critical orientation.
+void check_float_critical(const fast::Partition& fl, const std::vector<PhiRange>& crit,
+                          const std::string& where, SliceReport& rep) {
+  for (const fast::Breakpoint& bp : fl.breakpoints) {
     if (!bp.critical) continue;
     bool found = false;
-    for (std::size_t k = 0; k < nc && !found; ++k) found = overlap(crit[k], bp.lo, bp.hi);
+    for (std::size_t k = 0; k < crit.size() && !found; ++k) found = overlap(crit[k], bp.lo, bp.hi);
     rep.add(SliceQuantity::partition_critical, found, bp.uncertain,
             where + ": float critical orientation " + num(bp.phi) + " [" + num(bp.lo) + ", " +
                 num(bp.hi) + "] has no exact one");
   }
-  // Exact critical orientations: inside a float breakpoint that says the same.
-  for (std::size_t k = 0; k < nc; ++k) {
+}
+
+// Exact critical orientations: inside a float breakpoint that says the same.
+void check_exact_critical(const exact::Partition& ex, const fast::Partition& fl,
+                          const std::vector<PhiRange>& crit, const std::vector<bool>& sides_differ,
+                          const std::string& where, SliceReport& rep) {
+  const std::size_t nb = fl.breakpoints.size();
+  for (std::size_t k = 0; k < crit.size(); ++k) {
     std::vector<std::size_t> holders;
     for (std::size_t b = 0; b < nb; ++b) {
       if (overlap(crit[k], fl.breakpoints[b].lo, fl.breakpoints[b].hi)) holders.push_back(b);
@@ -262,9 +256,14 @@ SliceReport check_partition(const fast::Task& task, const exact::Partition& ex,
               at + ": critical at the orientation itself, the float slice there says not");
     }
   }
+}
 
-  // C-items of the generic orientations.
-  const std::vector<Run> eruns = no_critical ? runs_of({ecount.front()}) : runs_of(ecount);
+// C-items of the generic orientations: each float item has an exact twin
+// (a run eruns[r] with the same signature and ends), each exact run a float
+// one.
+void check_items(const exact::Partition& ex, const fast::Partition& fl,
+                 const std::vector<PhiRange>& crit, const std::vector<Run>& eruns,
+                 const std::string& where, SliceReport& rep) {
   std::vector<bool> matched(eruns.size(), false);
   for (const fast::PartitionItem& it : fl.items) {
     const std::string sig = generic_sig("boundary", it.face, it.edge_from, it.edge_to);
@@ -304,7 +303,7 @@ SliceReport check_partition(const fast::Task& task, const exact::Partition& ex,
         uncertain = true;
       }
     }
-    for (std::size_t b = 0; b < nb && !uncertain; ++b) {
+    for (std::size_t b = 0; b < fl.breakpoints.size() && !uncertain; ++b) {
       const fast::Breakpoint& bp = fl.breakpoints[b];
       if (!(bp.multiple || bp.uncertain)) continue;
       if (!e.full && (overlap(crit[e.from], bp.lo, bp.hi) || overlap(crit[e.to], bp.lo, bp.hi))) {
@@ -318,6 +317,32 @@ SliceReport check_partition(const fast::Task& task, const exact::Partition& ex,
                     : " from " + ex.critical[e.from].t.str() + " to " + ex.critical[e.to].t.str()) +
             " has no float twin");
   }
+}
+
+}  // namespace
+
+SliceReport check_partition(const fast::Task& task, const exact::Partition& ex,
+                            const fast::Partition& fl, const std::string& context) {
+  SliceReport rep;
+  const std::string where = context.empty() ? std::string("partition") : context;
+
+  // The exact critical orientations, as φ enclosures.
+  const std::size_t nc = ex.critical.size();
+  std::vector<PhiRange> crit(nc);
+  for (std::size_t k = 0; k < nc; ++k) crit[k] = phi_range(ex.critical[k].t);
+
+  const std::vector<SignatureCount> ecount = sample_signatures(task, ex, where, rep);
+  // With no critical orientation the one sample is the whole circle.
+  const bool no_critical = nc == 0;
+  std::vector<bool> sides_differ(nc, false);
+  for (std::size_t k = 0; k < nc; ++k) {
+    sides_differ[k] = ecount[(k + nc - 1) % nc] != ecount[k];
+  }
+
+  check_float_critical(fl, crit, where, rep);
+  check_exact_critical(ex, fl, crit, sides_differ, where, rep);
+  const std::vector<Run> eruns = no_critical ? runs_of({ecount.front()}) : runs_of(ecount);
+  check_items(ex, fl, crit, eruns, where, rep);
   return rep;
 }
 
