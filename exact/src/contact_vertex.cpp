@@ -63,6 +63,124 @@ QS2 sub(const QS2& u, const QS2& v) { return {u.x - v.x, u.y - v.y}; }
 
 const QS& min_qs(const QS& x, const QS& y) { return compare(x, y) <= 0 ? x : y; }
 
+// The estimate's centre and radius (own frame) and its case, from the
+// nearest point q of the segment and k = D² = |V − q|².
+struct Estimate {
+  QS2 centre;
+  QS radius;
+};
+
+Estimate estimate_of(const Obs& o, const Q2& q, const Q& k, ContactVertex& out) {
+  const Q& ev = o.eps_v;
+  const Q& ee_ = o.eps_e;
+  const Q sum = ev + ee_;
+  const Q diff = ev - ee_;
+  Estimate est;
+  if (sign(diff) <= 0 && k <= diff * diff) {
+    out.estimate_case = EstimateCase::at_vertex;
+    est.centre = to_qs2(o.v);
+    est.radius = qs(ev);
+  } else if (sign(diff) >= 0 && k <= diff * diff) {
+    out.estimate_case = EstimateCase::on_edge;
+    est.centre = to_qs2(q);
+    est.radius = qs(ee_);
+  } else {
+    // D > |ε_v − ε_e| ≥ 0: centre (V + q)/2 + (ε_v − ε_e)(q − V)/(2D).
+    out.estimate_case = EstimateCase::between;
+    const Q2 mid = Q(1, 2) * (o.v + q);
+    const Q2 dir = q - o.v;
+    const Q f_ = diff / (Q(2) * k);  // (ε_v − ε_e)/(2D) = f_·√k·… with 1/D = √k/k
+    est.centre = {qs(mid.x, f_ * dir.x, k), qs(mid.y, f_ * dir.y, k)};
+    est.radius = qs(sum / Q(2), Q(-1, 2), k);
+  }
+  return est;
+}
+
+// The certificate, exactly (only meaningful when the region is not empty):
+// the disk lies in both the vertex disk and the edge stadium, and its radius
+// meets the dual bound.
+bool certificate(const Obs& o, const Estimate& est, const Q& k, ContactVertex& out) {
+  const Q& ev = o.eps_v;
+  const Q& ee_ = o.eps_e;
+  const Q sum = ev + ee_;
+  const Q diff = ev - ee_;
+  const QS D = qs(Q(0), Q(1), k);
+  const QS2 v = to_qs2(o.v);
+  const QS ev_r = qs(ev) - est.radius;
+  const QS ee_r = qs(ee_) - est.radius;
+  const bool nonneg = sign(est.radius) >= 0 && sign(ev_r) >= 0 && sign(ee_r) >= 0;
+  const QS2 cv = sub(est.centre, v);
+  const bool in_disk = compare(norm2(cv), ev_r * ev_r) <= 0;
+  const QS2 near = nearest_on_segment(o.a, o.b, est.centre);
+  const QS2 cn = sub(est.centre, near);
+  const bool in_stadium = compare(norm2(cn), ee_r * ee_r) <= 0;
+  const QS dual = min_qs(min_qs(qs(ev), qs(ee_)), qs(sum / Q(2)) - qs(Q(1, 2)) * D);
+  const bool optimal = compare(est.radius, dual) == 0;
+  const bool nearest =
+      out.estimate_case != EstimateCase::on_edge || k <= diff * diff;  // q ∈ the chord
+  return nonneg && in_disk && in_stadium && optimal && nearest;
+}
+
+// The centre's displacement bound w_c at φ_o (the derivation is in
+// vertex_exact(), "Enclosures at φ_o"); Dv encloses D, adiff = |ε_v − ε_e|.
+Ival centre_width(const Obs& o, const Ival& Dv, const Q& adiff) {
+  const mpfr_prec_t p = o.prec;
+  const Ival& eta = o.eta;
+  Ival wc = eta;
+  if (!o.rot.exact) {
+    const Ival two_eta = Ival(Q(2), p) * eta;
+    if ((Dv - two_eta).positive()) {
+      wc = eta + upper(Ival(adiff, p) * eta / Dv);
+    } else if ((Ival(adiff, p) - Ival(Q(3), p) * eta).negative() ||
+               (Ival(adiff, p) - Ival(Q(3), p) * eta).has_zero()) {
+      wc = eta + Ival(adiff, p);
+    }
+  }
+  return wc;
+}
+
+// The estimate's enclosures in {W} and {T}, widened by w_c and, in the
+// frame that turns, by the rotation's |centre_T|·δ.
+void estimate_boxes(const Obs& o, const QS2& centre, const Ival& wc, ContactVertex& out) {
+  const mpfr_prec_t p = o.prec;
+  const Ival delta = o.rot.delta;
+  const QS2 centre_W = own_to_W(o, centre);
+  const QS2 centre_T = own_to_T(o, centre);
+  // In the other frame the rotation adds |centre_T|·δ (|centre_W − c| = |centre_T|).
+  const Ival extra = upper(sqrt(Ival(norm2(centre_T), p)) * delta);
+  const Ival w_W = o.type == fast::ContactType::B ? wc : upper(wc + extra);
+  const Ival w_T = o.type == fast::ContactType::A ? wc : upper(wc + extra);
+  out.estimate = box(centre_W, w_W, p);
+  const IvalPoint t = ival_box(centre_T, w_T, p);
+  out.estimate_T = {to_enclosure(t.x), to_enclosure(t.y)};
+  const Ival h = sqrt(sqr(t.x) + sqr(t.y));
+  out.h = to_enclosure(h);
+  if (h.positive()) {
+    out.gamma = to_enclosure(atan2(t.y, t.x));
+  } else {
+    out.gamma = to_enclosure(join(-pi(p), pi(p)));
+  }
+  out.estimate_x = str(centre_W.x);
+  out.estimate_y = str(centre_W.y);
+}
+
+// Whether the decisions hold at φ_o: each margin beyond η.
+bool decided_at_phi(const Obs& o, const Q2& e, const Q& k, const Ival& Dv, const Q& adiff) {
+  if (o.rot.exact) return true;
+  const mpfr_prec_t p = o.prec;
+  const Ival& eta = o.eta;
+  const Q sum = o.eps_v + o.eps_e;
+  auto clear = [&](const Ival& margin) { return (abs(margin) - eta).positive(); };
+  bool ok = clear(Dv - Ival(sum, p));
+  if (sign(o.eps_v) != 0) ok = ok && true;
+  ok = ok && (k == Q(0) ? sign(adiff) != 0 && clear(Ival(adiff, p)) : clear(Dv - Ival(adiff, p)));
+  // beyond_end: the projection's distance from the normals through the ends.
+  const Ival l_iv = sqrt(Ival(norm2(e), p));
+  const Ival proj = Ival(dot(o.v - o.a, e), p) / l_iv;  // along ê from a
+  ok = ok && clear(proj) && clear(proj - l_iv);
+  return ok;
+}
+
 }  // namespace
 
 VertexExact vertex_exact(const Obs& o, unsigned bits) {
@@ -93,45 +211,8 @@ VertexExact vertex_exact(const Obs& o, unsigned bits) {
     out.kind = RegionKind::nonempty;
   }
 
-  const QS D = qs(Q(0), Q(1), k);
-  QS2 centre;
-  QS radius;
-  const QS2 v = to_qs2(o.v);
-  const QS2 qq = to_qs2(q);
-  if (sign(diff) <= 0 && k <= diff * diff) {
-    out.estimate_case = EstimateCase::at_vertex;
-    centre = v;
-    radius = qs(ev);
-  } else if (sign(diff) >= 0 && k <= diff * diff) {
-    out.estimate_case = EstimateCase::on_edge;
-    centre = qq;
-    radius = qs(ee_);
-  } else {
-    // D > |ε_v − ε_e| ≥ 0: centre (V + q)/2 + (ε_v − ε_e)(q − V)/(2D).
-    out.estimate_case = EstimateCase::between;
-    const Q2 mid = Q(1, 2) * (o.v + q);
-    const Q2 dir = q - o.v;
-    const Q f_ = diff / (Q(2) * k);  // (ε_v − ε_e)/(2D) = f_·√k·… with 1/D = √k/k
-    centre = {qs(mid.x, f_ * dir.x, k), qs(mid.y, f_ * dir.y, k)};
-    radius = qs(sum / Q(2), Q(-1, 2), k);
-  }
-
-  // The certificate, exactly (only meaningful when the region is not empty).
-  if (out.kind != RegionKind::empty) {
-    const QS ev_r = qs(ev) - radius;
-    const QS ee_r = qs(ee_) - radius;
-    const bool nonneg = sign(radius) >= 0 && sign(ev_r) >= 0 && sign(ee_r) >= 0;
-    const QS2 cv = sub(centre, v);
-    const bool in_disk = compare(norm2(cv), ev_r * ev_r) <= 0;
-    const QS2 near = nearest_on_segment(o.a, o.b, centre);
-    const QS2 cn = sub(centre, near);
-    const bool in_stadium = compare(norm2(cn), ee_r * ee_r) <= 0;
-    const QS dual = min_qs(min_qs(qs(ev), qs(ee_)), qs(sum / Q(2)) - qs(Q(1, 2)) * D);
-    const bool optimal = compare(radius, dual) == 0;
-    const bool nearest =
-        out.estimate_case != EstimateCase::on_edge || k <= diff * diff;  // q ∈ the chord
-    out.certified = nonneg && in_disk && in_stadium && optimal && nearest;
-  }
+  const Estimate est = estimate_of(o, q, k, out);
+  if (out.kind != RegionKind::empty) out.certified = certificate(o, est, k, out);
 
   // Enclosures at φ_o. Let η bound V's displacement (own frame).
   //  D, s and r* are 1-Lipschitz in V (r*: a disk of radius r in the region
@@ -149,60 +230,18 @@ VertexExact vertex_exact(const Obs& o, unsigned bits) {
   const Q cr = cross(e, o.v - o.a);  // e × (V − a) = −n·(V − a)·|e| with n = perp_cw(ê)
   const Ival s_iv = widen(-Ival(cr, p) / sqrt(Ival(ee, p)), eta);
   out.offset = to_enclosure(s_iv);
-  out.radius = to_enclosure(widen(Ival(radius, p), eta));
+  out.radius = to_enclosure(widen(Ival(est.radius, p), eta));
   {
     const Ival evi(ev, p), eei(ee_, p), zero(Q(0), p);
     const Ival w = min(s_iv + evi, eei) - max(s_iv - evi, -eei);
     out.normal_width = to_enclosure(max(zero, w));
   }
   const Q adiff = diff < Q(0) ? -diff : diff;
-  Ival wc = eta;
-  if (!o.rot.exact) {
-    const Ival two_eta = Ival(Q(2), p) * eta;
-    if ((Dv - two_eta).positive()) {
-      wc = eta + upper(Ival(adiff, p) * eta / Dv);
-    } else if ((Ival(adiff, p) - Ival(Q(3), p) * eta).negative() ||
-               (Ival(adiff, p) - Ival(Q(3), p) * eta).has_zero()) {
-      wc = eta + Ival(adiff, p);
-    }
-  }
-  const Ival delta = o.rot.delta;
-  const QS2 centre_W = own_to_W(o, centre);
-  const QS2 centre_T = own_to_T(o, centre);
-  // In the other frame the rotation adds |centre_T|·δ (|centre_W − c| = |centre_T|).
-  const Ival extra = upper(sqrt(Ival(norm2(centre_T), p)) * delta);
-  const Ival w_W = o.type == fast::ContactType::B ? wc : upper(wc + extra);
-  const Ival w_T = o.type == fast::ContactType::A ? wc : upper(wc + extra);
-  out.estimate = box(centre_W, w_W, p);
-  const IvalPoint t = ival_box(centre_T, w_T, p);
-  out.estimate_T = {to_enclosure(t.x), to_enclosure(t.y)};
-  const Ival h = sqrt(sqr(t.x) + sqr(t.y));
-  out.h = to_enclosure(h);
-  if (h.positive()) {
-    out.gamma = to_enclosure(atan2(t.y, t.x));
-  } else {
-    out.gamma = to_enclosure(join(-pi(p), pi(p)));
-  }
-  out.estimate_x = str(centre_W.x);
-  out.estimate_y = str(centre_W.y);
-  out.radius_exact = str(radius);
-
-  // Whether the decisions hold at φ_o: each margin beyond η.
-  if (o.rot.exact) {
-    out.decided_at_phi = true;
-  } else {
-    auto clear = [&](const Ival& margin) { return (abs(margin) - eta).positive(); };
-    bool ok = clear(Dv - Ival(sum, p));
-    if (sign(ev) != 0) ok = ok && true;
-    ok = ok && (k == Q(0) ? sign(adiff) != 0 && clear(Ival(adiff, p)) : clear(Dv - Ival(adiff, p)));
-    // beyond_end: the projection's distance from the normals through the ends.
-    const Ival l_iv = sqrt(Ival(ee, p));
-    const Ival proj = Ival(dot(o.v - o.a, e), p) / l_iv;  // along ê from a
-    ok = ok && clear(proj) && clear(proj - l_iv);
-    out.decided_at_phi = ok;
-  }
-  result.centre_own = centre;
-  result.radius = radius;
+  estimate_boxes(o, est.centre, centre_width(o, Dv, adiff), out);
+  out.radius_exact = str(est.radius);
+  out.decided_at_phi = decided_at_phi(o, e, k, Dv, adiff);
+  result.centre_own = est.centre;
+  result.radius = est.radius;
   return result;
 }
 
