@@ -208,6 +208,104 @@ struct Planner {
   }
 };
 
+// Dijkstra over the planner's arcs from start: the predecessors, and in
+// dist the distances (Boost marks the unreached with the largest double).
+std::vector<std::size_t> shortest_paths(const Planner& p, std::size_t start,
+                                        std::vector<double>& dist) {
+  using Graph =
+      boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                            boost::property<boost::edge_weight_t, double>>;
+  Graph g(p.pos.size());
+  for (const Planner::Arc& a : p.arcs) boost::add_edge(a.a, a.b, a.weight, g);
+  std::vector<std::size_t> pred(p.pos.size());
+  dist.assign(p.pos.size(), kInf);
+  boost::dijkstra_shortest_paths(
+      g, start,
+      boost::predecessor_map(
+          boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, g)))
+          .distance_map(
+              boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, g))));
+  return pred;
+}
+
+// The nodes from start to goal along the predecessors (goal reached).
+std::vector<std::size_t> path_nodes(const std::vector<std::size_t>& pred, std::size_t start,
+                                    std::size_t goal) {
+  std::vector<std::size_t> nodes{goal};
+  while (nodes.back() != start && nodes.size() <= pred.size()) {
+    nodes.push_back(pred[nodes.back()]);
+  }
+  std::reverse(nodes.begin(), nodes.end());
+  return nodes;
+}
+
+// The contacts and C-edges of a C-arc segment from node a to node b along
+// the piece.
+void carc_contacts(const fast::Task& task, const PlanRequest& req, const Planner& p,
+                   const ContactPiece& piece, std::size_t a, std::size_t b, motion::Segment& seg) {
+  const Slice& s = p.slice;
+  seg.kind = motion::SegmentKind::carc;
+  seg.contacts = piece.contacts;
+  // Which way along the piece: towards its target when b is farther
+  // from the source than a.
+  const Vec2 src = p.vertex(piece.source), dst = p.vertex(piece.target);
+  const bool forward = fast::dot(p.pos[b] - p.pos[a], dst - src) > 0.0;
+  seg.edge_from = edge_contacts(s, forward ? piece.source : piece.target, piece.contacts);
+  seg.edge_to = edge_contacts(s, forward ? piece.target : piece.source, piece.contacts);
+  // The contacts whose C-face crosses the item's first come first, so
+  // that contacts[0] and edge_from[0] (edge_to[0]) make the C-edge (7)
+  // whenever one does (fast::CItem); a C-edge of coincident C-faces (a
+  // vertex-vertex contact along the face) keeps its contacts after them.
+  const fast::ContactGeometry face =
+      fast::contact_geometry(fast::contact_features(task, seg.contacts[0]));
+  const auto crosses = [&](const Contact& c) {
+    return fast::cedge(face, fast::contact_geometry(fast::contact_features(task, c)), req.from.phi)
+               .status == fast::CStatus::ok;
+  };
+  std::stable_partition(seg.edge_from.begin(), seg.edge_from.end(), crosses);
+  std::stable_partition(seg.edge_to.begin(), seg.edge_to.end(), crosses);
+}
+
+// The plan along the path's nodes: one segment per free arc, one per run of
+// arcs along the same piece (the cheapest arc between two nodes).
+motion::Plan plan_of(const fast::Task& task, const PlanRequest& req, const Planner& p,
+                     const std::vector<std::size_t>& nodes, std::size_t start, std::size_t goal,
+                     double length) {
+  const Slice& s = p.slice;
+  const auto config = [&](std::size_t n) {
+    if (n == start) return req.from;
+    if (n == goal) return req.to;
+    return Config{p.pos[n].x, p.pos[n].y, req.from.phi};
+  };
+  motion::Plan plan;
+  plan.task = task.name;
+  plan.length = length;
+  std::int64_t last_piece = -2;
+  for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+    const std::size_t a = nodes[k], b = nodes[k + 1];
+    const Planner::Arc* best = nullptr;
+    for (const Planner::Arc& arc : p.arcs) {
+      if (!((arc.a == a && arc.b == b) || (arc.a == b && arc.b == a))) continue;
+      if (best == nullptr || arc.weight < best->weight) best = &arc;
+    }
+    if (best->piece >= 0 && best->piece == last_piece) {
+      plan.segments.back().n_g = config(b);
+      continue;
+    }
+    last_piece = best->piece;
+    motion::Segment seg;
+    seg.n_i = config(a);
+    seg.n_g = config(b);
+    if (best->piece < 0) {
+      seg.kind = motion::SegmentKind::free;
+    } else {
+      carc_contacts(task, req, p, s.pieces[static_cast<std::size_t>(best->piece)], a, b, seg);
+    }
+    plan.segments.push_back(std::move(seg));
+  }
+  return plan;
+}
+
 PlanResult refuse(PlanResult r, PlanStatus s, std::string message) {
   r.status = s;
   r.message = std::move(message);
@@ -275,19 +373,8 @@ PlanResult plan_impl(const fast::Task& task, const PlanRequest& req, const fast:
   }
   p.piece_arcs();
 
-  using Graph =
-      boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                            boost::property<boost::edge_weight_t, double>>;
-  Graph g(p.pos.size());
-  for (const Planner::Arc& a : p.arcs) boost::add_edge(a.a, a.b, a.weight, g);
-  std::vector<std::size_t> pred(p.pos.size());
-  std::vector<double> dist(p.pos.size(), kInf);
-  boost::dijkstra_shortest_paths(
-      g, start,
-      boost::predecessor_map(
-          boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, g)))
-          .distance_map(
-              boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, g))));
+  std::vector<double> dist;
+  const std::vector<std::size_t> pred = shortest_paths(p, start, dist);
   // Boost marks the unreached with the largest double (its default "infinity").
   if (!(dist[goal] < std::numeric_limits<double>::max())) {
     return refuse(std::move(r), PlanStatus::not_connected,
@@ -296,66 +383,8 @@ PlanResult plan_impl(const fast::Task& task, const PlanRequest& req, const fast:
                       (lg.place == Place::free ? ", or of C_free" : "") +
                       "); gur plans no free transfer between contact configurations");
   }
-  std::vector<std::size_t> nodes{goal};
-  while (nodes.back() != start && nodes.size() <= p.pos.size()) {
-    nodes.push_back(pred[nodes.back()]);
-  }
-  std::reverse(nodes.begin(), nodes.end());
-
-  const auto config = [&](std::size_t n) {
-    if (n == start) return req.from;
-    if (n == goal) return req.to;
-    return Config{p.pos[n].x, p.pos[n].y, req.from.phi};
-  };
-  motion::Plan plan;
-  plan.task = task.name;
-  plan.length = length;
-  std::int64_t last_piece = -2;
-  for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
-    const std::size_t a = nodes[k], b = nodes[k + 1];
-    const Planner::Arc* best = nullptr;
-    for (const Planner::Arc& arc : p.arcs) {
-      if (!((arc.a == a && arc.b == b) || (arc.a == b && arc.b == a))) continue;
-      if (best == nullptr || arc.weight < best->weight) best = &arc;
-    }
-    if (best->piece >= 0 && best->piece == last_piece) {
-      plan.segments.back().n_g = config(b);
-      continue;
-    }
-    last_piece = best->piece;
-    motion::Segment seg;
-    seg.n_i = config(a);
-    seg.n_g = config(b);
-    if (best->piece < 0) {
-      seg.kind = motion::SegmentKind::free;
-    } else {
-      const ContactPiece& piece = s.pieces[static_cast<std::size_t>(best->piece)];
-      seg.kind = motion::SegmentKind::carc;
-      seg.contacts = piece.contacts;
-      // Which way along the piece: towards its target when b is farther
-      // from the source than a.
-      const Vec2 src = p.vertex(piece.source), dst = p.vertex(piece.target);
-      const bool forward = fast::dot(p.pos[b] - p.pos[a], dst - src) > 0.0;
-      seg.edge_from = edge_contacts(s, forward ? piece.source : piece.target, piece.contacts);
-      seg.edge_to = edge_contacts(s, forward ? piece.target : piece.source, piece.contacts);
-      // The contacts whose C-face crosses the item's first come first, so
-      // that contacts[0] and edge_from[0] (edge_to[0]) make the C-edge (7)
-      // whenever one does (fast::CItem); a C-edge of coincident C-faces (a
-      // vertex-vertex contact along the face) keeps its contacts after them.
-      const fast::ContactGeometry face =
-          fast::contact_geometry(fast::contact_features(task, seg.contacts[0]));
-      const auto crosses = [&](const Contact& c) {
-        return fast::cedge(face, fast::contact_geometry(fast::contact_features(task, c)),
-                           req.from.phi)
-                   .status == fast::CStatus::ok;
-      };
-      std::stable_partition(seg.edge_from.begin(), seg.edge_from.end(), crosses);
-      std::stable_partition(seg.edge_to.begin(), seg.edge_to.end(), crosses);
-    }
-    plan.segments.push_back(std::move(seg));
-  }
+  r.plan = plan_of(task, req, p, path_nodes(pred, start, goal), start, goal, length);
   r.cost = dist[goal];
-  r.plan = std::move(plan);
   r.status = PlanStatus::ok;
   return r;
 }
