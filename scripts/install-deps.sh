@@ -19,6 +19,13 @@ packages=(
   libmujoco-dev libgl-dev libopengl-dev libqhull-dev
   # tests and benchmarks
   catch2 librapidcheck-dev libbenchmark-dev valgrind python3
+  # benchmarks/peers/: Orocos BFL's Kalman and particle filters
+  liborocos-bfl-dev
+  # python/: the `import gur` module and its tests
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  # certification at scale: a single-node Slurm cluster for the array-job
+  # test, GNU parallel for the multi-machine recipe
+  slurm-wlm munge parallel
 )
 
 missing=()
