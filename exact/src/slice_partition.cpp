@@ -694,7 +694,7 @@ Partition compute_partition(const fast::Task& task) { return compute_partition(t
 Partition compute_partition(const fast::Task& task, const fast::Budget& budget) {
   const auto start = std::chrono::steady_clock::now();
   const fast::BudgetGuard guard(budget);
-  Progress progress{guard};
+  Progress progress{guard, "parallel-edge events"};
   Partition out;
   // Validates the task (throws) and gives the structure at t = ∞.
   const Slice at_infinity = compute_slice(task, HalfAngle::at_infinity());

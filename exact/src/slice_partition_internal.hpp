@@ -18,23 +18,7 @@ namespace gur::exact::partition_detail {
 
 /// The budget's stage and progress, shared by every stage of the partition
 /// (the stage names are those of compute_partition's documentation).
-struct Progress {
-  const fast::BudgetGuard& guard;
-  const char* stage = "parallel-edge events";
-  std::size_t done = 0, total = 0;
-
-  /// Starts a stage of n steps (and checks the budget).
-  void begin(const char* name, std::size_t n) {
-    stage = name;
-    done = 0;
-    total = n;
-    guard.check(stage, done, total);
-  }
-  /// One step of the current stage done (and checks the budget).
-  void step() { guard.check(stage, ++done, total); }
-  /// Checks the budget without a step.
-  void check() const { guard.check(stage, done, total); }
-};
+using Progress = fast::StageProgress;
 
 /// A place on the cyclic t-line where a slice is (or is not) computed:
 /// breakpoint j at index 2j, the open interval after it at 2j + 1.

@@ -73,7 +73,7 @@ void Solver::isolate_chart(const BPoly& p, int chart, Mask mask,
 template <class ExactFn>
 void Solver::solve(const BPoly& p1, ExactFn exact_fn, Mask mask, const EventId& id,
                    std::vector<Root>& out) {
-  guard_.check(stage_, done_, total_);
+  progress_.check();
   const EventKind kind = id.kind;
   std::optional<XPoly> exact;
   const auto get_exact = [&]() -> const XPoly* {

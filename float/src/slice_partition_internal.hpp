@@ -314,15 +314,9 @@ class Solver {
   std::vector<Sector> sectors_;
   BudgetGuard guard_;
   // The stage the budget checks report, and how far it is.
-  const char* stage_ = "parallel-edge events";
-  std::size_t done_ = 0, total_ = 0;
-  void stage(const char* name, std::size_t total) {
-    stage_ = name;
-    done_ = 0;
-    total_ = total;
-    guard_.check(stage_, done_, total_);
-  }
-  void step() { guard_.check(stage_, ++done_, total_); }
+  StageProgress progress_{guard_, "parallel-edge events"};
+  void stage(const char* name, std::size_t total) { progress_.begin(name, total); }
+  void step() { progress_.step(); }
   std::vector<PotInfo> info_;
   std::vector<Lines<BRing>> lines_;
   std::vector<Lines<BRing>> lines2_;  // chart 2 (reversed)

@@ -107,7 +107,7 @@ void Solver::critical_breakpoints(const Samples& samples, Partition& out) {
     b.critical = nb > 1 && counts[before] != counts[after];
     b.uncertain = out.sample_uncertain[before] || out.sample_uncertain[after];
     if (b.exact != AxisAngle::none) {
-      guard_.check(stage_, done_, total_);
+      progress_.check();
       const Slice s = compute_slice(task_, rotation_of_axis(b.exact), 0.0);
       ++stats_.slices;
       if (s.uncertain_decisions == s.uncertain_cell_decisions) {

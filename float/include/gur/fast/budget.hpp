@@ -77,4 +77,30 @@ class BudgetGuard {
   Budget::Clock::time_point start_;
 };
 
+/// The stage a multi-stage computation is in and how far it is, checked
+/// against its guard at each step: the float and the exact partitions both
+/// report their stages through it (docs/cell-partition.md names the stages).
+class StageProgress {
+ public:
+  StageProgress(const BudgetGuard& guard, const char* first_stage)
+      : guard_(guard), stage_(first_stage) {}
+
+  /// Starts a stage of n steps (0: not known) and checks the budget.
+  void begin(const char* name, std::size_t n) {
+    stage_ = name;
+    done_ = 0;
+    total_ = n;
+    check();
+  }
+  /// One step of the current stage done; checks the budget.
+  void step() { guard_.check(stage_, ++done_, total_); }
+  /// Checks the budget without a step.
+  void check() const { guard_.check(stage_, done_, total_); }
+
+ private:
+  const BudgetGuard& guard_;
+  const char* stage_;
+  std::size_t done_ = 0, total_ = 0;
+};
+
 }  // namespace gur::fast
