@@ -77,16 +77,17 @@ if(GUR_INSTALL)
   add_subdirectory(install)
 endif()
 
-# Short functions: no library function over 150 lines but those
-# scripts/long_functions.txt still allows (at most their listed length).
+# Short functions: no library function over 120 lines but those
+# scripts/long_functions.txt still allows (at most their listed length; it
+# lists none today).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME "function lengths: the brace counter counts a known text right"
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --self-test)
-  add_test(NAME "function lengths: no library function over 150 lines outside the allow-list"
+  add_test(NAME "function lengths: no library function over 120 lines outside the allow-list"
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py
-                   --max 150 --allow ${PROJECT_SOURCE_DIR}/scripts/long_functions.txt)
+                   --max 120 --allow ${PROJECT_SOURCE_DIR}/scripts/long_functions.txt)
   set_tests_properties("function lengths: the brace counter counts a known text right"
-                       "function lengths: no library function over 150 lines outside the allow-list"
+                       "function lengths: no library function over 120 lines outside the allow-list"
                        PROPERTIES LABELS lint)
 endif()

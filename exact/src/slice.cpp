@@ -397,6 +397,180 @@ void count_components(Slice& out) {
   out.contact_components = ncontact;
 }
 
+// The stages of compute_slice on one arrangement of the candidates: faces
+// sampled and classified, contact pieces, isolated contact points, the
+// contacts at each contact vertex, the pieces bounding the free interior
+// (docs/cell-partition.md §2 names them).
+class SliceBuilder {
+ public:
+  SliceBuilder(const ExactTask& et, const ExactRotation& r, const fast::BudgetGuard& guard,
+               Slice& out)
+      : et_(et), r_(r), guard_(guard), out_(out) {}
+
+  // The candidates (as the slice reports them) and their arrangement.
+  void arrangement() {
+    cands_ = candidates(et_, r_);
+    std::vector<Traits::Curve_2> curves;
+    for (std::uint32_t i = 0; i < cands_.size(); ++i) {
+      out_.candidates.push_back(
+          {cands_[i].contact, from_point(cands_[i].source), from_point(cands_[i].target)});
+      curves.emplace_back(Segment_2(cands_[i].source, cands_[i].target), i);
+    }
+    guard_.check("arrangement", 0, curves.size());
+    CGAL::insert(arr_, curves.begin(), curves.end());
+    out_.stats.arrangement_vertices = arr_.number_of_vertices();
+    out_.stats.arrangement_edges = arr_.number_of_edges();
+    out_.stats.arrangement_faces = arr_.number_of_faces();
+    for (auto e = arr_.edges_begin(); e != arr_.edges_end(); ++e) {
+      EdgeGeom g;
+      g.left = e->curve().left();
+      g.right = e->curve().right();
+      g.vertical = e->curve().is_vertical();
+      edges_.push_back(g);
+    }
+  }
+
+  // Faces: a sample point each, forbidden when A there overlaps some B_k.
+  void faces() {
+    FT far_x = 0;
+    for (const EdgeGeom& e : edges_) far_x = CGAL::max(far_x, e.right.x());
+    for (auto f = arr_.faces_begin(); f != arr_.faces_end(); ++f) {
+      guard_.check("faces", out_.faces.size(), arr_.number_of_faces());
+      SliceFace sf;
+      sf.unbounded = f->is_unbounded();
+      if (sf.unbounded) {
+        sf.sample = from_point(Point_2(far_x + 1, 0));
+      } else {
+        const Point_2 p = point_in_face(f, edges_);
+        sf.sample = from_point(p);
+        sf.overlapping_objects = overlapping(p, true);
+        sf.forbidden = !sf.overlapping_objects.empty();
+      }
+      (sf.forbidden ? out_.stats.forbidden_faces : out_.stats.free_faces) += 1;
+      face_id_[&*f] = static_cast<std::uint32_t>(out_.faces.size());
+      out_.faces.push_back(std::move(sf));
+    }
+  }
+
+  // Edges: contact pieces (boundary between CB and free, or channel inside CB).
+  void pieces() {
+    std::size_t edge_count = 0;
+    for (auto e = arr_.edges_begin(); e != arr_.edges_end(); ++e) {
+      guard_.check("pieces", edge_count++, arr_.number_of_edges());
+      const Halfedge_const_handle h = e;
+      const bool f1 = forbidden(h->face());
+      const bool f2 = forbidden(h->twin()->face());
+      if (!f1 && !f2) continue;  // free on both sides: not contact (no candidate does this)
+      ContactPiece piece;
+      Halfedge_const_handle dir = h;
+      if (f1 != f2) {
+        piece.kind = PieceKind::boundary;
+        dir = f1 ? h : h->twin();  // CB on the left of the piece
+      } else {
+        const Point_2 mid = CGAL::midpoint(h->source()->point(), h->target()->point());
+        if (!overlapping(mid, false).empty()) {
+          ++out_.stats.interior_edges;
+          continue;
+        }
+        piece.kind = PieceKind::channel;
+        if (CGAL::compare_xy(h->source()->point(), h->target()->point()) == CGAL::LARGER) {
+          dir = h->twin();
+        }
+      }
+      piece.source = vertex_index(dir->source());
+      piece.target = vertex_index(dir->target());
+      piece.contacts = contacts_of(cands_, data_of(h));
+      piece_halfedges_.push_back({dir, static_cast<std::uint32_t>(out_.pieces.size())});
+      out_.pieces.push_back(std::move(piece));
+    }
+  }
+
+  // Isolated contact points: a vertex surrounded by CB but not in it.
+  void isolated_points() {
+    for (auto v = arr_.vertices_begin(); v != arr_.vertices_end(); ++v) {
+      if (vertex_id_.count(&*v)) continue;
+      if (v->is_isolated()) continue;  // candidates are never degenerate
+      bool all_forbidden = true;
+      auto c = v->incident_halfedges();
+      const auto start = c;
+      do {
+        if (!forbidden(c->face())) all_forbidden = false;
+      } while (++c != start);
+      if (!all_forbidden) continue;
+      if (overlapping(v->point(), false).empty()) {
+        const std::uint32_t id = vertex_index(v);
+        out_.vertices[id].isolated = true;
+      }
+    }
+  }
+
+  // Contacts at each contact vertex: every candidate through it.
+  void vertex_contacts() {
+    for (auto v = arr_.vertices_begin(); v != arr_.vertices_end(); ++v) {
+      const auto it = vertex_id_.find(&*v);
+      if (it == vertex_id_.end()) continue;
+      std::vector<std::uint32_t> ids;
+      auto c = v->incident_halfedges();
+      const auto start = c;
+      do {
+        const auto d = data_of(c);
+        ids.insert(ids.end(), d.begin(), d.end());
+      } while (++c != start);
+      out_.vertices[it->second].contacts = contacts_of(cands_, ids);
+    }
+  }
+
+  // The boundary pieces as the vertical decomposition of the free interior
+  // takes them.
+  std::vector<VPiece> free_boundary() const {
+    std::vector<VPiece> vps;
+    for (const auto& [dir, index] : piece_halfedges_) {
+      if (out_.pieces[index].kind != PieceKind::boundary) continue;
+      VPiece vp;
+      vp.index = static_cast<std::int32_t>(index);
+      vp.left = dir->curve().left();
+      vp.right = dir->curve().right();
+      vp.vertical = dir->curve().is_vertical();
+      // CB on the left of dir: left-to-right means CB above, free below.
+      vp.free_above = dir->direction() == CGAL::ARR_RIGHT_TO_LEFT;
+      vps.push_back(vp);
+    }
+    return vps;
+  }
+
+ private:
+  // A placement p is in CB iff the interiors of A at p and some B_k overlap.
+  std::vector<std::uint32_t> overlapping(const Point_2& p, bool generic) {
+    const std::vector<Point_2> placed = placed_moving(et_.a, r_, p);
+    std::vector<std::uint32_t> ks;
+    for (std::uint32_t k = 0; k < et_.b.size(); ++k) {
+      const bool hit = generic ? closed_polygons_intersect(placed, et_.b[k].v)
+                               : interiors_overlap_exact(placed, et_.b[k].v);
+      if (hit) ks.push_back(k);
+    }
+    if (!generic) ++out_.stats.full_overlap_tests;
+    return ks;
+  }
+  bool forbidden(Face_const_handle f) const { return out_.faces.at(face_id_.at(&*f)).forbidden; }
+  std::uint32_t vertex_index(Vertex_const_handle v) {
+    const auto [it, inserted] =
+        vertex_id_.try_emplace(&*v, static_cast<std::uint32_t>(out_.vertices.size()));
+    if (inserted) out_.vertices.push_back({from_point(v->point()), {}, false});
+    return it->second;
+  }
+
+  const ExactTask& et_;
+  const ExactRotation& r_;
+  const fast::BudgetGuard& guard_;
+  Slice& out_;
+  std::vector<Candidate> cands_;
+  Arrangement arr_;
+  std::vector<EdgeGeom> edges_;
+  std::unordered_map<const void*, std::uint32_t> face_id_;
+  std::unordered_map<const void*, std::uint32_t> vertex_id_;
+  std::vector<std::pair<Halfedge_const_handle, std::uint32_t>> piece_halfedges_;
+};
+
 }  // namespace
 
 Slice compute_slice(const fast::Task& task, const HalfAngle& t) {
@@ -417,152 +591,15 @@ Slice compute_slice(const fast::Task& task, const HalfAngle& t, const fast::Budg
   out.cos = from_ft(r.c);
   out.sin = from_ft(r.s);
 
-  const std::vector<Candidate> cands = candidates(et, r);
-  std::vector<Traits::Curve_2> curves;
-  for (std::uint32_t i = 0; i < cands.size(); ++i) {
-    out.candidates.push_back(
-        {cands[i].contact, from_point(cands[i].source), from_point(cands[i].target)});
-    curves.emplace_back(Segment_2(cands[i].source, cands[i].target), i);
-  }
-
-  guard.check("arrangement", 0, curves.size());
-  Arrangement arr;
-  CGAL::insert(arr, curves.begin(), curves.end());
-  out.stats.arrangement_vertices = arr.number_of_vertices();
-  out.stats.arrangement_edges = arr.number_of_edges();
-  out.stats.arrangement_faces = arr.number_of_faces();
-
-  std::vector<EdgeGeom> edges;
-  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
-    EdgeGeom g;
-    g.left = e->curve().left();
-    g.right = e->curve().right();
-    g.vertical = e->curve().is_vertical();
-    edges.push_back(g);
-  }
-
-  // A placement p is in CB iff the interiors of A at p and some B_k overlap.
-  const auto overlapping = [&](const Point_2& p, bool generic) {
-    const std::vector<Point_2> placed = placed_moving(et.a, r, p);
-    std::vector<std::uint32_t> ks;
-    for (std::uint32_t k = 0; k < et.b.size(); ++k) {
-      const bool hit = generic ? closed_polygons_intersect(placed, et.b[k].v)
-                               : interiors_overlap_exact(placed, et.b[k].v);
-      if (hit) ks.push_back(k);
-    }
-    if (!generic) ++out.stats.full_overlap_tests;
-    return ks;
-  };
-
-  // Faces.
-  std::unordered_map<const void*, std::uint32_t> face_id;
-  FT far_x = 0;
-  for (const EdgeGeom& e : edges) far_x = CGAL::max(far_x, e.right.x());
-  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
-    guard.check("faces", out.faces.size(), arr.number_of_faces());
-    SliceFace sf;
-    sf.unbounded = f->is_unbounded();
-    if (sf.unbounded) {
-      sf.sample = from_point(Point_2(far_x + 1, 0));
-    } else {
-      const Point_2 p = point_in_face(f, edges);
-      sf.sample = from_point(p);
-      sf.overlapping_objects = overlapping(p, true);
-      sf.forbidden = !sf.overlapping_objects.empty();
-    }
-    (sf.forbidden ? out.stats.forbidden_faces : out.stats.free_faces) += 1;
-    face_id[&*f] = static_cast<std::uint32_t>(out.faces.size());
-    out.faces.push_back(std::move(sf));
-  }
-  const auto forbidden = [&](Face_const_handle f) {
-    return out.faces.at(face_id.at(&*f)).forbidden;
-  };
-
-  // Edges: contact pieces.
-  std::unordered_map<const void*, std::uint32_t> vertex_id;
-  const auto vertex_index = [&](Vertex_const_handle v) {
-    const auto [it, inserted] =
-        vertex_id.try_emplace(&*v, static_cast<std::uint32_t>(out.vertices.size()));
-    if (inserted) out.vertices.push_back({from_point(v->point()), {}, false});
-    return it->second;
-  };
-  std::vector<std::pair<Halfedge_const_handle, std::uint32_t>> piece_halfedges;
-  std::size_t edge_count = 0;
-  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
-    guard.check("pieces", edge_count++, arr.number_of_edges());
-    const Halfedge_const_handle h = e;
-    const bool f1 = forbidden(h->face());
-    const bool f2 = forbidden(h->twin()->face());
-    if (!f1 && !f2) continue;  // free on both sides: not contact (no candidate does this)
-    ContactPiece piece;
-    Halfedge_const_handle dir = h;
-    if (f1 != f2) {
-      piece.kind = PieceKind::boundary;
-      dir = f1 ? h : h->twin();  // CB on the left of the piece
-    } else {
-      const Point_2 mid = CGAL::midpoint(h->source()->point(), h->target()->point());
-      if (!overlapping(mid, false).empty()) {
-        ++out.stats.interior_edges;
-        continue;
-      }
-      piece.kind = PieceKind::channel;
-      if (CGAL::compare_xy(h->source()->point(), h->target()->point()) == CGAL::LARGER) {
-        dir = h->twin();
-      }
-    }
-    piece.source = vertex_index(dir->source());
-    piece.target = vertex_index(dir->target());
-    piece.contacts = contacts_of(cands, data_of(h));
-    piece_halfedges.push_back({dir, static_cast<std::uint32_t>(out.pieces.size())});
-    out.pieces.push_back(std::move(piece));
-  }
-
-  // Isolated contact points: a vertex surrounded by CB but not in it.
-  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
-    if (vertex_id.count(&*v)) continue;
-    if (v->is_isolated()) continue;  // candidates are never degenerate
-    bool all_forbidden = true;
-    auto c = v->incident_halfedges();
-    const auto start = c;
-    do {
-      if (!forbidden(c->face())) all_forbidden = false;
-    } while (++c != start);
-    if (!all_forbidden) continue;
-    if (overlapping(v->point(), false).empty()) {
-      const std::uint32_t id = vertex_index(v);
-      out.vertices[id].isolated = true;
-    }
-  }
-
-  // Contacts at each contact vertex: every candidate through it.
-  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
-    const auto it = vertex_id.find(&*v);
-    if (it == vertex_id.end()) continue;
-    std::vector<std::uint32_t> ids;
-    auto c = v->incident_halfedges();
-    const auto start = c;
-    do {
-      const auto d = data_of(c);
-      ids.insert(ids.end(), d.begin(), d.end());
-    } while (++c != start);
-    out.vertices[it->second].contacts = contacts_of(cands, ids);
-  }
-
+  SliceBuilder b(et, r, guard, out);
+  b.arrangement();
+  b.faces();
+  b.pieces();
+  b.isolated_points();
+  b.vertex_contacts();
   contact_adjacency(out);
-
   // Vertical decomposition of the free interior.
-  std::vector<VPiece> vps;
-  for (const auto& [dir, index] : piece_halfedges) {
-    if (out.pieces[index].kind != PieceKind::boundary) continue;
-    VPiece vp;
-    vp.index = static_cast<std::int32_t>(index);
-    vp.left = dir->curve().left();
-    vp.right = dir->curve().right();
-    vp.vertical = dir->curve().is_vertical();
-    // CB on the left of dir: left-to-right means CB above, free below.
-    vp.free_above = dir->direction() == CGAL::ARR_RIGHT_TO_LEFT;
-    vps.push_back(vp);
-  }
+  std::vector<VPiece> vps = b.free_boundary();
   guard.check("free cells", 0);
   decompose_free(out, vps);
 
