@@ -43,11 +43,11 @@ UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
 # (operation, limit in ns, what) — the targets of docs/estimator.md, "Speed".
 TARGETS = [
-    ("BM_observe_typeB_default", 50.0, "observe() type-B ≤ 50 ns (issue 6)"),
-    ("BM_observe_typeA_default", 50.0, "observe() type-A ≤ 50 ns (issue 6)"),
-    ("BM_observe_typeB_default", 100.0, "observe() type-B ≤ 100 ns (issue 3)"),
-    ("BM_observe_typeA_default", 100.0, "observe() type-A ≤ 100 ns (issue 3)"),
-    ("BM_modified_cedge_and_vt", 30.0, "modified C-edge + v_t ≤ 30 ns (issue 6)"),
+    ("BM_observe_typeB_default", 50.0, "observe() type-B ≤ 50 ns (speed target)"),
+    ("BM_observe_typeA_default", 50.0, "observe() type-A ≤ 50 ns (speed target)"),
+    ("BM_observe_typeB_default", 100.0, "observe() type-B ≤ 100 ns (first target)"),
+    ("BM_observe_typeA_default", 100.0, "observe() type-A ≤ 100 ns (first target)"),
+    ("BM_modified_cedge_and_vt", 30.0, "modified C-edge + v_t ≤ 30 ns (speed target)"),
 ]
 
 
@@ -204,7 +204,7 @@ def slice_ratios(ops):
                 missed += not ok
                 verdict = "met" if ok else f"missed by {SLICE_TARGET[1] / speedup:.1f}x"
                 print(f"  target: the full slice >= {SLICE_TARGET[1]:.0f}x faster than CGAL "
-                      f"(issue 6): {speedup:.1f}x, {verdict}")
+                      f"(speed target): {speedup:.1f}x, {verdict}")
     return missed
 
 
