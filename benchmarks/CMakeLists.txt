@@ -49,3 +49,6 @@ if(GUR_BUILD_TESTS AND GUR_VALGRIND AND Python3_Interpreter_FOUND AND CMAKE_BUIL
             --driver $<TARGET_FILE:callgrind_driver> --ctest)
   set_tests_properties(perf_callgrind PROPERTIES LABELS perf SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# gur against Orocos BFL's filters (built only where BFL is found).
+add_subdirectory(peers)
