@@ -3,8 +3,9 @@
 // bootstrap particle filter (1000 particles) over the Leuven model
 // (leuven.hpp), on the streams of streams.hpp: 16 streams of the default
 // task's insertion and 16 of random tasks, exact readings and readings
-// within δ. Each filter is rebuilt (timing paused) when its stream of 50
-// readings ends; gur's estimator is reset (timed, as in bench_online.cpp).
+// within δ; and the same EKF update written out on fixed-size arrays
+// (PlainEkf, timed with its rebuild, like gur's reset). Each BFL filter is rebuilt (timing paused)
+// when its stream of 50 readings ends; gur's estimator is reset (timed, as in bench_online.cpp).
 // Same repetitions and aggregates as the other gur benchmarks
 // (bench_stats.hpp).
 //
@@ -84,6 +85,22 @@ void peer_update(benchmark::State& state, PeerKind kind, Family f, bool sensed) 
   }
 }
 
+// The same EKF update on fixed-size arrays (PlainEkf): no library overhead.
+void plain_update(benchmark::State& state, Family f, bool sensed) {
+  const std::vector<Stream>& ss = streams(f);
+  std::size_t k = 0, i = 0;
+  PlainEkf filter(ss[0].model, peer_options(ss[0], sensed));
+  for (auto _ : state) {
+    filter.update(readings(ss[k], sensed)[i]);
+    benchmark::DoNotOptimize(filter.x);
+    if (++i == readings(ss[k], sensed).size()) {
+      i = 0;
+      k = (k + 1) % ss.size();
+      filter = PlainEkf(ss[k].model, peer_options(ss[k], sensed));
+    }
+  }
+}
+
 void BM_gur_default_exact(benchmark::State& s) { gur_observe(s, Family::default_task, false); }
 void BM_gur_default_sensed(benchmark::State& s) { gur_observe(s, Family::default_task, true); }
 void BM_gur_random_exact(benchmark::State& s) { gur_observe(s, Family::random_task, false); }
@@ -96,6 +113,10 @@ void BM_ekf_default_sensed(benchmark::State& s) {
 void BM_ekf_random_exact(benchmark::State& s) {
   peer_update(s, PeerKind::ekf, Family::random_task, false);
 }
+void BM_plain_ekf_default_exact(benchmark::State& s) {
+  plain_update(s, Family::default_task, false);
+}
+void BM_plain_ekf_random_exact(benchmark::State& s) { plain_update(s, Family::random_task, false); }
 void BM_iekf_default_exact(benchmark::State& s) {
   peer_update(s, PeerKind::iekf, Family::default_task, false);
 }
@@ -118,6 +139,8 @@ GUR_BENCH_REPEATED(BM_gur_random_exact, kRepetitions);
 GUR_BENCH_REPEATED(BM_ekf_default_exact, kRepetitions);
 GUR_BENCH_REPEATED(BM_ekf_default_sensed, kRepetitions);
 GUR_BENCH_REPEATED(BM_ekf_random_exact, kRepetitions);
+GUR_BENCH_REPEATED(BM_plain_ekf_default_exact, kRepetitions);
+GUR_BENCH_REPEATED(BM_plain_ekf_random_exact, kRepetitions);
 GUR_BENCH_REPEATED(BM_iekf_default_exact, kRepetitions);
 GUR_BENCH_REPEATED(BM_iekf_random_exact, kRepetitions);
 GUR_BENCH_REPEATED(BM_pf_default_exact, kRepetitions)->Unit(benchmark::kMicrosecond);

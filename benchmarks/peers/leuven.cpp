@@ -169,6 +169,30 @@ fast::ContactGeometry geometry_of(const LeuvenModel& m, const State& x) {
   return g;
 }
 
+PlainEkf::PlainEkf(const LeuvenModel& m, const PeerOptions& o) : model(m) {
+  const State bound = bounds_of(m);
+  for (int i = 0; i < 4; ++i) {
+    const double sd = bound[i] / o.sigma_divisor;
+    P[i][i] = sd * sd;
+  }
+  r = o.sigma_h * o.sigma_h;
+}
+
+void PlainEkf::update(const fast::Config& c_o) noexcept {
+  State H{};
+  const double h = closure(model, x, c_o, &H);
+  State PH{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) PH[i] += P[i][j] * H[j];
+  double S = r;
+  for (int i = 0; i < 4; ++i) S += H[i] * PH[i];
+  State K{};
+  for (int i = 0; i < 4; ++i) K[i] = PH[i] / S;
+  for (int i = 0; i < 4; ++i) x[i] -= K[i] * h;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) P[i][j] -= K[i] * PH[j];
+}
+
 const char* to_string(PeerKind k) noexcept {
   switch (k) {
     case PeerKind::ekf:

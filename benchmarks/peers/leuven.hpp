@@ -83,6 +83,21 @@ struct PeerOptions {
   double pf_jitter = 0.0;
 };
 
+/// The same extended Kalman filter written out on fixed-size arrays (no
+/// BFL, no allocation): the update BFL's ExtendedKalmanFilter performs,
+/// x ← x − K·h, P ← P − K·H·P with K = P·Hᵀ/(H·P·Hᵀ + σ_h²). For the time
+/// an EKF of this size costs without a library's overhead, and as a
+/// cross-check of how BFL is called (peers_report --check).
+struct PlainEkf {
+  LeuvenModel model;
+  State x{};
+  Cov P{};
+  double r = 0.0;  ///< σ_h²
+
+  PlainEkf(const LeuvenModel& m, const PeerOptions& o);
+  void update(const fast::Config& c_o) noexcept;
+};
+
 enum class PeerKind : std::uint8_t { ekf, iekf, pf };
 const char* to_string(PeerKind k) noexcept;
 

@@ -10,10 +10,15 @@
 // `<!-- peers-report:end -->` of the file with the tables; without it they go
 // to stdout. --check exits 1 unless gur's regions contained the actual β
 // and vertex every time, no reading was rejected by gur, and the Kalman
-// filters' median C-face error after 50 exact readings is below that after 1.
+// filters' median C-face error after 50 exact readings is below that after
+// 1, the actual state satisfies the closure equation (|h| ≤ 10⁻⁹ ε) and its
+// gradient matches central differences, and BFL's EKF agrees with the same
+// update written out (PlainEkf) to 10⁻⁶ of a bound.
 // Deterministic for a given seed apart from the particle filter, whose
-// process noise and resampling draw from BFL's one static generator (which
-// cannot be seeded from outside).
+// process noise and resampling draw from BFL's one static generator: it
+// cannot be seeded from outside and is shared by every particle filter of
+// the process, so the same arguments give the same tables, but a stream's
+// particle filter depends on every draw made before it.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -67,6 +72,9 @@ struct Counters {
   /// state at an exact reading, and the largest relative difference of ∂h/∂x
   /// from central differences.
   double closure_residual = 0.0, gradient_error = 0.0;
+  /// The largest difference between BFL's EKF and PlainEkf (relative to the
+  /// prior bounds) over the readings of every run.
+  double plain_difference = 0.0;
 };
 
 // The Leuven model checked on a stream: the actual state satisfies h = 0 at
@@ -241,6 +249,8 @@ void run_stream(const Stream& s, int mode, std::uint64_t seed, Table& table, Cou
     peers.emplace_back(PeerKind::iekf, s.model, hard, seed);
   }
   std::vector<bool> alive(peers.size(), true);
+  PlainEkf plain(s.model, po);
+  const State bound{s.model.eps_v, s.model.eps_v, s.model.beta_max, s.model.eps_e};
   const State truth_x = truth(s.model, s.real.front());
   const int fam = static_cast<int>(s.family);
   std::size_t last_ok = obs.size();
@@ -260,6 +270,12 @@ void run_stream(const Stream& s, int mode, std::uint64_t seed, Table& table, Cou
         alive[k] = false;
         ++n.failed;
       }
+    }
+    plain.update(obs[i]);
+    if (alive[0]) {
+      const State x = peers[0].mean();
+      for (int c = 0; c < 4; ++c)
+        n.plain_difference = std::max(n.plain_difference, std::fabs(x[c] - plain.x[c]) / bound[c]);
     }
     const std::size_t count = i + 1;
     if (std::find(kCheckpoints.begin(), kCheckpoints.end(), count) == kCheckpoints.end()) continue;
@@ -320,7 +336,8 @@ std::string tables(const Table& t, const Counters& n, std::size_t streams, std::
     << " with the actual vertex outside V_v ∩ E(0). BFL: " << n.failed
     << " filter runs stopped by a failed update (all particle weights zero), " << n.nonfinite
     << " by a non-finite estimate. The model: |h(x*; c_a)| ≤ " << num(n.closure_residual)
-    << "·ε at every exact reading.\n\n";
+    << "·ε at every exact reading; BFL's EKF and the same update written out (`PlainEkf`) agree to "
+    << num(n.plain_difference) << " of a bound.\n\n";
   const char* modes[2] = {"exact readings", "readings within δ"};
   for (int mode = 0; mode < 2; ++mode)
     for (int fam = 0; fam < 2; ++fam) {
@@ -439,6 +456,11 @@ int main(int argc, char** argv) {
                      kNames[est], first, last);
         ok = false;
       }
+    }
+    if (!(n.plain_difference <= 1e-6)) {
+      std::fprintf(stderr, "check: BFL's EKF and PlainEkf differ by %g of a bound\n",
+                   n.plain_difference);
+      ok = false;
     }
     if (!(n.closure_residual <= 1e-9 && n.gradient_error <= 1e-6)) {
       std::fprintf(
