@@ -1,7 +1,10 @@
 // C-items and C-arc points (8)–(9) in the exact reference (cspace.hpp): α
 // exactly at φ_t and as intervals at the double φ, the C-arc point and its
 // tangent v_t.
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "cspace_internal.hpp"
 #include "gur/exact/cspace.hpp"
@@ -63,6 +66,52 @@ AlphaIv alpha_at(const Feat& face, const Feat& first, const Feat& second, const 
   return out;
 }
 
+bool same(const Feat& x, const Feat& y) {
+  return x.input == y.input && x.type == y.type && x.vertex == y.vertex && x.a == y.a && x.b == y.b;
+}
+
+// alpha_at() is a pure function of its arguments, and the cross-check asks
+// for α at the C-arc's ends n_i, n_g once per end (citem_alpha) and again
+// for every arc point (carc_point_at_phi): the last few of this thread are
+// kept, keyed by the exact features, point, φ's bit pattern and the
+// precision, and returned as copies of what alpha_at() gave.
+AlphaIv alpha_at_cached(const Feat& face, const Feat& first, const Feat& second, const Q2& c,
+                        double phi, unsigned bits, mpfr_prec_t p) {
+  struct Entry {
+    bool valid = false;
+    Feat face, first, second;
+    Q2 c;
+    std::uint64_t phi = 0;
+    unsigned bits = 0;
+    mpfr_prec_t prec = 0;
+    AlphaIv value{64};
+  };
+  constexpr std::size_t kEntries = 4;
+  thread_local std::array<Entry, kEntries> cache;
+  thread_local std::size_t next = 0;
+  const auto key = std::bit_cast<std::uint64_t>(phi);
+  for (const Entry& e : cache) {
+    if (e.valid && e.phi == key && e.bits == bits && e.prec == p && e.c == c &&
+        same(e.face, face) && same(e.first, first) && same(e.second, second)) {
+      return e.value;
+    }
+  }
+  AlphaIv value = alpha_at(face, first, second, c, phi, bits, p);
+  Entry& e = cache[next];
+  next = (next + 1) % kEntries;
+  e.valid = false;
+  e.value = value;
+  e.face = face;
+  e.first = first;
+  e.second = second;
+  e.c = c;
+  e.phi = key;
+  e.bits = bits;
+  e.prec = p;
+  e.valid = true;
+  return value;
+}
+
 bool finite(const fast::Config& c) {
   return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.phi);
 }
@@ -83,7 +132,7 @@ CAlpha citem_alpha(const CItem& item, const fast::Config& c, unsigned bits) {
     return out;
   }
   const mpfr_prec_t p = working_prec(bits);
-  const AlphaIv a = alpha_at(face, first, second, {to_q(c.x), to_q(c.y)}, c.phi, bits, p);
+  const AlphaIv a = alpha_at_cached(face, first, second, {to_q(c.x), to_q(c.y)}, c.phi, bits, p);
   out.degenerate = a.degenerate;
   if (!a.degenerate) {
     out.exact = str(a.exact);
@@ -112,8 +161,10 @@ CArcPoint carc_point_at_phi(const CItem& item, const fast::Config& n_i, const fa
     return out;
   }
   const mpfr_prec_t p = working_prec(bits);
-  const AlphaIv ai = alpha_at(face, first, second, {to_q(n_i.x), to_q(n_i.y)}, n_i.phi, bits, p);
-  const AlphaIv ag = alpha_at(face, first, second, {to_q(n_g.x), to_q(n_g.y)}, n_g.phi, bits, p);
+  const AlphaIv ai =
+      alpha_at_cached(face, first, second, {to_q(n_i.x), to_q(n_i.y)}, n_i.phi, bits, p);
+  const AlphaIv ag =
+      alpha_at_cached(face, first, second, {to_q(n_g.x), to_q(n_g.y)}, n_g.phi, bits, p);
   const AlphaIv at = alpha_at(face, first, second, {Q(0), Q(0)}, phi, bits, p);
   if (ai.degenerate || ag.degenerate || at.degenerate) {
     out.degenerate = true;

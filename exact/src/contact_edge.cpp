@@ -8,6 +8,11 @@
 #include <CGAL/CORE_Expr.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <optional>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -588,28 +593,115 @@ EdgeObservation edge_observation(const fast::ContactFeatures& f, const fast::Con
   return out;
 }
 
+namespace {
+
+bool same_bits(double x, double y) {
+  return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+}
+bool same_bits(fast::Vec2 x, fast::Vec2 y) { return same_bits(x.x, y.x) && same_bits(x.y, y.y); }
+bool same_bits(const fast::Config& x, const fast::Config& y) {
+  return same_bits(x.x, y.x) && same_bits(x.y, y.y) && same_bits(x.phi, y.phi);
+}
+// Every field of the features, bit for bit.
+bool same_bits(const fast::ContactFeatures& x, const fast::ContactFeatures& y) {
+  const fast::VertexFeature &u = x.vertex, &v = y.vertex;
+  const fast::EdgeFeature &d = x.edge, &e = y.edge;
+  return x.type == y.type && u.index == v.index && same_bits(u.p, v.p) && same_bits(u.eps, v.eps) &&
+         same_bits(u.eps_t, v.eps_t) && same_bits(u.h, v.h) && same_bits(u.gamma, v.gamma) &&
+         d.index == e.index && same_bits(d.a, e.a) && same_bits(d.b, e.b) &&
+         same_bits(d.direction, e.direction) && same_bits(d.normal, e.normal) &&
+         same_bits(d.psi, e.psi) && same_bits(d.d, e.d) && same_bits(d.length, e.length) &&
+         same_bits(d.eps, e.eps) && same_bits(d.eps_t, e.eps_t) &&
+         d.orientation_bounded == e.orientation_bounded;
+}
+
+// R_β along a list of observations is the fold of RangeState::with over
+// them, a pure function of (features, the list's prefix, bits). The
+// cross-check asks for the accepted observations plus one, then plus the
+// next one: the states after the last few lists (and after each one's
+// prefix without its last observation) of this thread are kept, and a
+// request starts from the longest kept prefix of its list, so the states,
+// and so the results, are those of the fold from the start.
+struct RangeMemo {
+  bool valid = false;
+  fast::ContactFeatures f;
+  unsigned bits = 0;
+  std::vector<fast::Config> obs;
+  std::optional<RangeState> state;
+};
+
+constexpr std::size_t kRangeMemos = 4;
+
+std::array<RangeMemo, kRangeMemos>& range_memos() {
+  thread_local std::array<RangeMemo, kRangeMemos> memos;
+  return memos;
+}
+
+void remember(const fast::ContactFeatures& f, unsigned bits,
+              std::span<const fast::Config> observations, const RangeState& state) {
+  thread_local std::size_t next = 0;
+  auto& memos = range_memos();
+  for (RangeMemo& m : memos) {
+    if (m.valid && m.bits == bits && m.obs.size() == observations.size() && same_bits(m.f, f) &&
+        std::equal(m.obs.begin(), m.obs.end(), observations.begin(),
+                   [](const fast::Config& x, const fast::Config& y) { return same_bits(x, y); })) {
+      return;  // already kept
+    }
+  }
+  RangeMemo& m = memos[next];
+  next = (next + 1) % kRangeMemos;
+  m.valid = false;
+  m.f = f;
+  m.bits = bits;
+  m.obs.assign(observations.begin(), observations.end());
+  m.state = state;
+  m.valid = true;
+}
+
+}  // namespace
+
 BetaRange beta_range(const fast::ContactFeatures& f, std::span<const fast::Config> observations,
                      unsigned bits) {
   const mpfr_prec_t p = working_prec(bits);
-  // The edge and its radii are the same for every observation; check them
-  // with a neutral configuration first.
-  const Obs first = place(f, fast::Config{}, bits);
-  if (first.input != InputStatus::ok) {
-    BetaRange out;
-    out.input = first.input;
-    return out;
+  // The longest kept prefix of the list.
+  const RangeMemo* start = nullptr;
+  for (const RangeMemo& m : range_memos()) {
+    if (!m.valid || m.bits != bits || m.obs.size() > observations.size() ||
+        (start != nullptr && m.obs.size() <= start->obs.size()) || !same_bits(m.f, f) ||
+        !std::equal(m.obs.begin(), m.obs.end(), observations.begin(),
+                    [](const fast::Config& x, const fast::Config& y) { return same_bits(x, y); })) {
+      continue;
+    }
+    start = &m;
   }
-  RangeState state(first.a, first.b, first.eps_e, first.eps_te, p);
-  for (const fast::Config& c : observations) {
-    const Obs o = place(f, c, bits);
+  std::optional<RangeState> state;
+  std::size_t done = 0;
+  if (start != nullptr) {
+    state = start->state;
+    done = start->obs.size();
+  } else {
+    // The edge and its radii are the same for every observation; check them
+    // with a neutral configuration first.
+    const Obs first = place(f, fast::Config{}, bits);
+    if (first.input != InputStatus::ok) {
+      BetaRange out;
+      out.input = first.input;
+      return out;
+    }
+    state.emplace(first.a, first.b, first.eps_e, first.eps_te, p);
+  }
+  for (std::size_t k = done; k < observations.size(); ++k) {
+    const Obs o = place(f, observations[k], bits);
     if (o.input != InputStatus::ok) {
       BetaRange out;
       out.input = o.input;
       return out;
     }
-    state = state.with(o);
+    if (k + 1 == observations.size() && k > done) remember(f, bits, observations.first(k), *state);
+    state = state->with(o);
   }
-  return state.result(true);
+  remember(f, bits, observations, *state);
+  return state->result(true);
 }
 
 // ---------------------------------------------------------------------------

@@ -3,8 +3,11 @@
 #include "numeric.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -610,9 +613,44 @@ mpfr_prec_t working_prec(unsigned bits) {
 
 Rot::Rot() : delta(64), cos_phi(64), sin_phi(64) {}
 
+namespace {
+
+Rot compute_rotation(double phi, unsigned bits);
+
+}  // namespace
+
+// rotation() is a pure function of (φ, bits), and the cross-check asks for
+// the same φ_o over and over (every reference function of one observation
+// places its features at it): the last few rotations of this thread are
+// kept, keyed by φ's bit pattern and the precision, and returned as copies
+// of what compute_rotation() gave, so the results are the same as without
+// the cache.
 Rot rotation(double phi, unsigned bits) {
   if (!std::isfinite(phi)) throw std::invalid_argument("gur::exact: a non-finite orientation");
   bits = std::max(bits, kMinBits);
+  struct Entry {
+    std::uint64_t key = 0;
+    unsigned bits = 0;
+    Rot rot;
+  };
+  constexpr std::size_t kEntries = 8;
+  thread_local std::array<Entry, kEntries> cache;
+  thread_local std::size_t next = 0;
+  const auto key = std::bit_cast<std::uint64_t>(phi);
+  for (const Entry& e : cache) {
+    if (e.bits == bits && e.key == key) return e.rot;
+  }
+  Entry& e = cache[next];
+  next = (next + 1) % kEntries;
+  e.rot = compute_rotation(phi, bits);
+  e.key = key;
+  e.bits = bits;
+  return e.rot;
+}
+
+namespace {
+
+Rot compute_rotation(double phi, unsigned bits) {
   const mpfr_prec_t p = working_prec(bits);
   Rot r;
   r.phi = phi;
@@ -669,6 +707,8 @@ Rot rotation(double phi, unsigned bits) {
   r.exact = false;
   return r;
 }
+
+}  // namespace
 
 Q2 rotate(const Rot& r, const Q2& p) { return {r.c * p.x - r.s * p.y, r.s * p.x + r.c * p.y}; }
 
