@@ -113,15 +113,29 @@ void BM_exact_carc_point(benchmark::State& state) {
 // The certification campaign's throughput: case i of seed 1 generated and
 // cross-checked (every float on-line result against the exact reference),
 // i cycling over the first 200 cases (all generators). items/s = cases/s.
-void BM_certify_case(benchmark::State& state) {
+// BM_certify_case is `gur certify`'s default, the filter tier first
+// (docs/certification.md §10); BM_certify_case_exact_only is
+// `gur certify --exact-only`. "filtered" is the share of the cases the
+// filter tier decided.
+void certify_loop(benchmark::State& state, const gur::compare::CrossCheckOptions& opt) {
   std::uint64_t i = 0;
+  std::int64_t filtered = 0;
   for (auto _ : state) {
     const gur::compare::Case c = gur::compare::generate(1, i);
-    const gur::compare::CaseResult r = gur::compare::cross_check(c);
+    const gur::compare::CaseResult r = gur::compare::cross_check(c, opt);
     benchmark::DoNotOptimize(r);
+    filtered += r.filtered ? 1 : 0;
     i = (i + 1) % 200;
   }
   state.SetItemsProcessed(state.iterations());
+  state.counters["filtered"] =
+      benchmark::Counter(static_cast<double>(filtered), benchmark::Counter::kAvgIterations);
+}
+void BM_certify_case(benchmark::State& state) { certify_loop(state, {}); }
+void BM_certify_case_exact_only(benchmark::State& state) {
+  gur::compare::CrossCheckOptions opt;
+  opt.exact_only = true;
+  certify_loop(state, opt);
 }
 
 #define GUR_BENCH(fn) GUR_BENCH_REPEATED(fn, kRepetitions)
@@ -132,6 +146,7 @@ GUR_BENCH(BM_exact_insertion_sequence)->Unit(benchmark::kMillisecond);
 GUR_BENCH(BM_exact_modified_cedge)->Unit(benchmark::kMicrosecond);
 GUR_BENCH(BM_exact_carc_point)->Unit(benchmark::kMicrosecond);
 GUR_BENCH(BM_certify_case)->Unit(benchmark::kMillisecond);
+GUR_BENCH(BM_certify_case_exact_only)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

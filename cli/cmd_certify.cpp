@@ -67,6 +67,8 @@ struct CertifyOptions {
   std::int64_t one_case = -1;
   unsigned bits = 128;
   unsigned max_bits = 1024;
+  /// Cross-check with the exact path only (no filter tier).
+  bool exact_only = false;
   bool json = false;
   bool quiet = false;
   /// Seconds between progress lines when standard error is not a terminal
@@ -228,7 +230,7 @@ int run_merge(const CertifyOptions& o) {
 
 int run_replay(const CertifyOptions& o) {
   bool failed = false;
-  const cmp::CrossCheckOptions copt{o.bits, o.max_bits};
+  const cmp::CrossCheckOptions copt{o.bits, o.max_bits, false, o.exact_only};
   for (const std::string& path : o.replay) {
     std::string error;
     const std::string text = read_text(path, error);
@@ -306,7 +308,7 @@ int run_campaign(const CertifyOptions& o) {
   cmp::CampaignOptions c;
   c.cases = o.cases;
   c.seed = o.seed;
-  c.check = {o.bits, o.max_bits};
+  c.check = {o.bits, o.max_bits, false, o.exact_only};
   c.slices = o.slices;
   c.partitions = o.partitions;
   if (!parse_shard(o.shard, c.shard, c.shard_count)) {
@@ -469,6 +471,9 @@ Command add_certify(CLI::App& parent) {
                   "Highest precision tried before a comparison is called unresolved")
       ->check(count_within(kMinBits, kMaxBits))
       ->capture_default_str();
+  cmd->add_flag("--exact-only", o->exact_only,
+                "Decide every comparison on the exact path, without the filter tier "
+                "(docs/certification.md section 10)");
   cmd->add_flag("--quiet", o->quiet, "No progress or summary line on standard error");
   cmd->add_option("--progress-interval", o->progress_interval,
                   "Seconds between progress lines on standard error when it is not a terminal "

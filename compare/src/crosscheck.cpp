@@ -119,13 +119,30 @@ const char* cedge_name(fa::CStatus s) {
 const char* status_name(ex::Status s) { return ex::to_string(s); }
 
 // One attempt of the cross-check at a fixed precision.
+//
+// `feature_bits`: the precision of the sensed radii (ex::sensed_features,
+// ex::sensed_edge), whose upper ends become the features every other
+// reference call is made on; the exact path uses its working precision, the
+// filter tier the exact path's first precision, so that both hold the same
+// features. `filter`: the attempt is the filter tier's (cross_check below):
+// a check whose pass depends on the enclosures' width one-sidedly (the
+// soundness rows) then sets `indecisive` unless it passes whatever point of
+// the enclosure the exact value is.
 class Run {
  public:
-  Run(const Case& c, unsigned bits, bool explain) : c_(c), bits_(bits), explain_(explain) {
+  Run(const Case& c, unsigned bits, bool explain, unsigned feature_bits = 0, bool filter = false)
+      : c_(c),
+        bits_(bits),
+        feature_bits_(feature_bits == 0 ? bits : feature_bits),
+        explain_(explain),
+        filter_(filter) {
     out.bits = bits;
   }
 
   CaseResult out;
+  /// Filter tier: a soundness row passed on the enclosure but not on every
+  /// point of it (the exact path must decide the case).
+  bool indecisive = false;
 
   void go() {
     try {
@@ -138,7 +155,9 @@ class Run {
  private:
   const Case& c_;
   unsigned bits_;
+  unsigned feature_bits_;
   bool explain_;
+  bool filter_;
   int step_ = -1;
   /// The case's type-B contact is certified under its sensing tolerance
   /// against ex::sensed_features() (set by body()).
@@ -525,7 +544,7 @@ class Run {
       return false;
     }
     if (cs.created.estimator->sensed_radii().active) {
-      const fa::ContactFeatures g = ex::sensed_features(cs.f, c_.sensing, bits_);
+      const fa::ContactFeatures g = ex::sensed_features(cs.f, c_.sensing, feature_bits_);
       if (g.vertex.eps <= cs.created.estimator->sensed_radii().eps_v) {
         cs.f = g;
         sensed_certified_ = true;
@@ -813,7 +832,7 @@ class Run {
     if (!made) return;
     fa::ContactEstimator& est = *made;
     const fa::SensedRadii& sr = est.sensed_radii();
-    const ex::SensedEdge se = ex::sensed_edge(f, c_.sensing, bits_);
+    const ex::SensedEdge se = ex::sensed_edge(f, c_.sensing, feature_bits_);
     if (!sr.active || !se.active || se.eps_a > sr.eps_a || se.eps_b > sr.eps_b) {
       fail(Quantity::reference,
            strf("the exact grown radii (%.17g, %.17g) exceed the float's (%.17g, %.17g)", se.eps_a,
@@ -991,6 +1010,14 @@ class Run {
     }
     const fa::Membership fm = fa::contains(region, vw);
     const ex::RegionMembership xm = ex::region_contains(f, co, vw, bits_);
+    // The exact path passes when its enclosure of the margin reaches
+    // −allow_v; a wider enclosure reaches it more often. The filter tier's
+    // pass stands only when every point of its enclosure does (then so does
+    // the true margin, which the exact path's enclosure holds).
+    if (filter_ && fm != fa::Membership::outside && !(xm.margin.hi < -allow_v) &&
+        !(xm.margin.lo >= -allow_v)) {
+      indecisive = true;
+    }
     soundness(Quantity::sound_vertex, fm != fa::Membership::outside && !(xm.margin.hi < -allow_v),
               [&] {
                 return strf(
@@ -1009,9 +1036,15 @@ class Run {
     for (std::uint8_t i = 0; i < outer.n; ++i) {
       f_in = f_in || (outer.iv[i].lo - allow_b <= beta && beta <= outer.iv[i].hi + allow_b);
     }
+    bool x_sure = false;
     for (const ex::BetaInterval& iv : xr->intervals) {
       x_in = x_in || (iv.lo.lo - allow_b <= beta && beta <= iv.hi.hi + allow_b);
+      // Within the ends' other sides: within the exact path's possible
+      // extent too, whatever the true ends are (both enclosures hold them;
+      // the intervals are the same, R_β being decided at φ).
+      x_sure = x_sure || (iv.lo.hi - allow_b <= beta && beta <= iv.hi.lo + allow_b);
     }
+    if (filter_ && f_in && x_in && !x_sure) indecisive = true;
     soundness(Quantity::sound_beta, f_in && x_in, [&] {
       return strf("the actual beta %.17g is outside R_beta: float %s ", beta, f_in ? "in" : "out") +
              set(outer) + strf(", exact %s ", x_in ? "in" : "out") + set(*xr);
@@ -1135,6 +1168,7 @@ void Tally::merge(const Tally& o) {
   unresolved += o.unresolved;
   soundness_failures += o.soundness_failures;
   worst_ratio = std::max(worst_ratio, o.worst_ratio);
+  filtered += o.filtered;
 }
 
 bool CaseResult::failed() const noexcept {
@@ -1164,8 +1198,30 @@ CaseResult cross_check_at(const Case& c, unsigned bits, bool explain) {
   return std::move(run.out);
 }
 
+std::optional<CaseResult> filter_attempt(const Case& c, const CrossCheckOptions& opt) {
+  const unsigned bits = std::max(opt.bits, ex::kMinBits);
+  const unsigned fbits = std::max(opt.filter_bits, ex::kMinBits);
+  Run run(c, fbits, false, bits, true);
+  run.go();
+  CaseResult& r = run.out;
+  // Every comparison decided, and no failure of any kind: a violation, an
+  // undecided comparison, a reference or soundness failure goes to the
+  // exact path, so that what it reports (the failures' details included)
+  // is the exact path's.
+  if (run.indecisive || !r.failures.empty()) return std::nullopt;
+  for (const Tally& t : r.tally) {
+    if (t.violations > 0 || t.unresolved > 0 || t.soundness_failures > 0) return std::nullopt;
+  }
+  for (Tally& t : r.tally) t.filtered = t.checks;
+  r.filtered = true;
+  return std::move(r);
+}
+
 CaseResult cross_check(const Case& c, const CrossCheckOptions& opt) {
   unsigned bits = std::max(opt.bits, ex::kMinBits);
+  if (!opt.exact_only && !opt.explain && std::max(opt.filter_bits, ex::kMinBits) < bits) {
+    if (std::optional<CaseResult> r = filter_attempt(c, opt)) return std::move(*r);
+  }
   for (;;) {
     CaseResult r = cross_check_at(c, bits, opt.explain);
     bool undecided = false;

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -30,7 +31,12 @@ OJ tally_json(const Tally& t) {
             {"unresolved", t.unresolved},
             {"soundness_failures", t.soundness_failures},
             {"worst_ratio", number(t.worst_ratio)},
-            {"worst_case", t.worst_case}};
+            {"worst_case", t.worst_case},
+            // Which tier decided the checks (docs/certification.md §10); a
+            // report written before the tiers has neither and reads as all
+            // exact.
+            {"filter_tier", t.filtered},
+            {"exact_tier", t.checks - std::min(t.filtered, t.checks)}};
 }
 
 OJ generator_json(const GeneratorTally& g) {
@@ -324,6 +330,10 @@ std::optional<Report> report_from_json(std::string_view text, std::string& error
       x.soundness_failures = rd.count(*t, "soundness_failures", p);
       x.worst_ratio = rd.real(*t, "worst_ratio", p);
       x.worst_case = rd.count(*t, "worst_case", p);
+      if (t->is_object() && t->contains("filter_tier")) {
+        x.filtered = rd.count(*t, "filter_tier", p);
+        if (x.filtered > x.checks) rd.fail(p + ".filter_tier: more than checks");
+      }
     }
   }
   if (const J* g = rd.member(doc, "generators", ""); g != nullptr) {

@@ -256,6 +256,18 @@ if(TARGET gur_exact)
   gur_cli_test("certify --json has the slices object" EXIT 0
     STDOUT ".slices.: [{].*.slice_cases.: 6,.*.partition_cases.: 0,.*.result.: .ok.*.slice\\.pieces.: [{].*.families.*.timing.*.cpu_seconds_per_case"
     ARGS certify --cases 4 --slices 6 --partitions 0 --json --quiet --out ${certify_out})
+  # The filter tier (docs/certification.md §10): the checks it decided per
+  # quantity, in the text and the JSON report; none with --exact-only.
+  gur_cli_test("certify reports the checks the filter tier decided" EXIT 0
+    STDOUT "filter tier"
+    ARGS certify --cases 20 --slices 0 --partitions 0 --quiet --out ${certify_out})
+  gur_cli_test("certify --json counts the filter tier's checks" EXIT 0
+    STDOUT ".total.: [{][^}]*.filter_tier.: [1-9][0-9]*,[^}]*.exact_tier.: [0-9]+"
+    ARGS certify --cases 20 --slices 0 --partitions 0 --json --quiet --out ${certify_out})
+  gur_cli_test("certify --exact-only decides every check on the exact path" EXIT 0
+    STDOUT ".total.: [{][^}]*.filter_tier.: 0,"
+    ARGS certify --cases 20 --slices 0 --partitions 0 --exact-only --json --quiet
+         --out ${certify_out})
   foreach(k 0 1)
     gur_cli_test("certify shard ${k}/2 with slices writes its report" EXIT 0
       ARGS certify --cases 8 --slices 9 --partitions 0 --shard ${k}/2 --quiet

@@ -171,6 +171,10 @@ struct Tally {
   /// (0 when none), and the case it was met in (set by Report::add).
   double worst_ratio = 0.0;
   std::uint64_t worst_case = 0;
+  /// Checks decided by the filter tier (CrossCheckOptions::exact_only,
+  /// docs/certification.md §10); the other checks − filtered by the exact
+  /// path. Counted per check, whatever its outcome.
+  std::uint64_t filtered = 0;
 
   void add(const Check& c);
   void merge(const Tally& o);
@@ -190,8 +194,20 @@ struct CrossCheckOptions {
   unsigned bits = exact::kDefaultBits;
   unsigned max_bits = 1024;
   /// Also describe, per quantity, the check with the largest ratio
-  /// (CaseResult::worst; slower: for looking at one case).
+  /// (CaseResult::worst; slower: for looking at one case). Runs the exact
+  /// path only.
   bool explain = false;
+  /// The filter tier (docs/certification.md §10): the case is first
+  /// cross-checked with the reference at `filter_bits`, whose enclosures are
+  /// as rigorous as at any precision, only wider; that attempt is the
+  /// result when it decides every comparison (no undecided one, no
+  /// violation, no reference or soundness failure, every soundness pass
+  /// holding for every point of the enclosures). Otherwise the case goes on
+  /// to the exact path (from `bits`), as with `exact_only`. Verdicts
+  /// (outcomes) are the same either way; a filtered case's ratios are upper
+  /// bounds from the filter's wider enclosures (§10).
+  bool exact_only = false;
+  unsigned filter_bits = exact::kMinBits;
 };
 
 /// The cross-check of one case.
@@ -203,6 +219,9 @@ struct CaseResult {
   std::array<std::string, kQuantityCount> worst{};
   /// The precision the final attempt used.
   unsigned bits = 0;
+  /// Whether the filter tier decided the case (every tally's filtered ==
+  /// checks); false: the exact path did.
+  bool filtered = false;
   /// Observations compared, and those skipped after the states parted.
   std::uint32_t steps_compared = 0;
   std::uint32_t steps_skipped = 0;
@@ -220,5 +239,10 @@ CaseResult cross_check(const Case& c, const CrossCheckOptions& opt = {});
 
 /// One attempt at a fixed precision (undecided comparisons are left so).
 CaseResult cross_check_at(const Case& c, unsigned bits, bool explain = false);
+
+/// The filter tier's attempt at `filter_bits` with the sensed radii at
+/// `bits` (docs/certification.md §10): the result, marked filtered, when it
+/// decides the case under CrossCheckOptions' rule; nullopt otherwise.
+std::optional<CaseResult> filter_attempt(const Case& c, const CrossCheckOptions& opt = {});
 
 }  // namespace gur::compare
