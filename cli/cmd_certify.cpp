@@ -3,8 +3,8 @@
 // generated cases; a failed case is written as a `gur eval` query that
 // reproduces it.
 //
-//   gur certify --cases N --seed S [--slices N] [--partitions P] [--shard K/M] [--out DIR]
-//               [--json] [--report FILE]
+//   gur certify --cases N --seed S [--slices N] [--partitions P] [--shard K/M|auto|auto/M]
+//               [--jobs J] [--out DIR] [--json] [--report FILE]
 //   gur certify --seed S --case I [--out DIR]        one case, regenerated alone
 //   gur certify --replay FILE...                     gur eval estimate, slice or partition queries
 //   gur certify --merge FILE...                      the reports of the shards, as one
@@ -14,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -31,6 +32,7 @@
 #include "gur/compare/crosscheck.hpp"
 #include "gur/compare/generators.hpp"
 #include "gur/compare/report_json.hpp"
+#include "gur/compare/shard.hpp"
 #include "gur/compare/slice_check.hpp"
 #include "gur/io/format.hpp"
 #include "gur/io/query.hpp"
@@ -53,6 +55,8 @@ constexpr std::uint64_t kMaxCases = 1'000'000'000'000;
 constexpr std::uint64_t kMaxSliceCases = 1'000'000'000;
 constexpr unsigned kMinBits = 53;
 constexpr unsigned kMaxBits = 1u << 16;
+/// The most threads --jobs asks for.
+constexpr std::uint64_t kMaxJobs = 4096;
 
 struct CertifyOptions {
   std::uint64_t cases = 1000;
@@ -60,6 +64,8 @@ struct CertifyOptions {
   std::uint64_t slices = 48;
   std::uint64_t partitions = 2;
   std::string shard = "0/1";
+  /// Threads of the on-line cases (0: available_cores()).
+  unsigned jobs = 0;
   std::string out = "certify-failures";
   std::string report;
   std::vector<std::string> merge;
@@ -73,17 +79,6 @@ struct CertifyOptions {
   /// (0: none); on a terminal one line is redrawn four times a second.
   double progress_interval = 60.0;
 };
-
-// "K/M" with 0 ≤ K < M.
-bool parse_shard(const std::string& s, std::uint32_t& k, std::uint32_t& m) {
-  unsigned long kk = 0, mm = 0;
-  char tail = 0;
-  if (std::sscanf(s.c_str(), "%lu/%lu%c", &kk, &mm, &tail) != 2) return false;
-  if (mm == 0 || kk >= mm || mm > 1u << 20) return false;
-  k = static_cast<std::uint32_t>(kk);
-  m = static_cast<std::uint32_t>(mm);
-  return true;
-}
 
 std::string read_text(const std::string& path, std::string& error) {
   std::vector<gur::fast::Diagnostic> ds;
@@ -309,10 +304,16 @@ int run_campaign(const CertifyOptions& o) {
   c.check = {o.bits, o.max_bits};
   c.slices = o.slices;
   c.partitions = o.partitions;
-  if (!parse_shard(o.shard, c.shard, c.shard_count)) {
-    std::cerr << "gur certify: --shard expects K/M with 0 <= K < M (e.g. 0/2 and 1/2), got \""
-              << o.shard << "\"\n";
+  c.jobs = o.jobs > 0 ? o.jobs : available_cores();
+  cmp::Shard shard;
+  if (const auto e = cmp::resolve_shard(o.shard, cmp::process_environment(), shard)) {
+    std::cerr << "gur certify: --shard " << *e << '\n';
     return kExitBadInput;
+  }
+  c.shard = shard.k;
+  c.shard_count = shard.m;
+  if (!o.quiet && !shard.source.empty()) {
+    std::cerr << strf("certify: shard %u/%u (%s)\n", shard.k, shard.m, shard.source.c_str());
   }
   const bool tty = isatty(STDERR_FILENO) != 0 && !o.quiet;
   // Progress: on a terminal one line redrawn every 250 ms; elsewhere (a log
@@ -386,9 +387,10 @@ int run_campaign(const CertifyOptions& o) {
   if (tty) std::cerr << '\n';
   if (!o.quiet) {
     std::cerr << strf(
-        "certify: %llu cases in %.1f s (%.1f CPU s), %llu slice and partition cases in %.1f s "
-        "(%.1f CPU s), %s\n",
+        "certify: %llu cases in %.1f s (%.1f CPU s, %u threads), %llu slice and partition cases "
+        "in %.1f s (%.1f CPU s), %s\n",
         static_cast<unsigned long long>(r.cases_run), r.wall_seconds, r.cpu_seconds,
+        static_cast<unsigned>(std::min<std::uint64_t>(c.jobs, std::max<std::uint64_t>(mine, 1))),
         static_cast<unsigned long long>(r.slices.slice_cases_run) + r.slices.partition_cases_run,
         r.slices.wall_seconds, r.slices.cpu_seconds,
         r.failed_any() ? "FAILED" : "no violation, no soundness failure");
@@ -450,8 +452,16 @@ Command add_certify(CLI::App& parent) {
       ->capture_default_str();
   cmd->add_option("--shard", o->shard,
                   "Run only the cases (and the slice and partition cases) with index = K (mod M), "
-                  "K in [0, M); the reports of all M shards merge with --merge")
+                  "K in [0, M); the reports of all M shards merge with --merge. auto: K and M "
+                  "of a Slurm array task (SLURM_ARRAY_TASK_ID and _COUNT or _MIN/_MAX); auto/M: "
+                  "K of a Kubernetes Indexed Job (JOB_COMPLETION_INDEX), M its completions "
+                  "(docs/certification.md)")
       ->capture_default_str();
+  cmd->add_option("--jobs,-j", o->jobs,
+                  "Threads the on-line cases run on (default: every core of the affinity mask); "
+                  "the report is the same for every value. The slice and partition cases run on "
+                  "one thread")
+      ->check(count_within(1, kMaxJobs));
   cmd->add_option("--out", o->out, "Directory for the reproducers of failed cases")
       ->capture_default_str();
   cmd->add_option("--report", o->report, "Also write the report as JSON to this file");
@@ -483,11 +493,11 @@ Command add_certify(CLI::App& parent) {
     for (const char* other : others) m->excludes(cmd->get_option(other));
   };
   excludes("--merge", {"--cases", "--slices", "--partitions", "--shard", "--progress-interval",
-                       "--case", "--replay", "--seed", "--out", "--bits", "--max-bits"});
+                       "--case", "--replay", "--seed", "--out", "--bits", "--max-bits", "--jobs"});
   excludes("--replay", {"--cases", "--slices", "--partitions", "--shard", "--progress-interval",
-                        "--case", "--seed", "--out", "--report", "--json"});
+                        "--case", "--seed", "--out", "--report", "--json", "--jobs"});
   excludes("--case", {"--cases", "--slices", "--partitions", "--shard", "--progress-interval",
-                      "--report", "--json"});
+                      "--report", "--json", "--jobs"});
   return {cmd, [o] { return run_certify(*o); }};
 }
 

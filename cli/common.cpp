@@ -1,7 +1,10 @@
 #include "common.hpp"
 
+#include <sched.h>
+
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -9,6 +12,7 @@
 #include <iostream>
 #include <iterator>
 #include <sstream>
+#include <thread>
 
 #include "gur/io/task_io.hpp"
 
@@ -96,6 +100,18 @@ std::optional<LoadedTask> load_task(const std::string& path, std::ostream& err, 
 
 void add_json_flag(CLI::App& cmd, bool& json) {
   cmd.add_flag("--json", json, "Write the result as JSON on standard output");
+}
+
+unsigned available_cores() noexcept {
+  // A mask of up to 1024 CPUs (glibc's cpu_set_t); on a larger machine
+  // sched_getaffinity fails with EINVAL and the count of all cores is used.
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) {
+    const int n = CPU_COUNT(&set);
+    if (n > 0) return static_cast<unsigned>(n);
+  }
+  return std::max(1u, std::thread::hardware_concurrency());
 }
 
 }  // namespace gur::cli

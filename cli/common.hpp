@@ -66,4 +66,9 @@ OJson diagnostics_json(std::span<const gur::fast::Diagnostic> ds);
 /// Adds the common --json flag to a subcommand.
 void add_json_flag(CLI::App& cmd, bool& json);
 
+/// The cores this process may run on: those of its CPU affinity mask
+/// (taskset, a batch system's allocation, a container's cpuset), else
+/// std::thread::hardware_concurrency(); at least 1. The default of --jobs.
+unsigned available_cores() noexcept;
+
 }  // namespace gur::cli

@@ -6,7 +6,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <ctime>
+#include <exception>
+#include <mutex>
+#include <system_error>
+#include <thread>
 
 #include "gur/io/format.hpp"
 
@@ -340,6 +345,83 @@ double cpu_with_children() noexcept {
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
+// The shard's on-line cases over opt.jobs threads, added to r in index
+// order. Every thread (the caller's too) claims the next position p of the
+// shard (case shard + p·M), generates and cross-checks it, and leaves the
+// result in slot p mod W of a window of W slots. Whoever fills the slot at
+// the commit position adds it and every finished case after it to r, in
+// order, with `timing` and the observer: r and the observer's calls are
+// those of one thread. A thread W positions ahead of the commit waits, so
+// that memory stays W results however slow one case is. Everything the
+// threads share is behind `m`; a case is a function of (seed, index)
+// (generate) and cross_check keeps no state between calls (its MPFR
+// flags, exponent range and constant caches are thread-local: Debian's
+// MPFR is built with TLS; CGAL's CORE pools too, CGAL_HAS_THREADS).
+template <class Timing>
+void run_online_cases(const CampaignOptions& opt, Report& r, const CaseObserver& observer,
+                      const Timing& timing) {
+  const std::uint64_t n = in_shard(opt.cases, opt.shard, r.shard_count);
+  const std::uint64_t jobs =
+      std::min<std::uint64_t>(std::max(1u, opt.jobs), std::max<std::uint64_t>(n, 1));
+  const std::uint64_t window = 64 * jobs;
+  struct Done {
+    Case c;
+    CaseResult res;
+  };
+  std::vector<std::optional<Done>> slots(
+      static_cast<std::size_t>(std::min(window, std::max<std::uint64_t>(n, 1))));
+  std::mutex m;
+  std::condition_variable room;
+  std::uint64_t next = 0, committed = 0;
+  std::exception_ptr error;
+  const auto worker = [&] {
+    std::unique_lock<std::mutex> lock(m);
+    for (;;) {
+      room.wait(lock, [&] { return error || next >= n || next < committed + slots.size(); });
+      if (error || next >= n) return;
+      const std::uint64_t p = next++;
+      lock.unlock();
+      try {
+        const std::uint64_t index = opt.shard + p * r.shard_count;
+        Case c = generate(opt.seed, index);
+        CaseResult res = cross_check(c, opt.check);
+        lock.lock();
+        slots[p % slots.size()].emplace(Done{std::move(c), std::move(res)});
+        bool moved = false;
+        while (!error && committed < n && slots[committed % slots.size()]) {
+          std::optional<Done>& d = slots[committed % slots.size()];
+          r.add(d->c, d->res);
+          timing();
+          if (observer) observer(d->c, d->res, r);
+          d.reset();
+          ++committed;
+          moved = true;
+        }
+        if (moved) room.notify_all();
+      } catch (...) {
+        if (!lock.owns_lock()) lock.lock();
+        if (!error) error = std::current_exception();
+        room.notify_all();
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(jobs - 1));
+  for (std::uint64_t j = 1; j < jobs; ++j) {
+    // Fewer threads than asked for (none could be started) give the same
+    // report, later.
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
 }  // namespace
 
 Report run_campaign(const CampaignOptions& opt, const CaseObserver& observer,
@@ -351,14 +433,10 @@ Report run_campaign(const CampaignOptions& opt, const CaseObserver& observer,
   r.shards = {opt.shard};
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = process_cpu_seconds();
-  for (std::uint64_t i = opt.shard; i < opt.cases; i += r.shard_count) {
-    const Case c = generate(opt.seed, i);
-    const CaseResult res = cross_check(c, opt.check);
-    r.add(c, res);
+  run_online_cases(opt, r, observer, [&] {
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.cpu_seconds = process_cpu_seconds() - c0;
-    if (observer) observer(c, res, r);
-  }
+  });
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.cpu_seconds = process_cpu_seconds() - c0;
   r.max_wall_seconds = r.wall_seconds;

@@ -268,6 +268,59 @@ if(TARGET gur_exact)
     ARGS certify --merge ${certify_out}-shard0.json ${certify_out}-shard1.json)
   set_tests_properties("gur_cli: certify --merge adds up the slice cases of the shards"
     PROPERTIES FIXTURES_REQUIRED certify_slice_shards)
+  # --jobs: the on-line cases over threads, the same report (docs/certification.md §8).
+  add_test(NAME "gur_cli: certify --jobs 1, 2 and 3 give the same report, text, reproducers and exit code"
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/same_report.py
+                   --jobs $<TARGET_FILE:gur> ${CMAKE_CURRENT_BINARY_DIR}/certify-jobs 1,2,3 --
+                   --cases 150 --seed 5 --slices 3 --partitions 0 --quiet)
+  set_tests_properties("gur_cli: certify --jobs 1, 2 and 3 give the same report, text, reproducers and exit code"
+                       PROPERTIES LABELS cli)
+  foreach(bad 0 -1 abc 1.5 4097)
+    gur_cli_test("certify refuses --jobs ${bad} naming the option" EXIT 2
+      STDERR "--jobs.*${bad}|${bad}.*--jobs"
+      ARGS certify --cases 4 --jobs ${bad} --out ${certify_out})
+  endforeach()
+  gur_cli_test("certify refuses -j 0 naming the option" EXIT 2 STDERR "--jobs"
+    ARGS certify --cases 4 -j 0 --out ${certify_out})
+  gur_cli_test("certify --merge refuses --jobs" EXIT 2 STDERR "--jobs"
+    ARGS certify --merge ${certify_out}-shard0.json --jobs 2)
+  gur_cli_test("certify -j 2 names its threads in the summary line" EXIT 0
+    STDERR "certify: 6 cases in [0-9.]+ s .[0-9.]+ CPU s, 2 threads."
+    ARGS certify --cases 6 --slices 0 --partitions 0 -j 2 --out ${certify_out})
+  # --shard auto, in a fake batch environment (the test's own environment,
+  # whatever runs ctest, is cleared of both systems' variables first).
+  set(no_batch_env SLURM_JOB_ID=unset: SLURM_ARRAY_TASK_ID=unset: SLURM_ARRAY_TASK_COUNT=unset:
+                   SLURM_ARRAY_TASK_MIN=unset: SLURM_ARRAY_TASK_MAX=unset:
+                   SLURM_ARRAY_TASK_STEP=unset: JOB_COMPLETION_INDEX=unset:)
+  gur_cli_test("certify --shard auto without a batch system says so" EXIT 2
+    STDERR "--shard auto: neither a Slurm array job .SLURM_ARRAY_TASK_ID. nor a Kubernetes Indexed Job .JOB_COMPLETION_INDEX."
+    ARGS certify --cases 8 --shard auto --out ${certify_out})
+  gur_cli_test("certify --shard auto takes K/M from a Slurm array task" EXIT 0
+    STDOUT "seed 1, 8 cases, shards 1 of 2, 4 run"
+    STDERR "certify: shard 1/2 .SLURM_ARRAY_TASK_ID=2 of 1-2."
+    ARGS certify --cases 8 --slices 0 --partitions 0 --shard auto --out ${certify_out})
+  gur_cli_test("certify --shard auto refuses an array that is not one range" EXIT 2
+    STDERR "--shard auto: SLURM_ARRAY_TASK_COUNT=3, but SLURM_ARRAY_TASK_MIN=1 and SLURM_ARRAY_TASK_MAX=2 span 2 tasks"
+    ARGS certify --cases 8 --shard auto --out ${certify_out})
+  gur_cli_test("certify --shard auto/3 takes K from a Kubernetes Indexed Job" EXIT 0
+    STDOUT "seed 1, 8 cases, shards 2 of 3, 2 run"
+    STDERR "certify: shard 2/3 .JOB_COMPLETION_INDEX=2 of 3."
+    ARGS certify --cases 8 --slices 0 --partitions 0 --shard auto/3 --out ${certify_out})
+  gur_cli_test("certify --shard auto needs the count of a Kubernetes Indexed Job" EXIT 2
+    STDERR "JOB_COMPLETION_INDEX=2 .a Kubernetes Indexed Job. gives the index but not the number of shards: use --shard auto/M"
+    ARGS certify --cases 8 --shard auto --out ${certify_out})
+  set_tests_properties("gur_cli: certify --shard auto without a batch system says so"
+    PROPERTIES ENVIRONMENT_MODIFICATION "${no_batch_env}")
+  set_tests_properties("gur_cli: certify --shard auto takes K/M from a Slurm array task"
+    PROPERTIES ENVIRONMENT_MODIFICATION
+      "${no_batch_env};SLURM_ARRAY_TASK_ID=set:2;SLURM_ARRAY_TASK_COUNT=set:2;SLURM_ARRAY_TASK_MIN=set:1;SLURM_ARRAY_TASK_MAX=set:2")
+  set_tests_properties("gur_cli: certify --shard auto refuses an array that is not one range"
+    PROPERTIES ENVIRONMENT_MODIFICATION
+      "${no_batch_env};SLURM_ARRAY_TASK_ID=set:2;SLURM_ARRAY_TASK_COUNT=set:3;SLURM_ARRAY_TASK_MIN=set:1;SLURM_ARRAY_TASK_MAX=set:2")
+  set_tests_properties("gur_cli: certify --shard auto/3 takes K from a Kubernetes Indexed Job"
+    PROPERTIES ENVIRONMENT_MODIFICATION "${no_batch_env};JOB_COMPLETION_INDEX=set:2")
+  set_tests_properties("gur_cli: certify --shard auto needs the count of a Kubernetes Indexed Job"
+    PROPERTIES ENVIRONMENT_MODIFICATION "${no_batch_env};JOB_COMPLETION_INDEX=set:2")
   gur_cli_test("certify --replay checks a slice query again, Minkowski sums included" EXIT 0
     STDOUT "slice-query\\.json: slice at t = 23999/959760: .* 0 violations: ok"
     ARGS certify --replay ${data}/slice-query.json)

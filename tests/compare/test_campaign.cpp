@@ -5,7 +5,9 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "compare_test_util.hpp"
 #include "gur/compare/campaign.hpp"
@@ -33,6 +35,7 @@ constexpr bool kAsan = false;
 // The deterministic content of a report: everything but the timing.
 std::string content(cmp::Report r) {
   r.wall_seconds = r.cpu_seconds = r.max_wall_seconds = 0.0;
+  r.slices.wall_seconds = r.slices.cpu_seconds = r.slices.max_wall_seconds = 0.0;
   return cmp::report_to_json(r, -1);
 }
 
@@ -100,6 +103,67 @@ TEST_CASE("campaign: shards merge into the report of one run", "[campaign]") {
   o.shard_count = 1;
   o.shard = 0;
   CHECK(content(cmp::run_campaign(o)) == content(whole));
+}
+
+TEST_CASE("campaign: the report and the observer's calls do not depend on the threads",
+          "[campaign]") {
+  // 200 cases: more than the window of 64 per thread on 2 threads, so that
+  // a thread ahead of the commit waits. Two slice cases run after them.
+  cmp::CampaignOptions o;
+  o.cases = 200;
+  o.seed = 11;
+  o.slices = 2;
+  o.partitions = 0;
+  const auto run = [&](unsigned jobs, std::vector<std::uint64_t>& order) {
+    o.jobs = jobs;
+    order.clear();
+    // The observer runs on any of the threads: it records, the test checks
+    // afterwards (Catch2's assertions are not thread-safe).
+    bool in_step = true;
+    cmp::Report r = cmp::run_campaign(
+        o, [&](const cmp::Case& c, const cmp::CaseResult&, const cmp::Report& rep) {
+          order.push_back(c.index);
+          // The report the observer sees holds exactly the cases called so far.
+          in_step = in_step && rep.cases_run == order.size();
+        });
+    CHECK(in_step);
+    return r;
+  };
+  std::vector<std::uint64_t> order1, order;
+  const cmp::Report one = run(1, order1);
+  CHECK(one.cases_run == 200);
+  for (std::size_t i = 0; i < order1.size(); ++i) CHECK(order1[i] == i);
+  for (const unsigned jobs : {2u, 3u}) {
+    INFO(jobs << " threads");
+    const cmp::Report r = run(jobs, order);
+    CHECK(content(r) == content(one));
+    CHECK(order == order1);
+  }
+  // A shard on more threads than it has cases.
+  o.shard_count = 3;
+  o.shard = 2;
+  o.cases = 5;
+  const cmp::Report s1 = run(1, order1);
+  const cmp::Report s4 = run(4, order);
+  CHECK(content(s4) == content(s1));
+  CHECK(order == std::vector<std::uint64_t>{2});
+}
+
+TEST_CASE("campaign: an observer's exception stops every thread and reaches the caller",
+          "[campaign]") {
+  cmp::CampaignOptions o;
+  o.cases = 100;
+  o.seed = 4;
+  o.jobs = 3;
+  std::vector<std::uint64_t> seen;
+  const auto observer = [&](const cmp::Case& c, const cmp::CaseResult&, const cmp::Report&) {
+    seen.push_back(c.index);
+    if (c.index == 10) throw std::runtime_error("observer stops at case 10");
+  };
+  CHECK_THROWS_WITH(cmp::run_campaign(o, observer), "observer stops at case 10");
+  // The calls before it, in order, and none after it.
+  REQUIRE(seen.size() == 11);
+  for (std::size_t i = 0; i < seen.size(); ++i) CHECK(seen[i] == i);
 }
 
 TEST_CASE("campaign: merge refuses reports that do not belong together", "[campaign]") {

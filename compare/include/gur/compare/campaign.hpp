@@ -168,18 +168,30 @@ struct CampaignOptions {
   /// cases; this shard's are those with index ≡ shard (mod shard_count).
   std::uint64_t slices = 0;
   std::uint64_t partitions = 0;
+  /// Threads the shard's on-line cases are spread over (0 counts as 1). The
+  /// report, and the order of the observer's calls, do not depend on it:
+  /// results are added in index order (run_campaign). The slice and
+  /// partition cases run on the calling thread, after the on-line ones:
+  /// their Minkowski checks fork, and a child forked beside other threads'
+  /// children would hold their pipes open (exact/src/slice_minkowski.cpp).
+  unsigned jobs = 1;
 };
 
-/// Called after every case (the CLI draws its progress and writes the
-/// reproducer of each failed case from it).
+/// Called after every case, in index order and one call at a time whatever
+/// CampaignOptions::jobs is (the CLI draws its progress and writes the
+/// reproducer of each failed case from it). With jobs > 1 it runs on any
+/// of the campaign's threads, while the other threads wait to add their
+/// results: it must not take long.
 using CaseObserver = std::function<void(const Case&, const CaseResult&, const Report&)>;
 
 /// Called after every slice or partition case.
 using SliceCaseObserver =
     std::function<void(const SliceCampaignCase&, const SliceReport&, const Report&)>;
 
-/// Runs the campaign's shard: its on-line cases, then its slice and
-/// partition cases. Precondition: shard < shard_count.
+/// Runs the campaign's shard: its on-line cases (over opt.jobs threads),
+/// then its slice and partition cases. Precondition: shard < shard_count.
+/// An exception of a case or of an observer stops the campaign and is
+/// rethrown here once every thread has stopped.
 Report run_campaign(const CampaignOptions& opt, const CaseObserver& observer = {},
                     const SliceCaseObserver& slice_observer = {});
 
