@@ -386,11 +386,14 @@ int run_campaign(const CertifyOptions& o) {
   const cmp::Report r = cmp::run_campaign(c, observer, slice_observer);
   if (tty) std::cerr << '\n';
   if (!o.quiet) {
+    // The threads that ran (run_campaign starts no more than the cases).
+    const auto threads =
+        static_cast<unsigned>(std::min<std::uint64_t>(c.jobs, std::max<std::uint64_t>(mine, 1)));
     std::cerr << strf(
-        "certify: %llu cases in %.1f s (%.1f CPU s, %u threads), %llu slice and partition cases "
+        "certify: %llu cases in %.1f s (%.1f CPU s, %u thread%s), %llu slice and partition cases "
         "in %.1f s (%.1f CPU s), %s\n",
-        static_cast<unsigned long long>(r.cases_run), r.wall_seconds, r.cpu_seconds,
-        static_cast<unsigned>(std::min<std::uint64_t>(c.jobs, std::max<std::uint64_t>(mine, 1))),
+        static_cast<unsigned long long>(r.cases_run), r.wall_seconds, r.cpu_seconds, threads,
+        threads == 1 ? "" : "s",
         static_cast<unsigned long long>(r.slices.slice_cases_run) + r.slices.partition_cases_run,
         r.slices.wall_seconds, r.slices.cpu_seconds,
         r.failed_any() ? "FAILED" : "no violation, no soundness failure");
