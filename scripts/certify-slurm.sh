@@ -2,7 +2,7 @@
 # Submits a gur certify campaign to Slurm: an array job of M shards, each
 # `gur certify --shard auto` writing its JSON report, and a merge job that
 # depends on it (--dependency=afterok) and writes the report of the whole
-# campaign. docs/certification.md §8.
+# campaign. docs/certification.md §7.4.
 set -euo pipefail
 
 usage() {

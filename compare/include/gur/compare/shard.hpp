@@ -1,6 +1,6 @@
 // Which shard K/M of a campaign this process runs (`gur certify --shard`):
 // given as "K/M", or "auto" / "auto/M", taken from the batch system's
-// environment. docs/certification.md §8.
+// environment. docs/certification.md §7.4.
 //
 //   Slurm array job   K = (SLURM_ARRAY_TASK_ID − MIN) / STEP and
 //                     M = (MAX − MIN) / STEP + 1 from SLURM_ARRAY_TASK_MIN,
