@@ -335,9 +335,8 @@ std::vector<RunResult> run_all(const ExecuteOptions& o, const Setup& s) {
       }
     }
   };
-  const std::size_t jobs = std::max<std::size_t>(
-      1, std::min<std::size_t>(
-             n, o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency())));
+  const std::size_t jobs =
+      std::max<std::size_t>(1, std::min<std::size_t>(n, o.jobs > 0 ? o.jobs : available_cores()));
   std::vector<std::thread> pool;
   for (std::size_t j = 1; j < jobs; ++j) pool.emplace_back(worker);
   worker();
@@ -510,7 +509,8 @@ Command add_execute(CLI::App& parent) {
       "--reading", o->reading,
       "The reading error's bound DELTA_P,DELTA_PHI the readings are drawn within (default 1e-3 "
       "and 5e-6 rad at the default task's size)");
-  cmd->add_option("--jobs,-j", o->jobs, "Runs executed in parallel (default: one per core)")
+  cmd->add_option("--jobs,-j", o->jobs,
+                  "Runs executed in parallel (default: one per core of the affinity mask)")
       ->check(count_within(1, 1024));
   cmd->add_option(
       "--svg", o->svg_dir,
