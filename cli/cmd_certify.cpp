@@ -386,9 +386,7 @@ int run_campaign(const CertifyOptions& o) {
   const cmp::Report r = cmp::run_campaign(c, observer, slice_observer);
   if (tty) std::cerr << '\n';
   if (!o.quiet) {
-    // The threads that ran (run_campaign starts no more than the cases).
-    const auto threads =
-        static_cast<unsigned>(std::min<std::uint64_t>(c.jobs, std::max<std::uint64_t>(mine, 1)));
+    const unsigned threads = cmp::campaign_threads(c);
     std::cerr << strf(
         "certify: %llu cases in %.1f s (%.1f CPU s, %u thread%s), %llu slice and partition cases "
         "in %.1f s (%.1f CPU s), %s\n",

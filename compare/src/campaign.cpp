@@ -1,6 +1,7 @@
 // Certification campaigns and their reports (campaign.hpp).
 #include "gur/compare/campaign.hpp"
 
+#include <mpfr.h>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -345,7 +346,20 @@ double cpu_with_children() noexcept {
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-// The shard's on-line cases over opt.jobs threads, added to r in index
+}  // namespace
+
+unsigned campaign_threads(const CampaignOptions& opt) noexcept {
+  // Without thread-local state MPFR's flags and caches would be shared.
+  if (mpfr_buildopt_tls_p() == 0) return 1;
+  const std::uint64_t n =
+      in_shard(opt.cases, opt.shard, std::max<std::uint32_t>(1, opt.shard_count));
+  return static_cast<unsigned>(
+      std::min<std::uint64_t>(std::max(1u, opt.jobs), std::max<std::uint64_t>(n, 1)));
+}
+
+namespace {
+
+// The shard's on-line cases over campaign_threads(opt) threads, added to r in index
 // order. Every thread (the caller's too) claims the next position p of the
 // shard (case shard + p·M), generates and cross-checks it, and leaves the
 // result in slot p mod W of a window of W slots. Whoever fills the slot at
@@ -361,8 +375,7 @@ template <class Timing>
 void run_online_cases(const CampaignOptions& opt, Report& r, const CaseObserver& observer,
                       const Timing& timing) {
   const std::uint64_t n = in_shard(opt.cases, opt.shard, r.shard_count);
-  const std::uint64_t jobs =
-      std::min<std::uint64_t>(std::max(1u, opt.jobs), std::max<std::uint64_t>(n, 1));
+  const std::uint64_t jobs = campaign_threads(opt);
   const std::uint64_t window = 64 * jobs;
   struct Done {
     Case c;

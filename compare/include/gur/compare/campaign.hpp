@@ -195,6 +195,11 @@ using SliceCaseObserver =
 Report run_campaign(const CampaignOptions& opt, const CaseObserver& observer = {},
                     const SliceCaseObserver& slice_observer = {});
 
+/// The threads run_campaign runs the on-line cases on: opt.jobs (at least
+/// 1), at most the shard's cases, and 1 when MPFR is not built thread-safe
+/// (mpfr_buildopt_tls_p()).
+unsigned campaign_threads(const CampaignOptions& opt) noexcept;
+
 /// The report as a readable table (the `gur certify` text output).
 std::string format_report(const Report& r);
 
