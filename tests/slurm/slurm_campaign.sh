@@ -48,6 +48,10 @@ cleanup() {
   exit "$status"
 }
 trap cleanup EXIT
+# A signal (CTest's timeout) exits through the EXIT trap too.
+trap 'exit 143' TERM
+trap 'exit 130' INT
+trap 'exit 129' HUP
 
 host=$(hostname -s)
 # Two free TCP ports (the kernel's choice, released just before use).
