@@ -15,18 +15,42 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${GUR_DEFAULT_PL
 file(READ "${GUR_DEFAULT_PLAN_JSON}" GUR_DEFAULT_PLAN_TEXT)
 configure_file(default_plan_json.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/default_plan_json.cpp" @ONLY)
 
+# gur_report: what the commands write that the Python module (python/)
+# writes too — the JSON of validate, describe and execute, the float slice's
+# view, JSON and SVG, the float partition's JSON, the embedded default task
+# and plan — so that both produce it from the same code. No CLI11, no
+# exact reference (slice_view_exact.cpp is gur_cli's).
+set(GUR_REPORT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/task_report.cpp
+                       ${CMAKE_CURRENT_SOURCE_DIR}/slice_view.cpp
+                       ${CMAKE_CURRENT_SOURCE_DIR}/slice_svg.cpp)
+if(TARGET gur_sim)
+  list(APPEND GUR_REPORT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/execute_run.cpp)
+endif()
+add_library(gur_report STATIC ${GUR_REPORT_SOURCES}
+                              "${CMAKE_CURRENT_BINARY_DIR}/default_task_json.cpp"
+                              "${CMAKE_CURRENT_BINARY_DIR}/default_plan_json.cpp")
+target_include_directories(gur_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gur_report PUBLIC gur::io gur::motion gur::fast)
+if(TARGET gur_sim)
+  target_link_libraries(gur_report PUBLIC gur::sim)
+endif()
+gur_target_defaults(gur_report)
+
 file(GLOB GUR_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM GUR_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-# gur execute needs the MuJoCo world.
+list(REMOVE_ITEM GUR_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${GUR_REPORT_SOURCES}
+     ${CMAKE_CURRENT_SOURCE_DIR}/execute_run.cpp)
+# gur execute needs the MuJoCo world; the exact slice's view, the exact reference.
 if(NOT TARGET gur_sim)
   list(REMOVE_ITEM GUR_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_execute.cpp)
 endif()
+if(NOT TARGET gur_compare)
+  list(REMOVE_ITEM GUR_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/slice_view_exact.cpp)
+endif()
 # Every command as a library (the program is cli/app.cpp's run_program), so
 # that the CLI fuzzer (tests/fuzz/fuzz_cli.cpp) drives the same parser.
-add_library(gur_cli STATIC ${GUR_CLI_SOURCES} "${CMAKE_CURRENT_BINARY_DIR}/default_task_json.cpp"
-                            "${CMAKE_CURRENT_BINARY_DIR}/default_plan_json.cpp")
+add_library(gur_cli STATIC ${GUR_CLI_SOURCES})
 target_include_directories(gur_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gur_cli PUBLIC gur::io gur::motion gur::fast CLI11::CLI11)
+target_link_libraries(gur_cli PUBLIC gur_report gur::io gur::motion gur::fast CLI11::CLI11)
 if(TARGET gur_compare)
   target_link_libraries(gur_cli PUBLIC gur::compare gur::exact)
   target_compile_definitions(gur_cli PUBLIC GUR_HAVE_EXACT=1)

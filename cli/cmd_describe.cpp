@@ -11,6 +11,7 @@
 #include "gur/fast/task.hpp"
 #include "gur/io/format.hpp"
 #include "gur/io/json.hpp"
+#include "task_report.hpp"
 
 namespace gur::cli {
 
@@ -24,41 +25,11 @@ using gur::fast::EdgeFeature;
 using gur::fast::Polygon;
 using gur::fast::Task;
 using gur::fast::VertexFeature;
-using Json = OJson;
 
 struct DescribeOptions {
   std::string file;
   bool json = false;
 };
-
-Json polygon_json(const Polygon& p) {
-  Json vs = Json::array();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const VertexFeature v = gur::fast::vertex_feature(p, i);
-    vs.push_back({{"index", v.index},
-                  {"position", {v.p.x, v.p.y}},
-                  {"eps", v.eps},
-                  {"eps_t", v.eps_t},
-                  {"h", v.h},
-                  {"gamma", v.gamma}});
-  }
-  Json es = Json::array();
-  for (std::size_t j = 0; j < p.size(); ++j) {
-    const EdgeFeature e = gur::fast::edge_feature(p, j);
-    es.push_back({{"index", e.index},
-                  {"from", e.index},
-                  {"to", (e.index + 1) % p.size()},
-                  {"length", e.length},
-                  {"direction", {e.direction.x, e.direction.y}},
-                  {"normal", {e.normal.x, e.normal.y}},
-                  {"psi", e.psi},
-                  {"d", e.d},
-                  {"eps", e.eps},
-                  {"eps_t", e.eps_t},
-                  {"orientation_bounded", e.orientation_bounded}});
-  }
-  return {{"vertices", vs}, {"edges", es}};
-}
 
 std::string contact_text(const Contact& c) {
   if (c.type == ContactType::B) {
@@ -91,19 +62,7 @@ int run_describe(const DescribeOptions& o) {
   const std::vector<Contact> contacts = gur::fast::enumerate_contacts(t);
 
   if (o.json) {
-    Json statics = Json::array();
-    for (const Polygon& b : t.statics) statics.push_back(polygon_json(b));
-    Json cs = Json::array();
-    for (const Contact& c : contacts) {
-      // The label first, then the contact as the task format writes it.
-      Json cj = {{"label", gur::fast::label(c)}};
-      const gur::io::Json as_written = gur::io::contact_to_json(c);
-      for (auto it = as_written.begin(); it != as_written.end(); ++it) cj[it.key()] = *it;
-      cs.push_back(std::move(cj));
-    }
-    const Json out = {{"source", loaded->source},         {"name", t.name},    {"units", t.units},
-                      {"moving", polygon_json(t.moving)}, {"static", statics}, {"contacts", cs}};
-    std::cout << out.dump(2) << '\n';
+    std::cout << describe_json(t, loaded->source).dump(2) << '\n';
     return kExitOk;
   }
 

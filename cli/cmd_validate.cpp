@@ -8,6 +8,7 @@
 #include "common.hpp"
 #include "gur/fast/task.hpp"
 #include "gur/io/task_io.hpp"
+#include "task_report.hpp"
 
 namespace gur::cli {
 
@@ -33,23 +34,10 @@ int run_validate(const ValidateOptions& o) {
   } else {
     parsed = gur::io::read_task_file(o.file);
   }
-  const bool errors = !parsed.ok();
-  const bool warnings = !parsed.diagnostics.empty() && !errors;
-  const bool valid = !errors && !(o.strict && warnings);
+  const bool valid = task_valid(parsed, o.strict);
 
   if (o.json) {
-    OJson out = {
-        {"file", source}, {"valid", valid}, {"diagnostics", diagnostics_json(parsed.diagnostics)}};
-    if (parsed.ok()) {
-      const gur::fast::Task& t = *parsed.task;
-      std::size_t vertices = t.moving.size();
-      for (const auto& b : t.statics) vertices += b.size();
-      out["summary"] = {{"name", t.name},
-                        {"vertices", vertices},
-                        {"static_objects", t.statics.size()},
-                        {"basic_contacts", gur::fast::enumerate_contacts(t).size()}};
-    }
-    std::cout << out.dump(2) << '\n';
+    std::cout << validate_json(parsed, source, o.strict).dump(2) << '\n';
   } else {
     print_diagnostics(valid ? std::cout : std::cerr, source, parsed.diagnostics);
     if (parsed.ok()) {

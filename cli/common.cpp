@@ -58,17 +58,6 @@ void print_diagnostics(std::ostream& os, std::string_view source, std::span<cons
   for (const Diagnostic& d : ds) os << source << ": " << gur::fast::to_string(d) << '\n';
 }
 
-OJson diagnostics_json(std::span<const Diagnostic> ds) {
-  OJson arr = OJson::array();
-  for (const Diagnostic& d : ds) {
-    arr.push_back({{"severity", d.severity == Severity::error ? "error" : "warning"},
-                   {"path", d.path},
-                   {"code", d.code},
-                   {"message", d.message}});
-  }
-  return arr;
-}
-
 std::optional<LoadedTask> load_task(const std::string& path, std::ostream& err, bool strict) {
   gur::io::TaskParse parsed;
   std::string source;

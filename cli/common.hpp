@@ -60,9 +60,6 @@ std::optional<LoadedTask> load_task(const std::string& path, std::ostream& err,
 void print_diagnostics(std::ostream& os, std::string_view source,
                        std::span<const gur::fast::Diagnostic> ds);
 
-/// The diagnostics as a JSON array of {"severity", "path", "code", "message"}.
-OJson diagnostics_json(std::span<const gur::fast::Diagnostic> ds);
-
 /// Adds the common --json flag to a subcommand.
 void add_json_flag(CLI::App& cmd, bool& json);
 

@@ -1,5 +1,7 @@
 // The text and JSON forms of a C-slice and of the float partition
-// (docs/cell-partition.md §11); the SVG is slice_svg.cpp.
+// (docs/cell-partition.md §11); the SVG is slice_svg.cpp, the view of an
+// exact slice slice_view_exact.cpp (gur_cli: this file is in gur_report,
+// which the Python module links, and needs no exact reference).
 #include "slice_view.hpp"
 
 #include <algorithm>
@@ -9,10 +11,6 @@
 #include <sstream>
 
 #include "gur/io/format.hpp"
-
-#ifdef GUR_HAVE_EXACT
-#include "gur/exact/slice.hpp"
-#endif
 
 namespace gur::cli {
 
@@ -124,36 +122,6 @@ void print_slice(std::ostream& os, const SliceView& v) {
   for (const auto& [a, b] : v.free_adjacency) os << " c" << a << "-c" << b;
   os << "\n\n" << v.status << "\n";
 }
-
-#ifdef GUR_HAVE_EXACT
-SliceView view_of_exact(const fast::Task& task, const gur::exact::Slice& s) {
-  namespace ex = gur::exact;
-  SliceView v;
-  v.task_name = task.name;
-  v.path = "exact";
-  v.phi = s.t.phi();
-  v.t = s.t.str();
-  for (const auto& c : s.candidates) {
-    v.candidates.push_back(
-        {fast::label(c.contact), c.contact.type, c.source.approx(), c.target.approx()});
-  }
-  for (const auto& p : s.pieces) {
-    v.pieces.push_back(
-        {labels(p.contacts), p.source, p.target, p.kind == ex::PieceKind::channel, false});
-  }
-  for (const auto& x : s.vertices)
-    v.vertices.push_back({x.p.approx(), labels(x.contacts), x.isolated});
-  for (const auto& c : s.cells) {
-    v.cells.push_back({c.left_unbounded, c.right_unbounded, c.x_left.value, c.x_right.value,
-                       c.bottom, c.top, c.y_bottom_left, c.y_bottom_right, c.y_top_left,
-                       c.y_top_right, c.component});
-  }
-  for (const auto& a : s.free_adjacency) v.free_adjacency.push_back({a.a, a.b});
-  v.free_components = s.free_components;
-  v.contact_components = s.contact_components;
-  return v;
-}
-#endif
 
 // ---------------------------------------------------------------------------
 // JSON
