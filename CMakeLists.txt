@@ -19,6 +19,7 @@ option(GUR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${_gur_top})
 option(GUR_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(GUR_BUILD_CLI "Build the gur command-line program" ON)
 option(GUR_BUILD_SIM "Build the MuJoCo world (sim/; skipped with a message when MuJoCo or gur::exact is missing)" ON)
+option(GUR_BUILD_PYTHON "Build the Python module gur (python/; skipped with a message when pybind11 or Python's headers are missing)" ON)
 option(GUR_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(GUR_INSTALL "Generate install rules" ${_gur_top})
 
@@ -68,6 +69,11 @@ endif()
 if(GUR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# After tests/: its CTest tests need enable_testing() first.
+if(GUR_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # tests/fuzz builds the libFuzzer targets (GUR_BUILD_FUZZERS, clang) and, in
