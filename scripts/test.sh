@@ -2,10 +2,12 @@
 # The whole test suite: the README's second quick-start command, and what CI
 # runs (.ci/run). Stages, each timed:
 #   release     configure + build the `release` preset, run CTest
+#               (the Python module's pytest suite included, label python)
 #   tidy        clang-tidy over gur's own sources (scripts/lint.sh), using
 #               the release build's compile_commands.json; not in the default
 #               set (it takes ~10 minutes on two cores): --only release,tidy
 #   asan-ubsan  the same under AddressSanitizer + UndefinedBehaviorSanitizer
+#               (without the Python module: docs/python.md)
 #   float-only  GUR_BUILD_EXACT=OFF: float/ and its tests with CGAL, Boost,
 #               GMP and MPFR headers made unreachable, then a check that no
 #               object depends on any of their headers
