@@ -32,12 +32,7 @@
 
 namespace gur::cli {
 
-using io::strf;
-
 namespace {
-
-using motion::ControlStatus;
-using motion::RunMetrics;
 
 struct ExecuteOptions {
   std::string task_file;

@@ -150,7 +150,12 @@ std::string make_setup(const ExecuteRequest& r, ExecuteSetup& s) {
     p.into = *p.given;
     std::string key;
     if (const std::string why = io::sensing_refusal(p.into, key); !why.empty()) {
-      return std::string(p.name) + ": " + key + ": " + why;
+      std::string refusal = p.name;
+      refusal += ": ";
+      refusal += key;
+      refusal += ": ";
+      refusal += why;
+      return refusal;
     }
   }
   c.time_limit = 3.0 * plan_length(s.plan) / c.speed + 5.0;
