@@ -112,6 +112,16 @@ if(GUR_BUILD_TESTS)
   if(NOT _gur_py_rc EQUAL 0)
     message(STATUS "gur: ${Python3_EXECUTABLE} lacks numpy or pytest; the Python tests are skipped")
   else()
+    if(GUR_INSTALL)
+      add_test(NAME "python: cmake --install puts the module where PYTHONPATH finds it"
+               COMMAND ${CMAKE_COMMAND} -DGUR_BUILD_DIR=${PROJECT_BINARY_DIR}
+                       -DGUR_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/install-scratch
+                       -DGUR_PYTHON_INSTALL_DIR=${GUR_PYTHON_INSTALL_DIR}
+                       -DGUR_PYTHON=${Python3_EXECUTABLE}
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/installed_import.cmake)
+      set_tests_properties("python: cmake --install puts the module where PYTHONPATH finds it"
+                           PROPERTIES LABELS "python;install")
+    endif()
     # One CTest per test file, so that ctest -j runs them side by side.
     file(GLOB _gur_py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
     foreach(t ${_gur_py_tests})
