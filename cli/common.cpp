@@ -1,7 +1,5 @@
 #include "common.hpp"
 
-#include <sched.h>
-
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -12,7 +10,6 @@
 #include <iostream>
 #include <iterator>
 #include <sstream>
-#include <thread>
 
 #include "gur/io/task_io.hpp"
 
@@ -62,17 +59,6 @@ void print_diagnostics(std::ostream& os, std::string_view source, std::span<cons
   for (const Diagnostic& d : ds) os << source << ": " << gur::fast::to_string(d) << '\n';
 }
 
-OJson diagnostics_json(std::span<const Diagnostic> ds) {
-  OJson arr = OJson::array();
-  for (const Diagnostic& d : ds) {
-    arr.push_back({{"severity", d.severity == Severity::error ? "error" : "warning"},
-                   {"path", d.path},
-                   {"code", d.code},
-                   {"message", d.message}});
-  }
-  return arr;
-}
-
 std::optional<LoadedTask> load_task(const std::string& path, std::ostream& err, bool strict) {
   gur::io::TaskParse parsed;
   std::string source;
@@ -100,18 +86,6 @@ std::optional<LoadedTask> load_task(const std::string& path, std::ostream& err, 
 
 void add_json_flag(CLI::App& cmd, bool& json) {
   cmd.add_flag("--json", json, "Write the result as JSON on standard output");
-}
-
-unsigned available_cores() noexcept {
-  // A mask of up to 1024 CPUs (glibc's cpu_set_t); on a larger machine
-  // sched_getaffinity fails with EINVAL and the count of all cores is used.
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof set, &set) == 0) {
-    const int n = CPU_COUNT(&set);
-    if (n > 0) return static_cast<unsigned>(n);
-  }
-  return std::max(1u, std::thread::hardware_concurrency());
 }
 
 }  // namespace gur::cli

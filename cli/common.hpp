@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "cores.hpp"
 #include "gur/fast/task.hpp"
 #include "gur/fast/validate.hpp"
 #include "gur/io/json.hpp"
@@ -60,15 +61,7 @@ std::optional<LoadedTask> load_task(const std::string& path, std::ostream& err,
 void print_diagnostics(std::ostream& os, std::string_view source,
                        std::span<const gur::fast::Diagnostic> ds);
 
-/// The diagnostics as a JSON array of {"severity", "path", "code", "message"}.
-OJson diagnostics_json(std::span<const gur::fast::Diagnostic> ds);
-
 /// Adds the common --json flag to a subcommand.
 void add_json_flag(CLI::App& cmd, bool& json);
-
-/// The cores this process may run on: those of its CPU affinity mask
-/// (taskset, a batch system's allocation, a container's cpuset), else
-/// std::thread::hardware_concurrency(); at least 1. The default of --jobs.
-unsigned available_cores() noexcept;
 
 }  // namespace gur::cli
