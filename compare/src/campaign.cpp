@@ -424,8 +424,13 @@ void run_online_cases(const CampaignOptions& opt, Report& r, const CaseObserver&
   for (std::uint64_t j = 1; j < jobs; ++j) {
     // Fewer threads than asked for (none could be started) give the same
     // report, later.
+    // MPFR keeps caches per thread (mpfr_atan's, the constants'): a thread
+    // frees its own before it ends, or they leak with it.
     try {
-      pool.emplace_back(worker);
+      pool.emplace_back([&worker] {
+        worker();
+        mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
+      });
     } catch (const std::system_error&) {
       break;
     }
