@@ -19,14 +19,14 @@ using io::strf;
 
 namespace fast = gur::fast;
 
-namespace {
-
 std::vector<std::string> labels(const std::vector<fast::Contact>& cs) {
   std::vector<std::string> out;
   out.reserve(cs.size());
   for (const auto& c : cs) out.push_back(fast::label(c));
   return out;
 }
+
+namespace {
 
 OJson num(double v) { return std::isfinite(v) ? OJson(v) : OJson(nullptr); }
 OJson pt(fast::Vec2 p) { return {num(p.x), num(p.y)}; }

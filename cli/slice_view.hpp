@@ -64,6 +64,10 @@ struct SliceView {
   std::string status;
 };
 
+/// The labels of contacts ("B:A.v0-B0.e5", …), in order: the views' and the
+/// JSON's spelling of a contact list.
+std::vector<std::string> labels(const std::vector<gur::fast::Contact>& cs);
+
 /// The view of a float slice at orientation phi.
 SliceView view_of(const gur::fast::Task& task, const gur::fast::Slice& s, double phi);
 #ifdef GUR_HAVE_EXACT

@@ -7,17 +7,6 @@ namespace gur::cli {
 
 namespace fast = gur::fast;
 
-namespace {
-
-std::vector<std::string> labels(const std::vector<fast::Contact>& cs) {
-  std::vector<std::string> out;
-  out.reserve(cs.size());
-  for (const auto& c : cs) out.push_back(fast::label(c));
-  return out;
-}
-
-}  // namespace
-
 SliceView view_of_exact(const fast::Task& task, const gur::exact::Slice& s) {
   namespace ex = gur::exact;
   SliceView v;
