@@ -43,7 +43,7 @@ endif()
 # keeps the calls inside each library as direct (and inlinable) as in the
 # position-dependent build, so the executables' code, and the instruction
 # counts of benchmarks/callgrind.py, stay what they were.
-foreach(lib gur_fast gur_motion gur_io gur_report gur_exact gur_sim)
+foreach(lib gur_fast gur_motion gur_io gur_report gur_exact gur_exact_twin gur_sim)
   if(TARGET ${lib})
     set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
     if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -8,7 +8,7 @@
 #include "gur/exact/angle.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 namespace {
 
@@ -116,5 +116,5 @@ double reduction_error(double phi, double r) {
   return mpfr_get_d(d.v, MPFR_RNDU);
 }
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

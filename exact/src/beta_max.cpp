@@ -8,7 +8,7 @@
 #include "beta_max_internal.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 const char* to_string(BetaMaxCase c) noexcept {
   switch (c) {
@@ -57,12 +57,12 @@ BetaMaxData beta_max_data(const Q2& a, const Q2& b, const Q& E, const Q& T, mpfr
     const QS2 v{qs(k1 * d.e.x / m, Q(2) * E * ep.x / m, k1),
                 qs(k1 * d.e.y / m, Q(2) * E * ep.y / m, k1)};
     const QS2 v_minus_e = v - d.e;
-    const bool on_boundary = compare(norm2(v_minus_e), qs(four_e2)) == 0;
+    const bool on_boundary = cert_equal(norm2(v_minus_e), qs(four_e2));
     const QS cr = cross(v, d.e);
-    const bool tangent = compare(cr * cr, qs(four_e2) * norm2(v)) == 0;
-    const bool long_enough = sign(L) <= 0 || compare(L * L, qs(k1)) <= 0;
-    const bool short_enough = compare(qs(k1), (l + qs(Q(2) * T)) * (l + qs(Q(2) * T))) <= 0;
-    const bool angle = compare(dot(v, d.e), qs(k1)) == 0;  // v*·e = k1 = |v*|·l₀·cos
+    const bool tangent = cert_equal(cr * cr, qs(four_e2) * norm2(v));
+    const bool long_enough = cert_le(L, qs(Q(0))) || cert_le(L * L, qs(k1));
+    const bool short_enough = cert_le(qs(k1), (l + qs(Q(2) * T)) * (l + qs(Q(2) * T)));
+    const bool angle = cert_equal(dot(v, d.e), qs(k1));  // v*·e = k1 = |v*|·l₀·cos
     d.certified = on_boundary && tangent && long_enough && short_enough && angle;
   } else if (sign(ub) <= 0) {
     // Unbounded: the reversed direction −e is reached: a vector −t·ê with
@@ -86,17 +86,17 @@ BetaMaxData beta_max_data(const Q2& a, const Q2& b, const Q& E, const Q& T, mpfr
     d.cosv = C / l;
     d.zero = false;
     // β = 2·asin(√((1 − cos β)/2)), exact argument: no cancellation.
-    const QS half = qs(Q(1, 2)) - qs(Q(1, 2)) * d.cosv;
+    const QS half = qs(ratio(1, 2)) - qs(ratio(1, 2)) * d.cosv;
     d.value = Ival(Q(2), p) * asin(sqrt(Ival(half, p)));
     // Certificate: L > 0; the circle |w| = L meets the disk's boundary at the
     // angle whose cosine is cosv (law of cosines: L² + m − 2L·C = 4ε_e²);
     // |cosv| ≤ 1; and L ≥ s (or s² < 0), so that g is increasing on
     // [L, ∞) and L is the best radius.
     const bool positive = sign(L) > 0;
-    const bool cosines = compare(L * L + qs(m) - qs(Q(2)) * L * C, qs(four_e2)) == 0;
-    const bool in_range = compare(d.cosv, qs(Q(1))) <= 0 && compare(d.cosv, qs(Q(-1))) >= 0;
+    const bool cosines = cert_equal(L * L + qs(m) - qs(Q(2)) * L * C, qs(four_e2));
+    const bool in_range = cert_le(d.cosv, qs(Q(1))) && cert_le(qs(Q(-1)), d.cosv);
     const Q s2 = m - four_e2;
-    const bool monotone = sign(s2) < 0 || compare(L * L, qs(s2)) >= 0;
+    const bool monotone = !cert_nonneg(qs(s2)) || cert_le(qs(s2), L * L);
     d.certified = positive && cosines && in_range && monotone;
   }
   return d;
@@ -144,5 +144,5 @@ BetaMax beta_max(const fast::EdgeFeature& e, unsigned bits) {
   return beta_max(e.a, e.b, e.eps, e.eps_t, bits);
 }
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

@@ -7,7 +7,7 @@
 #include "numeric.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 namespace detail {
 
 /// β_max, exactly, as the contact-edge code needs it.
@@ -31,5 +31,5 @@ BetaMaxData beta_max_data(const Q2& a, const Q2& b, const Q& eps_e, const Q& eps
                           mpfr_prec_t prec);
 
 }  // namespace detail
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

@@ -11,7 +11,7 @@
 #include "numeric.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 using namespace detail;
 
@@ -67,7 +67,8 @@ AlphaIv alpha_at(const Feat& face, const Feat& first, const Feat& second, const 
 }
 
 bool same(const Feat& x, const Feat& y) {
-  return x.input == y.input && x.type == y.type && x.vertex == y.vertex && x.a == y.a && x.b == y.b;
+  return x.input == y.input && x.type == y.type && identical(x.vertex, y.vertex) &&
+         identical(x.a, y.a) && identical(x.b, y.b);
 }
 
 // alpha_at() is a pure function of its arguments, and the cross-check asks
@@ -91,7 +92,7 @@ AlphaIv alpha_at_cached(const Feat& face, const Feat& first, const Feat& second,
   thread_local std::size_t next = 0;
   const auto key = std::bit_cast<std::uint64_t>(phi);
   for (const Entry& e : cache) {
-    if (e.valid && e.phi == key && e.bits == bits && e.prec == p && e.c == c &&
+    if (e.valid && e.phi == key && e.bits == bits && e.prec == p && identical(e.c, c) &&
         same(e.face, face) && same(e.first, first) && same(e.second, second)) {
       return e.value;
     }
@@ -191,5 +192,5 @@ CArcPoint carc_point_at_phi(const CItem& item, const fast::Config& n_i, const fa
   return out;
 }
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

@@ -1,8 +1,10 @@
 // C-edges (7) and (34) in the exact reference (cspace.hpp): the exact
 // intersection at φ_t (CGAL's exact Line_2), enclosures at the double φ by
 // MPFI.
+#if !defined(GUR_EXACT_TWIN)
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/intersections.h>
+#endif
 
 #include <cmath>
 #include <stdexcept>
@@ -12,7 +14,7 @@
 #include "numeric.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 const char* to_string(CEdgeKind k) noexcept {
   switch (k) {
@@ -29,7 +31,9 @@ const char* to_string(CEdgeKind k) noexcept {
 namespace detail {
 namespace {
 
+#if !defined(GUR_EXACT_TWIN)
 using Kernel = CGAL::Simple_cartesian<Q>;
+#endif
 
 void fill_point(CEdge& out, const EdgeIv& e) {
   out.det = to_enclosure(e.det);
@@ -59,6 +63,22 @@ EdgeIv edge_iv(const FaceIv& i, const FaceIv& j, mpfr_prec_t p) {
 }
 
 // The exact C-edge at φ_t (CGAL); false when parallel.
+#if defined(GUR_EXACT_TWIN)
+// The twin: Cramer's rule on A x + B y = C; the determinant's sign throws
+// unless the intervals decide it.
+//
+// Two lines of one type have det = N_i × N_j (type-B) or
+// (c² + s²)·N_i × N_j = N_i × N_j (type-A, c² + s² = 1 exactly at φ_t): its
+// sign is taken from the unrotated normals, where parallel edges of a task
+// give an exact zero the rotated intervals would not.
+bool edge_exact(const LineQ& li, const LineQ& lj, Q2& point) {
+  const Q det = li.A * lj.B - lj.A * li.B;
+  const int s = li.type == lj.type ? sign(cross(li.n_own, lj.n_own)) : sign(det);
+  if (s == 0) return false;
+  point = {(li.C * lj.B - lj.C * li.B) / det, (li.A * lj.C - lj.A * li.C) / det};
+  return true;
+}
+#else
 bool edge_exact(const LineQ& li, const LineQ& lj, Q2& point) {
   const Kernel::Line_2 a(li.A, li.B, -li.C);
   const Kernel::Line_2 b(lj.A, lj.B, -lj.C);
@@ -69,6 +89,7 @@ bool edge_exact(const LineQ& li, const LineQ& lj, Q2& point) {
   point = {q->x(), q->y()};
   return true;
 }
+#endif
 
 }  // namespace detail
 
@@ -121,5 +142,5 @@ CEdge cedge(const EnclosedGeometry& gi, const EnclosedGeometry& gj, double phi, 
   return out;
 }
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

@@ -9,7 +9,7 @@
 #include "uncertainty_internal.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 namespace detail {
 namespace {
@@ -40,6 +40,8 @@ LineQ line_exact(const Feat& f, const Rot& r) {
   const Q2 N = perp_cw(f.b - f.a);
   LineQ l;
   l.n2 = norm2(N);
+  l.n_own = N;
+  l.type = f.type;
   if (f.type == fast::ContactType::B) {
     l.A = N.x;
     l.B = N.y;
@@ -203,5 +205,5 @@ Enclosure cface_residual(const EnclosedGeometry& g, const fast::Config& c, unsig
   return to_enclosure(fi.nx * Ival(to_q(c.x), p) + fi.ny * Ival(to_q(c.y), p) - fi.d);
 }
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

@@ -5,7 +5,9 @@
 // (SPEC §6, sensing.hpp).
 #include "contact_edge_internal.hpp"
 
+#if !defined(GUR_EXACT_TWIN)
 #include <CGAL/CORE_Expr.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -19,7 +21,7 @@
 #include "gur/exact/sensing.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 const char* to_string(PairKind k) noexcept {
   return k == PairKind::bounds ? "bounds" : k == PairKind::no_bound ? "no_bound" : "unknown";
@@ -42,6 +44,7 @@ Ival sure(const QS& x, mpfr_prec_t p) {
   Ival r(x, p);
   if (sign(x) == 0) return r;
   while (r.has_zero()) {
+    raising_precision();
     p *= 2;
     if (p > (1 << 22)) throw std::runtime_error("gur::exact: cannot separate a value from 0");
     r = Ival(x, p);
@@ -50,6 +53,13 @@ Ival sure(const QS& x, mpfr_prec_t p) {
 }
 
 // sign(√z·B − T) for z ≥ 0 (any Q(√k)), B rational, T in any Q(√k').
+#if defined(GUR_EXACT_TWIN)
+int sign_sqrt_times(const QS& z, const Q& B, const QS& T) {
+  if (z.v.sup() < 0.0) throw std::logic_error("gur::exact: √ of a negative number");
+  const Q root(CGAL::sqrt(Q::I(std::max(0.0, z.v.inf()), z.v.sup())));
+  return sign(root * B - T.v);
+}
+#else
 int sign_sqrt_times(const QS& z, const Q& B, const QS& T) {
   const int sl = sign(z) > 0 ? sign(B) : 0;
   const int st = sign(T);
@@ -61,19 +71,35 @@ int sign_sqrt_times(const QS& z, const Q& B, const QS& T) {
   if (s < 0) return -sl;
   return 0;
 }
+#endif
 
+#if defined(GUR_EXACT_TWIN)
+// The twin's intervals are their own filter: CGAL::sqrt rounds outward, and
+// a comparison they do not decide throws.
+const Q& expr(const Q& q) { return q; }
+Q sqrt_of(const Q& q) { return Q(CGAL::sqrt(q.iv())); }
+int sign_of(const Q& q) { return sign(q); }
+int cmp_of(const Q& x, const Q& y) { return sign(x - y); }
+
+// ⌊log₂|q|⌋ within one, for q ≠ 0 (any power of two scales exactly).
+long log2_of(const Q& q) { return std::ilogb(q.sup()); }
+#else
 CORE::Expr expr(const Q& q) { return CORE::Expr(CORE::BigRat(q.mpq())); }
+CORE::Expr sqrt_of(const CORE::Expr& x) { return CORE::sqrt(x); }
+int sign_of(const CORE::Expr& x) { return x.sign(); }
+int cmp_of(const CORE::Expr& x, const CORE::Expr& y) { return x.cmp(y); }
 
 // ⌊log₂|q|⌋ within one, for q ≠ 0 (bit lengths of numerator and denominator).
 long log2_of(const Q& q) {
   return static_cast<long>(mpz_sizeinbase(mpq_numref(q.mpq()), 2)) -
          static_cast<long>(mpz_sizeinbase(mpq_denref(q.mpq()), 2));
 }
+#endif
 
 // 2^k exactly.
 Q pow2(long k) {
   Q r(1);
-  Q f(k >= 0 ? Q(2) : Q(1, 2));
+  Q f(k >= 0 ? Q(2) : ratio(1, 2));
   for (unsigned long n = static_cast<unsigned long>(k >= 0 ? k : -k); n != 0; n >>= 1) {
     if ((n & 1U) != 0) r = r * f;
     f = f * f;
@@ -119,8 +145,7 @@ int RangeState::half(const Dir& d) const {
 int RangeState::cos_cmp(const Dir& d) const {
   const QS& C = bm_.C;
   if (d.unit) return qs_compare(dot(d.v, e_), C);
-  const Q d0 = dot(d.v, e_).a;
-  return sign2(d0, Q(0), -C.a, -C.b, C.k, d.n2);
+  return sign_minus_times_sqrt(rational_part(dot(d.v, e_)), C, d.n2);
 }
 
 bool RangeState::in_window(const Dir& d) const { return bm_.pi || cos_cmp(d) >= 0; }
@@ -129,13 +154,20 @@ bool RangeState::in_pair(const Dir& d, const Pair& p) const {
   if (!p.bounds) return true;
   const QS c = cross(d.v, p.w);
   if (d.unit) return qs_compare(c * c, qs(p.rho * p.rho)) <= 0;
-  return c.a * c.a <= p.rho * p.rho * d.n2;
+  const Q ca = rational_part(c);
+  return ca * ca <= p.rho * p.rho * d.n2;
 }
 
 // The window end R(side·β_max)ê meets the pair iff |C·X − side·√S2·Y| ≤ ρ·m
 // with X = e × w, Y = e·w (l₀²·(u × w) for u = (C·e + side·√S2·e⊥)/m).
 bool RangeState::window_in_pair(int side, const Pair& p) const {
   if (!p.bounds) return true;
+#if defined(GUR_EXACT_TWIN)
+  // |β| ≤ β_max implies |sin β| ≤ 2ε_e/l₀ (pairs_of); in the tangent case the
+  // window's ends lie on this pair's boundary, an exact tie the twin's
+  // intervals could not decide. The reference checks it.
+  if (p.own_edge) return true;
+#endif
   const Q X = cross(e_, p.w);
   const Q Y = dot(e_, p.w);
   const QS cx = X * bm_.C;
@@ -145,11 +177,14 @@ bool RangeState::window_in_pair(int side, const Pair& p) const {
   return sign_sqrt_times(bm_.S2, B, t1) >= 0 && sign_sqrt_times(bm_.S2, B, t2) <= 0;
 }
 
-bool RangeState::point_in(const Breakpoint& x, const std::vector<Pair>& pairs) const {
+bool RangeState::point_in(const Breakpoint& x, const std::vector<Pair>& pairs, int own) const {
   if (x.kind == Breakpoint::dir) {
     if (!in_window(x.d)) return false;
-    for (const Pair& p : pairs) {
-      if (!in_pair(x.d, p)) return false;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      // The twin takes x on its own pair's boundary (so in it) as built; the
+      // reference checks it.
+      if (kTwin && static_cast<int>(i) == own) continue;
+      if (!in_pair(x.d, pairs[i])) return false;
     }
     return true;
   }
@@ -161,6 +196,12 @@ bool RangeState::point_in(const Breakpoint& x, const std::vector<Pair>& pairs) c
 }
 
 int RangeState::compare(const Breakpoint& x, const Breakpoint& y) const {
+  // One breakpoint against itself (std::sort does that): equal. The twin's
+  // intervals could not tell (u × u encloses 0 without being 0).
+  if (kTwin && x.kind == Breakpoint::dir && y.kind == Breakpoint::dir && x.pair >= 0 &&
+      x.pair == y.pair && x.variant == y.variant) {
+    return 0;
+  }
   if (x.kind != Breakpoint::dir && y.kind != Breakpoint::dir) {
     if (x.kind == y.kind || bm_.zero) return 0;
     return x.kind == Breakpoint::window_lo ? -1 : 1;
@@ -243,6 +284,7 @@ std::vector<Pair> RangeState::pairs_of(const Obs& o) const {
   // for the membership tests and the definition check, but it adds no
   // breakpoint.
   make(o.b - o.a, Q(2) * o.eps_e, Ival(Q(0), prec_), true);
+  out.back().own_edge = o.a == a_ && o.b == b_ && o.eps_e == eps_e_;
   make(o.v - o.a, rho_v, o.eta, false);
   make(o.v - o.b, rho_v, o.eta, false);
   return out;
@@ -262,11 +304,17 @@ Q2 RangeState::sample_at_angle(const Ival& lo_excl, const Ival& hi_excl, int tow
     theta = h - std::min(gap / Q(2), near);
   } else if (toward < 0) {
     theta = l + std::min(gap / Q(2), near);
+  } else if (kTwin) {
+    // Any point of the open gap serves (membership is constant on it). The
+    // twin keeps off the midpoint: a symmetric gap's midpoint is the edge's
+    // own direction, where a sign of β would be an exact zero.
+    theta = l + gap * ratio(3, 8);
   } else {
     theta = (l + h) / Q(2);
   }
   for (mpfr_prec_t p = prec_;; p *= 2) {
     if (p > (1 << 22)) throw std::runtime_error("gur::exact: cannot place a sample direction");
+    if (p != prec_) raising_precision();
     Ival half(theta, p);
     mpfi_div_2ui(half.get(), half.get(), 1);
     const Q tau = mid_q(tan(half));
@@ -280,6 +328,7 @@ Q2 RangeState::sample_at_angle(const Ival& lo_excl, const Ival& hi_excl, int tow
 Q2 RangeState::sample_between(const Breakpoint& x, const Breakpoint& y, int toward) const {
   for (mpfr_prec_t p = prec_;; p *= 2) {
     if (p > (1 << 22)) throw std::runtime_error("gur::exact: cannot separate two breakpoints");
+    if (p != prec_) raising_precision();
     auto angle_at = [&](const Breakpoint& z) -> Ival {
       if (z.kind == Breakpoint::dir) return angle_of(z.d, p);
       if (p == prec_) return z.angle;
@@ -316,17 +365,30 @@ bool RangeState::feasible_direction(const Q2& v_in) const {
   const Q c0 = m - Q(4) * eps_e * eps_e;
   const Q disc = d0 * d0 - N * c0;
   if (sign(disc) < 0) return false;
-  const CORE::Expr sd = CORE::sqrt(expr(disc));
-  const CORE::Expr l = CORE::sqrt(expr(m));
-  const CORE::Expr sn = CORE::sqrt(expr(N));
-  const CORE::Expr L = l - expr(Q(2) * eps_te);
-  const CORE::Expr L2 = l + expr(Q(2) * eps_te);
-  const CORE::Expr lp = (expr(d0) + sd) / expr(N);
-  const CORE::Expr lm = (expr(d0) - sd) / expr(N);
-  return lp.sign() > 0 && (lp * sn).cmp(L) >= 0 && (lm * sn).cmp(L2) <= 0;
+  const auto sd = sqrt_of(expr(disc));
+  const auto l = sqrt_of(expr(m));
+  const auto sn = sqrt_of(expr(N));
+  const auto L = l - expr(Q(2) * eps_te);
+  const auto L2 = l + expr(Q(2) * eps_te);
+  const auto lp = (expr(d0) + sd) / expr(N);
+  const auto lm = (expr(d0) - sd) / expr(N);
+  return sign_of(lp) > 0 && cmp_of(lp * sn, L) >= 0 && cmp_of(lm * sn, L2) <= 0;
 }
 
-bool RangeState::member_by_definition(const Q2& v) const {
+int RangeState::member_by_definition(const Q2& v) const {
+#if defined(GUR_EXACT_TWIN)
+  // The definition check of R_β's ends samples 2⁻⁴⁰ from them, where the
+  // length condition can be tangent: the twin leaves what its intervals do
+  // not decide to the reference (−1: undecided, never refuting).
+  try {
+    return member_exactly(v) ? 1 : 0;
+  } catch (const Undecided&) {
+    return -1;
+  }
+}
+
+bool RangeState::member_exactly(const Q2& v) const {
+#endif
   Dir d;
   d.v = to_qs2(v);
   d.unit = false;
@@ -335,6 +397,23 @@ bool RangeState::member_by_definition(const Q2& v) const {
     if (!in_pair(d, p)) return false;  // |v × w| ≤ ρ|v|: both disks met (Helly, pairwise)
   }
   return feasible_direction(v);
+}
+
+// Λ: how far a boundary direction of p can turn between φ_t and φ_o:
+// |Δω| ≤ asin(η/|w|), |Δξ| ≤ ξ(|w| − η) − ξ(|w|) (ξ = asin(ρ/|w|)
+// decreasing and convex in |w|).
+Ival RangeState::pair_widening(const Pair& p) const {
+  Ival lambda(Q(0), prec_);
+  if (hi_q(p.eta) == Q(0)) return lambda;
+  const Ival wn = sqrt(Ival(norm2(p.w), prec_));
+  const Ival rho(p.rho, prec_);
+  const Ival one(Q(1), prec_);
+  if ((wn - upper(p.eta) - rho).positive()) {
+    const Ival turn = asin(min(one, upper(p.eta) / wn));
+    const Ival grow = asin(rho / (wn - upper(p.eta))) - asin(rho / wn);
+    return upper(turn + grow);
+  }
+  return upper(Ival(Q(7), prec_));  // more than 2π: no structure survives
 }
 
 RangeState RangeState::with(const Obs& o) const {
@@ -352,27 +431,22 @@ RangeState RangeState::with(const Obs& o) const {
   // Candidates: the current ends and every boundary direction of the new
   // pairs inside the window.
   std::vector<Breakpoint> cand = ends_;
+  [[maybe_unused]] bool twin_tie = false;
   for (std::size_t j = 0; j < fresh.size(); ++j) {
     const Pair& p = fresh[j];
+    [[maybe_unused]] bool twin_built = false;
     if (!p.bounds || p.implied) continue;
     const Q w2 = norm2(p.w);
     const Q2 wp = perp_ccw(p.w);
-    // Λ: |Δω| ≤ asin(η/|w|), |Δξ| ≤ ξ(|w| − η) − ξ(|w|) (ξ = asin(ρ/|w|)
-    // decreasing and convex in |w|).
-    Ival lambda(Q(0), prec_);
-    if (hi_q(p.eta) != Q(0)) {
-      const Ival wn = sqrt(Ival(w2, prec_));
-      const Ival rho(p.rho, prec_);
-      const Ival one(Q(1), prec_);
-      if ((wn - upper(p.eta) - rho).positive()) {
-        const Ival turn = asin(min(one, upper(p.eta) / wn));
-        const Ival grow = asin(rho / (wn - upper(p.eta))) - asin(rho / wn);
-        lambda = upper(turn + grow);
-      } else {
-        lambda = upper(Ival(Q(7), prec_));  // more than 2π: no structure survives
-      }
-    }
+    const Ival lambda = pair_widening(p);
     for (int s : {1, -1}) {
+      // ρ = 0: both boundary directions are ±w/|w|, the same for s = ±1. The
+      // reference merges the two as a tie below; the twin, whose intervals
+      // cannot see them equal, builds them once and records the tie.
+      if (kTwin && s < 0 && sign(p.rho) == 0) {
+        twin_tie = twin_tie || twin_built;
+        continue;
+      }
       Dir d;
       d.unit = true;
       d.v = {qs(Q(s) * wp.x * p.rho / w2, p.w.x / w2, p.k),
@@ -385,9 +459,11 @@ RangeState RangeState::with(const Obs& o) const {
         x.kind = Breakpoint::dir;
         x.d = dd;
         x.pair = base + static_cast<int>(j);
+        x.variant = (s > 0 ? 0 : 2) + (flip > 0 ? 0 : 1);
         x.angle = angle_of(dd, prec_);
         x.widening = lambda;
         cand.push_back(x);
+        twin_built = true;
       }
     }
   }
@@ -395,7 +471,7 @@ RangeState RangeState::with(const Obs& o) const {
             [this](const Breakpoint& x, const Breakpoint& y) { return compare(x, y) < 0; });
   // Merge exact duplicates (keeping the larger widening).
   std::vector<Breakpoint> pts;
-  bool tie = false;
+  bool tie = twin_tie;
   for (Breakpoint& x : cand) {
     if (!pts.empty() && compare(pts.back(), x) == 0) {
       tie = true;
@@ -413,7 +489,10 @@ RangeState RangeState::with(const Obs& o) const {
   // Membership of each candidate and of each open gap between two.
   const std::size_t n = pts.size();
   std::vector<char> at(n), gap(n > 0 ? n - 1 : 0);
-  for (std::size_t i = 0; i < n; ++i) at[i] = in_current(pts[i]) && point_in(pts[i], fresh);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int own = pts[i].kind == Breakpoint::dir ? pts[i].pair - base : -1;
+    at[i] = in_current(pts[i]) && point_in(pts[i], fresh, own);
+  }
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const Q2 s = sample_between(pts[i], pts[i + 1], 0);
     Breakpoint x;
@@ -493,14 +572,14 @@ BetaRange RangeState::result(bool verify) const {
     const Breakpoint& lo = ends_[2 * i];
     const Breakpoint& hi = ends_[2 * i + 1];
     if (compare(lo, hi) < 0) {
-      ok = ok && member_by_definition(sample_between(lo, hi, -1));
-      ok = ok && member_by_definition(sample_between(lo, hi, 1));
+      ok = ok && member_by_definition(sample_between(lo, hi, -1)) != 0;
+      ok = ok && member_by_definition(sample_between(lo, hi, 1)) != 0;
     }
     if (i + 1 < pieces) {
       // The gap to the next piece holds no member: near both of its sides.
       const Breakpoint& next = ends_[2 * i + 2];
-      ok = ok && !member_by_definition(sample_between(hi, next, -1));
-      ok = ok && !member_by_definition(sample_between(hi, next, 1));
+      ok = ok && member_by_definition(sample_between(hi, next, -1)) != 1;
+      ok = ok && member_by_definition(sample_between(hi, next, 1)) != 1;
     }
   }
   // Below the first piece and above the last, down to −π and up to π
@@ -508,10 +587,10 @@ BetaRange RangeState::result(bool verify) const {
   const Breakpoint& first = ends_.front();
   const Breakpoint& last = ends_.back();
   if (ok && !(first.kind == Breakpoint::window_lo && bm_.pi) && hi_q(-pi_iv) < lo_q(first.angle)) {
-    ok = !member_by_definition(sample_at_angle(-pi_iv, first.angle, 1));
+    ok = member_by_definition(sample_at_angle(-pi_iv, first.angle, 1)) != 1;
   }
   if (ok && !(last.kind == Breakpoint::window_hi && bm_.pi) && hi_q(last.angle) < lo_q(pi_iv)) {
-    ok = !member_by_definition(sample_at_angle(last.angle, pi_iv, -1));
+    ok = member_by_definition(sample_at_angle(last.angle, pi_iv, -1)) != 1;
   }
   out.verified = ok;
   return out;
@@ -1037,5 +1116,5 @@ BetaRange beta_range(const SensedEdge& e, std::span<const fast::Config> observat
   return dilated_beta_range(e.f, e.eps_a, e.eps_b, e.delta_phi, observations, bits);
 }
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

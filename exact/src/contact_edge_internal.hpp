@@ -11,7 +11,7 @@
 #include "uncertainty_internal.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 namespace detail {
 
 /// A direction (never zero): a unit vector of Q(√k)², or a rational vector.
@@ -28,18 +28,22 @@ struct Pair {
   Q rho;
   bool bounds = false;
   bool implied = false;  ///< adds no breakpoint (the (V_a, V_b) pair)
-  Q k;                   ///< |w|² − ρ²
-  Ival eta;              ///< [0, η]: w's displacement between φ_t and φ_o
+  /// The (V_a, V_b) pair of the range's own edge (same ends and ε_e): the
+  /// window ±β_max lies inside it, a theorem the twin takes as given.
+  bool own_edge = false;
+  Q k;       ///< |w|² − ρ²
+  Ival eta;  ///< [0, η]: w's displacement between φ_t and φ_o
   Pair();
 };
 
 /// A breakpoint of R_β: ±β_max or a boundary direction of a pair.
 struct Breakpoint {
   enum Kind { window_lo, window_hi, dir } kind = dir;
-  Dir d;          ///< for `dir`
-  int pair = -1;  ///< index into RangeState::pairs (for `dir`)
-  Ival angle;     ///< β at φ_t, enclosed
-  Ival widening;  ///< [0, Λ]: how far β can move between φ_t and φ_o
+  Dir d;             ///< for `dir`
+  int pair = -1;     ///< index into RangeState::pairs (for `dir`)
+  int variant = -1;  ///< which of the pair's boundary directions (0–3)
+  Ival angle;        ///< β at φ_t, enclosed
+  Ival widening;     ///< [0, Λ]: how far β can move between φ_t and φ_o
   Breakpoint();
 };
 
@@ -66,7 +70,10 @@ class RangeState {
   /// The same from the definition: for every observation the line meets the
   /// three disks (pairwise, Helly), and the direction is that of a feasible
   /// edge (CORE::Expr). For rational directions only.
-  bool member_by_definition(const Q2& v) const;
+  /// 1: v is a member by the definition, 0: not; −1 (the twin only): its
+  /// intervals do not decide.
+  int member_by_definition(const Q2& v) const;
+  bool member_exactly(const Q2& v) const;
 
   /// Pair constraints of one observation (a, v), (b, v) and (a, b).
   std::vector<Pair> pairs_of(const Obs& o) const;
@@ -90,7 +97,10 @@ class RangeState {
   bool in_window(const Dir& d) const;
   bool in_pair(const Dir& d, const Pair& p) const;
   bool window_in_pair(int side, const Pair& p) const;
-  bool point_in(const Breakpoint& x, const std::vector<Pair>& pairs) const;
+  Ival pair_widening(const Pair& p) const;
+  /// `own`: the index in `pairs` of the pair x is a boundary direction of
+  /// (−1: none), on whose boundary x lies by construction.
+  bool point_in(const Breakpoint& x, const std::vector<Pair>& pairs, int own = -1) const;
   bool in_current(const Breakpoint& x) const;
   Ival angle_of(const Dir& d, mpfr_prec_t prec) const;
   Breakpoint window(Breakpoint::Kind k) const;
@@ -115,5 +125,5 @@ struct EstimatedEdgeIv {
 EstimatedEdgeIv estimated_edge_iv(const Obs& o, const Ival& beta_e, const Ival& vx, const Ival& vy);
 
 }  // namespace detail
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

@@ -14,7 +14,7 @@
 #include "uncertainty_internal.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 const char* to_string(RegionKind k) noexcept {
   switch (k) {
@@ -53,15 +53,13 @@ namespace {
 QS2 nearest_on_segment(const Q2& a, const Q2& b, const QS2& p) {
   const Q2 e = b - a;
   const Q ee = norm2(e);
-  QS lambda = (Q(1) / ee) * dot(p - a, e);
-  if (sign(lambda) < 0) lambda = qs(Q(0));
-  if (compare(lambda, qs(Q(1))) > 0) lambda = qs(Q(1));
+  const QS lambda = clamp01((Q(1) / ee) * dot(p - a, e));
   return {qs(a.x) + e.x * lambda, qs(a.y) + e.y * lambda};
 }
 
 QS2 sub(const QS2& u, const QS2& v) { return {u.x - v.x, u.y - v.y}; }
 
-const QS& min_qs(const QS& x, const QS& y) { return compare(x, y) <= 0 ? x : y; }
+QS min_qs(const QS& x, const QS& y) { return min_of(x, y); }
 
 // The estimate's centre and radius (own frame) and its case, from the
 // nearest point q of the segment and k = D² = |V − q|².
@@ -87,11 +85,11 @@ Estimate estimate_of(const Obs& o, const Q2& q, const Q& k, ContactVertex& out) 
   } else {
     // D > |ε_v − ε_e| ≥ 0: centre (V + q)/2 + (ε_v − ε_e)(q − V)/(2D).
     out.estimate_case = EstimateCase::between;
-    const Q2 mid = Q(1, 2) * (o.v + q);
+    const Q2 mid = ratio(1, 2) * (o.v + q);
     const Q2 dir = q - o.v;
     const Q f_ = diff / (Q(2) * k);  // (ε_v − ε_e)/(2D) = f_·√k·… with 1/D = √k/k
     est.centre = {qs(mid.x, f_ * dir.x, k), qs(mid.y, f_ * dir.y, k)};
-    est.radius = qs(sum / Q(2), Q(-1, 2), k);
+    est.radius = qs(sum / Q(2), ratio(-1, 2), k);
   }
   return est;
 }
@@ -108,16 +106,16 @@ bool certificate(const Obs& o, const Estimate& est, const Q& k, ContactVertex& o
   const QS2 v = to_qs2(o.v);
   const QS ev_r = qs(ev) - est.radius;
   const QS ee_r = qs(ee_) - est.radius;
-  const bool nonneg = sign(est.radius) >= 0 && sign(ev_r) >= 0 && sign(ee_r) >= 0;
+  const bool nonneg = cert_nonneg(est.radius) && cert_nonneg(ev_r) && cert_nonneg(ee_r);
   const QS2 cv = sub(est.centre, v);
-  const bool in_disk = compare(norm2(cv), ev_r * ev_r) <= 0;
+  const bool in_disk = cert_le(norm2(cv), ev_r * ev_r);
   const QS2 near = nearest_on_segment(o.a, o.b, est.centre);
   const QS2 cn = sub(est.centre, near);
-  const bool in_stadium = compare(norm2(cn), ee_r * ee_r) <= 0;
-  const QS dual = min_qs(min_qs(qs(ev), qs(ee_)), qs(sum / Q(2)) - qs(Q(1, 2)) * D);
-  const bool optimal = compare(est.radius, dual) == 0;
-  const bool nearest =
-      out.estimate_case != EstimateCase::on_edge || k <= diff * diff;  // q ∈ the chord
+  const bool in_stadium = cert_le(norm2(cn), ee_r * ee_r);
+  const QS dual = min_qs(min_qs(qs(ev), qs(ee_)), qs(sum / Q(2)) - qs(ratio(1, 2)) * D);
+  const bool optimal = cert_equal(est.radius, dual);
+  const bool nearest = out.estimate_case != EstimateCase::on_edge ||
+                       cert_le(qs(k), qs(diff * diff));  // q ∈ the chord
   return nonneg && in_disk && in_stadium && optimal && nearest;
 }
 
@@ -322,7 +320,7 @@ Attempt attempt(const Obs& o, const Q& eps_a, const Q& eps_b, mpfr_prec_t p) {
   const Ival eta = o.eta;
   const IP V{widen(Ival(o.v.x, p), eta), widen(Ival(o.v.y, p), eta)};
   const Ival ev(o.eps_v, p);
-  const Ival zero(Q(0), p), one(Q(1), p), half(Q(1, 2), p);
+  const Ival zero(Q(0), p), one(Q(1), p), half(ratio(1, 2), p);
   const Q2 e = b - a;
   const Q L2 = norm2(e);
   const Ival L = sqrt(Ival(L2, p));
@@ -455,6 +453,7 @@ SensedVertex sensed_contact_vertex(const SensedEdge& e, const fast::Config& c_o,
   mpfr_prec_t p = o.prec;
   Attempt at = attempt(o, ea, eb, p);
   for (int k = 0; k < 2 && !at.decided; ++k) {
+    raising_precision();
     p *= 2;
     at = attempt(o, ea, eb, p);
   }
@@ -480,5 +479,5 @@ SensedVertex sensed_contact_vertex(const SensedEdge& e, const fast::Config& c_o,
   return out;
 }
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

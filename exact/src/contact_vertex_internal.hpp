@@ -7,7 +7,7 @@
 #include "uncertainty_internal.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 namespace detail {
 
 /// The contact vertex of a placed observation, with the exact centre (in the
@@ -20,5 +20,5 @@ struct VertexExact {
 VertexExact vertex_exact(const Obs& o, unsigned bits);
 
 }  // namespace detail
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

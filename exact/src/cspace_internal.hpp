@@ -8,7 +8,7 @@
 #include "numeric.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 namespace detail {
 
 // The task coordinates of a contact.
@@ -25,7 +25,9 @@ Feat feat(const fast::ContactFeatures& f);
 // The exact C-face line A x + B y = C at φ_t, (A, B) = |e|(cos ψ_W, sin ψ_W).
 struct LineQ {
   Q A, B, C;
-  Q n2;  ///< A² + B² = |e|²
+  Q n2;      ///< A² + B² = |e|²
+  Q2 n_own;  ///< the unrotated normal N: (A, B) = N (type-B) or −R(φ_t)·N (type-A)
+  fast::ContactType type = fast::ContactType::B;
 };
 
 LineQ line_exact(const Feat& f, const Rot& r);
@@ -54,5 +56,5 @@ EdgeIv edge_iv(const FaceIv& i, const FaceIv& j, mpfr_prec_t p);
 bool edge_exact(const LineQ& li, const LineQ& lj, Q2& point);
 
 }  // namespace detail
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

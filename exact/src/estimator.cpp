@@ -13,7 +13,7 @@
 #include "uncertainty_internal.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 const char* to_string(EstimatorStatus s) noexcept {
   switch (s) {
@@ -242,5 +242,5 @@ const Enclosure& ContactEstimator::beta_M() const { return impl_->state.beta_ran
 const Enclosure& ContactEstimator::beta_e() const { return impl_->state.beta_e; }
 const EnclosedGeometry& ContactEstimator::geometry() const { return impl_->state.geometry; }
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

@@ -8,7 +8,7 @@
 #include "gur/exact/libm.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 const char* to_string(LibmFunction f) noexcept {
   switch (f) {
@@ -119,5 +119,5 @@ double nearest_multiple_of_half_pi(std::uint64_t n, int scale_exponent) {
   return mpfr_get_d(x.v, MPFR_RNDN);
 }
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

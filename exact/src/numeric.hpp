@@ -11,22 +11,121 @@
 //
 // Sign decisions are exact: the sign of a + b√k, and of
 // a + b√k₁ + c√k₂ + d√(k₁k₂), by rational arithmetic only (sign2 below).
+//
+// The interval twin (GUR_EXACT_TWIN; docs/certification.md, "The interval
+// twin") compiles the same reference with Q a double interval
+// (CGAL::Interval_nt, every operation rounded outward) and QS the interval
+// of its value: every decision the code takes on them (a sign, a
+// comparison, an equality) is either certain, and then the exact one, or
+// throws (CGAL::Uncertain_conversion_exception, or Undecided below), so a
+// twin result that comes back is the reference's, with wider enclosures.
 #pragma once
 
 #include <mpfi.h>
 #include <mpfr.h>
 
-#include <CGAL/Gmpq.h>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
+#if defined(GUR_EXACT_TWIN)
+#include <CGAL/Interval_nt.h>
+#else
+#include <CGAL/Gmpq.h>
+#endif
 
 #include "gur/exact/numbers.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 namespace detail {
 
+#if defined(GUR_EXACT_TWIN)
+/// A double interval (CGAL::Interval_nt, each operation rounded outward)
+/// whose comparisons give a bool or throw Undecided.
+class IQ {
+ public:
+  using I = CGAL::Interval_nt<true>;
+  IQ() : v_(0) {}
+  IQ(int i) : v_(i) {}     // NOLINT: implicit, as Gmpq's
+  IQ(double d) : v_(d) {}  // NOLINT
+  explicit IQ(const I& v) : v_(v) {}
+  /// [lo, hi], lo ≤ hi.
+  static IQ hull(double lo, double hi) { return IQ(I(lo, hi)); }
+
+  const I& iv() const noexcept { return v_; }
+  double inf() const noexcept { return v_.inf(); }
+  double sup() const noexcept { return v_.sup(); }
+  bool is_point() const noexcept { return v_.is_point(); }
+
+  friend IQ operator+(const IQ& a, const IQ& b) { return IQ(a.v_ + b.v_); }
+  friend IQ operator-(const IQ& a, const IQ& b) { return IQ(a.v_ - b.v_); }
+  friend IQ operator*(const IQ& a, const IQ& b) { return IQ(a.v_ * b.v_); }
+  friend IQ operator/(const IQ& a, const IQ& b) { return IQ(a.v_ / b.v_); }
+  friend IQ operator-(const IQ& a) { return IQ(-a.v_); }
+  IQ& operator+=(const IQ& b) { return *this = *this + b; }
+  IQ& operator-=(const IQ& b) { return *this = *this - b; }
+  IQ& operator*=(const IQ& b) { return *this = *this * b; }
+  IQ& operator/=(const IQ& b) { return *this = *this / b; }
+  friend bool operator<(const IQ& a, const IQ& b) { return certain(a.v_ < b.v_); }
+  friend bool operator>(const IQ& a, const IQ& b) { return certain(a.v_ > b.v_); }
+  friend bool operator<=(const IQ& a, const IQ& b) { return certain(a.v_ <= b.v_); }
+  friend bool operator>=(const IQ& a, const IQ& b) { return certain(a.v_ >= b.v_); }
+  friend bool operator==(const IQ& a, const IQ& b) { return certain(a.v_ == b.v_); }
+  friend bool operator!=(const IQ& a, const IQ& b) { return certain(a.v_ != b.v_); }
+
+ private:
+  static bool certain(CGAL::Uncertain<bool> u);
+  I v_;
+};
+using Q = IQ;
+
+/// The twin met a decision its intervals do not settle, or a place where
+/// the reference would raise its precision: the case goes to the exact path.
+class Undecided : public std::runtime_error {
+ public:
+  Undecided() : std::runtime_error("gur::exact: undecided in the interval twin") {}
+};
+
+inline bool IQ::certain(CGAL::Uncertain<bool> u) {
+  if (!u.is_certain()) throw Undecided();
+  return u.make_certain();
+}
+#else
 using Q = CGAL::Gmpq;
+#endif
+
+/// Whether this is the interval twin's build.
+#if defined(GUR_EXACT_TWIN)
+inline constexpr bool kTwin = true;
+#else
+inline constexpr bool kTwin = false;
+#endif
+
+/// Where the reference raises its precision to decide something: nothing in
+/// the reference; the twin, whose rationals more bits would not narrow,
+/// throws Undecided.
+inline void raising_precision() {
+#if defined(GUR_EXACT_TWIN)
+  throw Undecided();
+#endif
+}
+
+/// num/den exactly (the twin: its enclosure).
+Q ratio(long num, long den);
+/// An integer nearest to q (ties up); the twin's q must be a point.
+Q nearest_integer(const Q& q);
+/// The exact value of an MPFR number (the twin: one of at most 53 bits).
+Q exact_q(mpfr_srcptr f);
+/// The precision t = tan(φ_t/2) is rounded to: `bits`, and 53 in the twin
+/// (a double, so that its rational functions stay narrow intervals).
+inline mpfr_prec_t rotation_bits(unsigned bits) {
+#if defined(GUR_EXACT_TWIN)
+  (void)bits;
+  return 53;
+#else
+  return static_cast<mpfr_prec_t>(bits);
+#endif
+}
 
 /// The rational a finite double is. Throws std::invalid_argument otherwise.
 Q to_q(double v);
@@ -57,11 +156,21 @@ inline bool operator==(const Q2& a, const Q2& b) { return a.x == b.x && a.y == b
 
 /// a + b·√k, k ≥ 0. Operations between two QS require the same k unless one
 /// of them has b = 0 (a rational); that is checked.
+#if defined(GUR_EXACT_TWIN)
+struct QS {
+  Q v;  ///< an enclosure of a + b√k
+};
+#else
 struct QS {
   Q a;
   Q b;
   Q k;
 };
+#endif
+/// a of a rational x (b = 0), exactly.
+Q rational_part(const QS& x);
+/// Exact sign of d − C·√n (n ≥ 0).
+int sign_minus_times_sqrt(const Q& d, const QS& C, const Q& n);
 QS qs(const Q& a);
 QS qs(const Q& a, const Q& b, const Q& k);
 /// Exact sign of a + b√k.
@@ -75,6 +184,26 @@ QS operator*(const Q& s, const QS& x);
 QS operator/(const QS& x, const QS& y);
 /// Exact sign of x − y for any two k's.
 int compare(const QS& x, const QS& y);
+
+/// The reference's checks of its own constructions (the certificates of
+/// β_max and of the contact vertex's estimate): x = y, x ≤ y, x ≥ 0, exactly.
+/// The twin cannot decide an identity between irrationals, and asks only
+/// that its enclosures do not refute it; the exact path (and --exact-only)
+/// decides them exactly (docs/certification.md, "The interval twin").
+bool cert_equal(const QS& x, const QS& y);
+bool cert_le(const QS& x, const QS& y);
+bool cert_nonneg(const QS& x);
+/// Whether x and y are the same input (the keys of the caches of pure
+/// functions): x == y; in the twin, the same interval bit for bit (its
+/// functions are pure in the intervals).
+bool identical(const Q& x, const Q& y);
+inline bool identical(const Q2& x, const Q2& y) {
+  return identical(x.x, y.x) && identical(x.y, y.y);
+}
+/// x clamped to [0, 1]: exactly; in the twin, the interval extension.
+QS clamp01(const QS& x);
+/// min(x, y): exactly; the twin's is the interval extension (no decision).
+QS min_of(const QS& x, const QS& y);
 /// "a + b*sqrt(k)", or "a" when b = 0 or k = 0.
 std::string str(const QS& x);
 /// Parses str()'s forms.
@@ -197,5 +326,5 @@ mpfr_prec_t working_prec(unsigned bits);
 Q2 rotate_by_tan(const Q& tau, const Q2& v);
 
 }  // namespace detail
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

@@ -5,7 +5,7 @@
 #include "numeric.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 using namespace detail;
 
@@ -40,5 +40,5 @@ SensedEdge sensed_edge(const fast::ContactFeatures& f, const fast::SensingTolera
   return out;
 }
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

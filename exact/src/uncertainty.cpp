@@ -8,7 +8,7 @@
 #include "uncertainty_internal.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 namespace detail {
 
@@ -101,17 +101,7 @@ Ival reduce_angle(const Ival& x) {
   // k = round(mid(x)/2π), exact as a rational, and x − 2πk. The result's
   // midpoint is in [−π, π]; an end may pass ±π by the width: the angle is in
   // the enclosure modulo 2π (as the float path's bounds are).
-  const Q mid = mid_q(x / two_pi);
-  mpz_t k;
-  mpz_init(k);
-  {
-    // round to nearest integer: floor(mid + 1/2)
-    Q half = mid + Q(1, 2);
-    mpz_fdiv_q(k, mpq_numref(half.mpq()), mpq_denref(half.mpq()));
-  }
-  Q kq;
-  mpq_set_z(kq.mpq(), k);
-  mpz_clear(k);
+  const Q kq = nearest_integer(mid_q(x / two_pi));
   Ival r = x - Ival(kq, p) * two_pi;
   return r;
 }
@@ -173,5 +163,5 @@ ObservedContact observe_contact(const fast::ContactFeatures& f, const fast::Conf
   return out;
 }
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

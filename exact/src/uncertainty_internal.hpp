@@ -7,7 +7,7 @@
 #include "numeric.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 namespace detail {
 
 /// The features of a basic contact placed at c_o, at φ_t, exactly. The edge
@@ -56,5 +56,5 @@ IvalPoint ival_box(const QS2& p, const Ival& radius, mpfr_prec_t prec);
 Ival reduce_angle(const Ival& x);
 
 }  // namespace detail
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

@@ -9,7 +9,7 @@
 #include <vector>
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 /// The first n words of 1/(2π) after the binary point (word j: bits
 /// 64j+1 … 64j+64), from MPFR's π rounded down and up at 64n + 128 bits:
@@ -30,5 +30,5 @@ double reduce_two_pi(double phi);
 /// to a double (+∞ for non-finite arguments).
 double reduction_error(double phi, double r);
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

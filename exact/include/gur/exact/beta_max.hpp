@@ -28,7 +28,7 @@
 #include "gur/fast/task.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 /// Which case of (11) holds, decided exactly. (No `uncertain`.)
 enum class BetaMaxCase : std::uint8_t { tangent, length, unbounded };
@@ -58,5 +58,5 @@ BetaMax beta_max(fast::Vec2 a, fast::Vec2 b, double eps_e, double eps_te,
 /// fields are ignored).
 BetaMax beta_max(const fast::EdgeFeature& e, unsigned bits = kDefaultBits);
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

@@ -39,7 +39,7 @@
 #include "gur/fast/task.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 /// Whether a pair (V_a, V) or (V_b, V) bounds β: exactly |r| > ε_e + ε_v.
 enum class PairKind : std::uint8_t { bounds, no_bound };
@@ -127,5 +127,5 @@ EstimatedEdge estimated_edge(const fast::ContactFeatures& f, const fast::Config&
                              const Enclosure& beta_e, const EnclosedPoint& vertex_estimate_W,
                              unsigned bits = kDefaultBits);
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

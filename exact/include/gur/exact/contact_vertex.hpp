@@ -33,7 +33,7 @@
 #include "gur/fast/task.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 /// Exact twins of gur::fast::RegionKind / EstimateCase (no `uncertain`).
 /// single_point: D = ε_v + ε_e exactly, or ε_v = 0 with V in E(0).
@@ -99,5 +99,5 @@ struct RegionMembership {
 RegionMembership region_contains(const fast::ContactFeatures& f, const fast::Config& c_o,
                                  fast::Vec2 p, unsigned bits = kDefaultBits);
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

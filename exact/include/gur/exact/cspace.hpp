@@ -30,7 +30,7 @@
 #include "gur/fast/task.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 /// Estimated contact geometry as enclosures, in the frames of
 /// gur::fast::ContactGeometry: type-B: the vertex is A's in {T} and the edge
@@ -155,5 +155,5 @@ struct CArcPoint {
 CArcPoint carc_point_at_phi(const CItem& item, const fast::Config& n_i, const fast::Config& n_g,
                             double phi, unsigned bits = kDefaultBits, double length = 0.0);
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

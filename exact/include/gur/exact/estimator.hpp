@@ -38,7 +38,7 @@
 #include "gur/fast/task.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 /// The outcome of one observation: gur::fast::EstimatorStatus without
 /// `uncertain`.
@@ -139,5 +139,5 @@ class ContactEstimator {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

@@ -7,7 +7,7 @@
 #include <cstdint>
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 enum class LibmFunction : std::uint8_t { sin, cos, atan, asin, acos, atan2, hypot };
 const char* to_string(LibmFunction f) noexcept;
@@ -26,5 +26,5 @@ const char* to_string(LibmFunction f) noexcept;
 double nearest_multiple_of_half_pi(std::uint64_t n, int scale_exponent = 0);
 double libm_error_ulps(LibmFunction f, double x, double y = 0.0);
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

@@ -36,8 +36,19 @@
 #include <cstdint>
 #include <string>
 
+// The on-line reference is built twice (docs/certification.md, "The
+// interval twin"): as itself, in gur::exact::online, and as its interval
+// twin, in gur::exact::twin, where every rational is a double interval and a
+// decision the interval does not settle throws. A translation unit compiled
+// with GUR_EXACT_TWIN defined sees the twin under the same names. The value
+// types below (Enclosure, EnclosedPoint, InputStatus) are shared by both.
+#if defined(GUR_EXACT_TWIN)
+#define GUR_EXACT_ONLINE twin
+#else
+#define GUR_EXACT_ONLINE online
+#endif
+
 namespace gur::exact {
-inline namespace online {
 
 /// Default working precision, in bits: t = tan(φ/2) is rounded to this many
 /// significant bits (so |φ_t − φ| ≲ 2^−bits·|φ|) and the MPFI enclosures are
@@ -88,6 +99,8 @@ enum class InputStatus : std::uint8_t {
   degenerate_edge,           ///< the two endpoints of the contact edge coincide
 };
 
+inline namespace GUR_EXACT_ONLINE {
+
 /// "ok", "not_finite", "negative_radius", "tolerance_exceeds_radius",
 /// "degenerate_edge".
 const char* to_string(InputStatus s) noexcept;
@@ -126,5 +139,5 @@ Enclosure enclose(const std::string& exact_value, unsigned bits = kDefaultBits);
 /// std::invalid_argument on other text.
 int compare_exact(const std::string& x, const std::string& y);
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

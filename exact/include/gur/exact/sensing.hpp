@@ -23,7 +23,7 @@
 #include "gur/fast/task.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 /// An enclosure by doubles of ε + δ_p + (|q0| + ε)·δ_φ, from the exact
 /// inputs (MPFI at the working precision of `bits`, rounded outward): lo ≤
@@ -130,5 +130,5 @@ struct SensedVertex {
 SensedVertex sensed_contact_vertex(const SensedEdge& e, const fast::Config& c_o,
                                    unsigned bits = kDefaultBits);
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact

@@ -20,7 +20,7 @@
 #include "gur/fast/task.hpp"
 
 namespace gur::exact {
-inline namespace online {
+inline namespace GUR_EXACT_ONLINE {
 
 /// One observation of a basic contact, placed at c_o (enclosures at the
 /// double φ_o). The exact twin of gur::fast::ObservedContact.
@@ -56,5 +56,5 @@ struct ObservedContact {
 ObservedContact observe_contact(const fast::ContactFeatures& f, const fast::Config& c_o,
                                 unsigned bits = kDefaultBits);
 
-}  // namespace online
+}  // namespace GUR_EXACT_ONLINE
 }  // namespace gur::exact
