@@ -27,3 +27,12 @@ target_link_libraries(gur_compare
   PUBLIC gur::fast gur::exact
   PRIVATE gur::io ${GUR_MPFR_LIBRARY} ${GUR_GMP_LIBRARY})
 gur_target_defaults(gur_compare)
+
+# The cross-check once more against the interval twin (exact/CMakeLists.txt).
+add_library(gur_compare_twin OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/src/crosscheck.cpp)
+target_include_directories(gur_compare_twin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(gur_compare_twin SYSTEM PRIVATE ${GUR_GMP_INCLUDE_DIR} ${GUR_MPFR_INCLUDE_DIR})
+target_compile_definitions(gur_compare_twin PRIVATE GUR_EXACT_TWIN)
+target_link_libraries(gur_compare_twin PRIVATE gur::fast gur::exact gur::io)
+gur_target_defaults(gur_compare_twin)
+target_sources(gur_compare PRIVATE $<TARGET_OBJECTS:gur_compare_twin>)

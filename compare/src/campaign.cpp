@@ -553,27 +553,28 @@ std::string format_report(const Report& r) {
     s += strf(", shards %s of %u", list.c_str(), r.shard_count);
   }
   s += strf(", %llu run\n\n", static_cast<unsigned long long>(r.cases_run));
-  s += strf("%-20s %12s %12s %10s %10s %10s %12s %10s %10s %12s\n", "quantity", "checks",
+  s += strf("%-20s %12s %12s %10s %10s %10s %12s %10s %10s %12s %14s\n", "quantity", "checks",
             "certified", "uncertain", "violations", "unresolved", "worst ratio", "(case)",
-            "unsound", "filter tier");
+            "unsound", "filter tier", "interval tier");
   for (std::size_t q = 0; q < kQuantityCount; ++q) {
     const Tally& t = r.quantities[q];
     const auto ull = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
     const std::string wc = t.worst_ratio > 0 ? strf("%llu", ull(t.worst_case)) : "-";
-    s += strf("%-20s %12llu %12llu %10llu %10llu %10llu %12s %10s %10llu %12llu\n",
+    s += strf("%-20s %12llu %12llu %10llu %10llu %10llu %12s %10s %10llu %12llu %14llu\n",
               std::string(to_string(static_cast<Quantity>(q))).c_str(), ull(t.checks),
               ull(t.certified), ull(t.uncertain), ull(t.violations), ull(t.unresolved),
-              ratio_text(t).c_str(), wc.c_str(), ull(t.soundness_failures), ull(t.filtered));
+              ratio_text(t).c_str(), wc.c_str(), ull(t.soundness_failures), ull(t.filtered),
+              ull(t.interval));
   }
   const Tally all = r.total();
-  s += strf("%-20s %12llu %12llu %10llu %10llu %10llu %12s %10s %10llu %12llu\n", "total",
-            static_cast<unsigned long long>(all.checks),
-            static_cast<unsigned long long>(all.certified),
-            static_cast<unsigned long long>(all.uncertain),
-            static_cast<unsigned long long>(all.violations),
-            static_cast<unsigned long long>(all.unresolved), ratio_text(all).c_str(), "",
-            static_cast<unsigned long long>(all.soundness_failures),
-            static_cast<unsigned long long>(all.filtered));
+  s += strf(
+      "%-20s %12llu %12llu %10llu %10llu %10llu %12s %10s %10llu %12llu %14llu\n", "total",
+      static_cast<unsigned long long>(all.checks), static_cast<unsigned long long>(all.certified),
+      static_cast<unsigned long long>(all.uncertain),
+      static_cast<unsigned long long>(all.violations),
+      static_cast<unsigned long long>(all.unresolved), ratio_text(all).c_str(), "",
+      static_cast<unsigned long long>(all.soundness_failures),
+      static_cast<unsigned long long>(all.filtered), static_cast<unsigned long long>(all.interval));
   s += strf("\n%-16s %10s %12s %10s %10s %10s %12s %10s %10s\n", "generator", "cases", "uncertain",
             "rate", "failed", "unresolved", "checks", "skipped", "retried");
   for (std::size_t g = 0; g < kGeneratorCount; ++g) {

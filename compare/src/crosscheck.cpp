@@ -24,6 +24,7 @@
 #include "gur/fast/uncertainty.hpp"
 #include "gur/io/format.hpp"
 #include "rotation.hpp"
+#include "twin.hpp"
 
 namespace gur::compare {
 
@@ -1120,6 +1121,28 @@ class Run {
 
 }  // namespace
 
+#if defined(GUR_EXACT_TWIN)
+
+std::optional<CaseResult> detail::twin_attempt(const Case& c, const CrossCheckOptions& opt) {
+  const unsigned bits = std::max(opt.bits, ex::kMinBits);
+  Run run(c, ex::kMinBits, false, bits, true);
+  run.go();
+  CaseResult& r = run.out;
+  if (run.indecisive || !r.failures.empty()) return std::nullopt;
+  for (const Tally& t : r.tally) {
+    if (t.violations > 0 || t.unresolved > 0 || t.soundness_failures > 0) return std::nullopt;
+  }
+  for (Tally& t : r.tally) {
+    t.filtered = t.checks;
+    t.interval = t.checks;
+  }
+  r.filtered = true;
+  r.interval = true;
+  return std::move(r);
+}
+
+#else
+
 std::string_view to_string(Quantity q) noexcept {
   const auto i = static_cast<std::size_t>(q);
   return i < kQuantityCount ? kNames[i].name : "unknown";
@@ -1169,6 +1192,7 @@ void Tally::merge(const Tally& o) {
   soundness_failures += o.soundness_failures;
   worst_ratio = std::max(worst_ratio, o.worst_ratio);
   filtered += o.filtered;
+  interval += o.interval;
 }
 
 bool CaseResult::failed() const noexcept {
@@ -1220,6 +1244,9 @@ std::optional<CaseResult> filter_attempt(const Case& c, const CrossCheckOptions&
 CaseResult cross_check(const Case& c, const CrossCheckOptions& opt) {
   unsigned bits = std::max(opt.bits, ex::kMinBits);
   if (!opt.exact_only && !opt.explain && std::max(opt.filter_bits, ex::kMinBits) < bits) {
+    if (opt.interval_twin) {
+      if (std::optional<CaseResult> r = detail::twin_attempt(c, opt)) return std::move(*r);
+    }
     if (std::optional<CaseResult> r = filter_attempt(c, opt)) return std::move(*r);
   }
   for (;;) {
@@ -1230,5 +1257,7 @@ CaseResult cross_check(const Case& c, const CrossCheckOptions& opt) {
     bits = std::min(opt.max_bits, 2 * bits);
   }
 }
+
+#endif
 
 }  // namespace gur::compare

@@ -36,7 +36,10 @@ OJ tally_json(const Tally& t) {
             // report written before the tiers has neither and reads as all
             // exact.
             {"filter_tier", t.filtered},
-            {"exact_tier", t.checks - std::min(t.filtered, t.checks)}};
+            {"exact_tier", t.checks - std::min(t.filtered, t.checks)},
+            // Of filter_tier, the checks the interval twin decided (a report
+            // written before the twin reads as 0).
+            {"interval_tier", t.interval}};
 }
 
 OJ generator_json(const GeneratorTally& g) {
@@ -236,6 +239,28 @@ void read_slices(Reader& rd, const J& j, SliceCampaignPart& sp) {
   }
 }
 
+// One quantity's tally, at `p`.
+Tally read_tally(Reader& rd, const J& t, const std::string& p) {
+  Tally x;
+  x.checks = rd.count(t, "checks", p);
+  x.certified = rd.count(t, "certified", p);
+  x.uncertain = rd.count(t, "uncertain", p);
+  x.violations = rd.count(t, "violations", p);
+  x.unresolved = rd.count(t, "unresolved", p);
+  x.soundness_failures = rd.count(t, "soundness_failures", p);
+  x.worst_ratio = rd.real(t, "worst_ratio", p);
+  x.worst_case = rd.count(t, "worst_case", p);
+  if (t.is_object() && t.contains("filter_tier")) {
+    x.filtered = rd.count(t, "filter_tier", p);
+    if (x.filtered > x.checks) rd.fail(p + ".filter_tier: more than checks");
+  }
+  if (t.is_object() && t.contains("interval_tier")) {
+    x.interval = rd.count(t, "interval_tier", p);
+    if (x.interval > x.filtered) rd.fail(p + ".interval_tier: more than filter_tier");
+  }
+  return x;
+}
+
 }  // namespace
 
 std::string report_to_json(const Report& r, int indent) {
@@ -320,20 +345,7 @@ std::optional<Report> report_from_json(std::string_view text, std::string& error
       const std::string name(to_string(static_cast<Quantity>(i)));
       const J* t = rd.member(*q, name.c_str(), "quantities");
       if (t == nullptr) break;
-      const std::string p = "quantities." + name;
-      Tally& x = r.quantities[i];
-      x.checks = rd.count(*t, "checks", p);
-      x.certified = rd.count(*t, "certified", p);
-      x.uncertain = rd.count(*t, "uncertain", p);
-      x.violations = rd.count(*t, "violations", p);
-      x.unresolved = rd.count(*t, "unresolved", p);
-      x.soundness_failures = rd.count(*t, "soundness_failures", p);
-      x.worst_ratio = rd.real(*t, "worst_ratio", p);
-      x.worst_case = rd.count(*t, "worst_case", p);
-      if (t->is_object() && t->contains("filter_tier")) {
-        x.filtered = rd.count(*t, "filter_tier", p);
-        if (x.filtered > x.checks) rd.fail(p + ".filter_tier: more than checks");
-      }
+      r.quantities[i] = read_tally(rd, *t, "quantities." + name);
     }
   }
   if (const J* g = rd.member(doc, "generators", ""); g != nullptr) {

@@ -67,8 +67,10 @@ std::string verdict_difference(const cmp::CaseResult& a, const cmp::CaseResult& 
 
 // Every tally's filter count: all of its checks (filtered) or none.
 bool tier_counts_consistent(const cmp::CaseResult& r) {
+  if (r.interval && !r.filtered) return false;
   for (const cmp::Tally& t : r.tally) {
     if (t.filtered != (r.filtered ? t.checks : 0)) return false;
+    if (t.interval != (r.interval ? t.checks : 0)) return false;
   }
   return true;
 }
@@ -106,7 +108,7 @@ TEST_CASE("filter tier: generated cases of every generator get the exact path's 
   // 2 000 cases of seed 3 (100 of each generator's slot of the schedule);
   // GUR_FILTER_CASES for more.
   const std::uint64_t n = compare_test::env_or("GUR_FILTER_CASES", 2000);
-  std::uint64_t filtered = 0, fell_through = 0, retried = 0;
+  std::uint64_t filtered = 0, interval = 0, fell_through = 0, retried = 0;
   std::array<std::uint64_t, cmp::kGeneratorCount> per_generator{};
   for (std::uint64_t i = 0; i < n; ++i) {
     const cmp::Case c = cmp::generate(3, i);
@@ -118,18 +120,22 @@ TEST_CASE("filter tier: generated cases of every generator get the exact path's 
     REQUIRE(tier_counts_consistent(f));
     REQUIRE_FALSE(x.filtered);
     filtered += f.filtered ? 1 : 0;
+    interval += f.interval ? 1 : 0;
     fell_through += f.filtered ? 0 : 1;
     retried += x.bits > cmp::CrossCheckOptions{}.bits ? 1 : 0;
     if (f.filtered) ++per_generator[static_cast<std::size_t>(cmp::generator_of(i))];
   }
-  // The tier is not vacuous: it decides most cases, of every generator.
+  // The tier is not vacuous: it decides most cases, of every generator, and
+  // its interval twin (docs/certification.md §10.1) a good part of them.
   CHECK(filtered >= n / 2);
+  CHECK(interval >= n / 4);
   for (std::size_t g = 0; g < cmp::kGeneratorCount; ++g) {
     INFO(cmp::to_string(static_cast<cmp::Generator>(g)));
     CHECK(per_generator[g] > 0);
   }
-  WARN("filter tier: " << filtered << " of " << n << " cases filtered, " << fell_through
-                       << " on the exact path (" << retried << " of them needing more bits)");
+  WARN("filter tier: " << filtered << " of " << n << " cases filtered (" << interval
+                       << " by the interval twin), " << fell_through << " on the exact path ("
+                       << retried << " of them needing more bits)");
 }
 
 TEST_CASE("filter tier: a report counts the tiers per quantity and keeps them through JSON",
@@ -151,18 +157,48 @@ TEST_CASE("filter tier: a report counts the tiers per quantity and keeps them th
   REQUIRE(back.has_value());
   for (std::size_t q = 0; q < cmp::kQuantityCount; ++q) {
     CHECK(back->quantities[q].filtered == r.quantities[q].filtered);
+    CHECK(back->quantities[q].interval == r.quantities[q].interval);
   }
+  CHECK(all.interval > 0);
+  CHECK(all.interval <= all.filtered);
   // The text report has the column.
   CHECK(cmp::format_report(r).find("filter tier") != std::string::npos);
-  // A report written before the tiers (no "filter_tier") reads as all exact.
-  std::string old = cmp::report_to_json(r);
-  for (std::size_t at; (at = old.find("\"filter_tier\"")) != std::string::npos;) {
-    const std::size_t end = old.find(',', at);
-    old.erase(at, end + 1 - at);
-  }
+  CHECK(cmp::format_report(r).find("interval tier") != std::string::npos);
+  // Drops a field from every tally of a JSON report.
+  const auto without = [](std::string text, const std::string& field) {
+    for (std::size_t at; (at = text.find("\"" + field + "\"")) != std::string::npos;) {
+      std::size_t end = text.find_first_of(",}", at);
+      if (text[end] == ',') {
+        text.erase(at, end + 1 - at);
+      } else {  // the last member: drop the comma before it
+        const std::size_t comma = text.rfind(',', at);
+        text.erase(comma, end - comma);
+      }
+    }
+    return text;
+  };
+  // A report written before the interval twin (no "interval_tier") keeps
+  // its filter counts and reads as none by the twin.
+  const auto before_twin =
+      cmp::report_from_json(without(cmp::report_to_json(r), "interval_tier"), error);
+  INFO(error);
+  REQUIRE(before_twin.has_value());
+  CHECK(before_twin->total().filtered == all.filtered);
+  CHECK(before_twin->total().interval == 0);
+  // A report written before the tiers (neither field) reads as all exact.
+  const std::string old = without(without(cmp::report_to_json(r), "interval_tier"), "filter_tier");
   const auto before = cmp::report_from_json(old, error);
   INFO(error);
   REQUIRE(before.has_value());
   CHECK(before->total().filtered == 0);
   CHECK(before->total().checks == all.checks);
+  // More checks by the twin than by the whole filter is refused.
+  std::string bad = cmp::report_to_json(r);
+  const std::size_t at = bad.find("\"interval_tier\"", bad.find("\"quantities\""));
+  REQUIRE(at != std::string::npos);
+  const std::size_t colon = bad.find(':', at);
+  const std::size_t end = bad.find_first_of(",}", colon);
+  bad.replace(colon + 1, end - colon - 1, " 999999999999");
+  CHECK_FALSE(cmp::report_from_json(bad, error).has_value());
+  CHECK(error.find("interval_tier") != std::string::npos);
 }

@@ -175,6 +175,9 @@ struct Tally {
   /// docs/certification.md §10); the other checks − filtered by the exact
   /// path. Counted per check, whatever its outcome.
   std::uint64_t filtered = 0;
+  /// Of the filtered checks, those the interval twin decided (the first
+  /// tier; the others the 64-bit reference, docs/certification.md §10).
+  std::uint64_t interval = 0;
 
   void add(const Check& c);
   void merge(const Tally& o);
@@ -208,6 +211,9 @@ struct CrossCheckOptions {
   /// bounds from the filter's wider enclosures (§10).
   bool exact_only = false;
   unsigned filter_bits = exact::kMinBits;
+  /// The filter's first tier, the interval twin of the reference (§10.1):
+  /// false runs the 64-bit attempt alone (for measuring the twin).
+  bool interval_twin = true;
 };
 
 /// The cross-check of one case.
@@ -222,6 +228,9 @@ struct CaseResult {
   /// Whether the filter tier decided the case (every tally's filtered ==
   /// checks); false: the exact path did.
   bool filtered = false;
+  /// Whether the interval twin, the filter's first tier, decided it (then
+  /// every tally's interval == checks).
+  bool interval = false;
   /// Observations compared, and those skipped after the states parted.
   std::uint32_t steps_compared = 0;
   std::uint32_t steps_skipped = 0;
