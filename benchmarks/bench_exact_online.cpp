@@ -113,12 +113,12 @@ void BM_exact_carc_point(benchmark::State& state) {
 // The certification campaign's throughput: case i of seed 1 generated and
 // cross-checked (every float on-line result against the exact reference),
 // i cycling over the first 200 cases (all generators). items/s = cases/s.
-// BM_certify_case is `gur certify`'s default, the filter tier first
-// (docs/certification.md §10: the interval twin, then the reference at 64
-// bits); BM_certify_case_without_twin the 64-bit attempt alone;
-// BM_certify_case_exact_only is `gur certify --exact-only`. "filtered" is
-// the share of the cases the filter tier decided, "interval" the share its
-// interval twin decided.
+// BM_certify_case is `gur certify`'s default, the filter tier (the
+// reference at 64 bits) first (docs/certification.md §10);
+// BM_certify_case_interval_twin is `gur certify --interval-twin`, the
+// reference's interval twin before it (§10.1); BM_certify_case_exact_only is
+// `gur certify --exact-only`. "filtered" is the share of the cases the
+// filter tier decided, "interval" the share the interval twin decided.
 void certify_loop(benchmark::State& state, const gur::compare::CrossCheckOptions& opt) {
   std::uint64_t i = 0;
   std::int64_t filtered = 0, interval = 0;
@@ -137,9 +137,9 @@ void certify_loop(benchmark::State& state, const gur::compare::CrossCheckOptions
       benchmark::Counter(static_cast<double>(interval), benchmark::Counter::kAvgIterations);
 }
 void BM_certify_case(benchmark::State& state) { certify_loop(state, {}); }
-void BM_certify_case_without_twin(benchmark::State& state) {
+void BM_certify_case_interval_twin(benchmark::State& state) {
   gur::compare::CrossCheckOptions opt;
-  opt.interval_twin = false;
+  opt.interval_twin = true;
   certify_loop(state, opt);
 }
 void BM_certify_case_exact_only(benchmark::State& state) {
@@ -156,7 +156,7 @@ GUR_BENCH(BM_exact_insertion_sequence)->Unit(benchmark::kMillisecond);
 GUR_BENCH(BM_exact_modified_cedge)->Unit(benchmark::kMicrosecond);
 GUR_BENCH(BM_exact_carc_point)->Unit(benchmark::kMicrosecond);
 GUR_BENCH(BM_certify_case)->Unit(benchmark::kMillisecond);
-GUR_BENCH(BM_certify_case_without_twin)->Unit(benchmark::kMillisecond);
+GUR_BENCH(BM_certify_case_interval_twin)->Unit(benchmark::kMillisecond);
 GUR_BENCH(BM_certify_case_exact_only)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -75,6 +75,7 @@ struct CertifyOptions {
   unsigned max_bits = 1024;
   /// Cross-check with the exact path only (no filter tier).
   bool exact_only = false;
+  bool interval_twin = false;
   bool json = false;
   bool quiet = false;
   /// Seconds between progress lines when standard error is not a terminal
@@ -225,7 +226,8 @@ int run_merge(const CertifyOptions& o) {
 
 int run_replay(const CertifyOptions& o) {
   bool failed = false;
-  const cmp::CrossCheckOptions copt{o.bits, o.max_bits, false, o.exact_only};
+  cmp::CrossCheckOptions copt{o.bits, o.max_bits, false, o.exact_only};
+  copt.interval_twin = o.interval_twin;
   for (const std::string& path : o.replay) {
     std::string error;
     const std::string text = read_text(path, error);
@@ -304,6 +306,7 @@ int run_campaign(const CertifyOptions& o) {
   c.cases = o.cases;
   c.seed = o.seed;
   c.check = {o.bits, o.max_bits, false, o.exact_only};
+  c.check.interval_twin = o.interval_twin;
   c.slices = o.slices;
   c.partitions = o.partitions;
   c.jobs = o.jobs > 0 ? o.jobs : available_cores();
@@ -482,9 +485,15 @@ Command add_certify(CLI::App& parent) {
                   "Highest precision tried before a comparison is called unresolved")
       ->check(count_within(kMinBits, kMaxBits))
       ->capture_default_str();
-  cmd->add_flag("--exact-only", o->exact_only,
-                "Decide every comparison on the exact path, without the filter tier "
-                "(docs/certification.md section 10)");
+  CLI::Option* exact_only =
+      cmd->add_flag("--exact-only", o->exact_only,
+                    "Decide every comparison on the exact path, without the filter tier "
+                    "(docs/certification.md section 10)");
+  cmd->add_flag("--interval-twin", o->interval_twin,
+                "Try each case on the reference's interval twin before the 64-bit filter: about "
+                "a third faster, the same verdicts, but the worst ratios of the cases it decides "
+                "are upper bounds, often near 1 (docs/certification.md section 10.1)")
+      ->excludes(exact_only);
   cmd->add_flag("--quiet", o->quiet, "No progress or summary line on standard error");
   cmd->add_option("--progress-interval", o->progress_interval,
                   "Seconds between progress lines on standard error when it is not a terminal "
@@ -498,12 +507,13 @@ Command add_certify(CLI::App& parent) {
     CLI::Option* m = cmd->get_option(mode);
     for (const char* other : others) m->excludes(cmd->get_option(other));
   };
-  excludes("--merge", {"--cases", "--slices", "--partitions", "--shard", "--progress-interval",
-                       "--case", "--replay", "--seed", "--out", "--bits", "--max-bits", "--jobs"});
+  excludes("--merge",
+           {"--cases", "--slices", "--partitions", "--shard", "--progress-interval", "--case",
+            "--replay", "--seed", "--out", "--bits", "--max-bits", "--jobs", "--interval-twin"});
   excludes("--replay", {"--cases", "--slices", "--partitions", "--shard", "--progress-interval",
                         "--case", "--seed", "--out", "--report", "--json", "--jobs"});
   excludes("--case", {"--cases", "--slices", "--partitions", "--shard", "--progress-interval",
-                      "--report", "--json", "--jobs"});
+                      "--report", "--json", "--jobs", "--interval-twin"});
   return {cmd, [o] { return run_certify(*o); }};
 }
 

@@ -262,8 +262,15 @@ if(TARGET gur_exact)
     STDOUT "filter tier"
     ARGS certify --cases 20 --slices 0 --partitions 0 --quiet --out ${certify_out})
   gur_cli_test("certify --json counts the filter tier's checks" EXIT 0
-    STDOUT ".total.: [{][^}]*.filter_tier.: [1-9][0-9]*,[^}]*.exact_tier.: [0-9]+,[^}]*.interval_tier.: [1-9][0-9]*"
+    STDOUT ".total.: [{][^}]*.filter_tier.: [1-9][0-9]*,[^}]*.exact_tier.: [0-9]+,[^}]*.interval_tier.: 0"
     ARGS certify --cases 20 --slices 0 --partitions 0 --json --quiet --out ${certify_out})
+  gur_cli_test("certify --interval-twin counts the checks the interval twin decided" EXIT 0
+    STDOUT ".total.: [{][^}]*.filter_tier.: [1-9][0-9]*,[^}]*.interval_tier.: [1-9][0-9]*"
+    ARGS certify --cases 20 --slices 0 --partitions 0 --interval-twin --json --quiet
+         --out ${certify_out})
+  gur_cli_test("certify --interval-twin and --exact-only exclude each other" EXIT 2
+    STDERR "excludes"
+    ARGS certify --cases 2 --interval-twin --exact-only --out ${certify_out})
   gur_cli_test("certify --exact-only decides every check on the exact path" EXIT 0
     STDOUT ".total.: [{][^}]*.filter_tier.: 0,[^}]*.interval_tier.: 0"
     ARGS certify --cases 20 --slices 0 --partitions 0 --exact-only --json --quiet

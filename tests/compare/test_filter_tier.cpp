@@ -42,6 +42,12 @@ cmp::CrossCheckOptions exact_only() {
   return o;
 }
 
+cmp::CrossCheckOptions with_twin() {
+  cmp::CrossCheckOptions o;
+  o.interval_twin = true;
+  return o;
+}
+
 // The first difference between the verdicts of two results ("" when none).
 std::string verdict_difference(const cmp::CaseResult& a, const cmp::CaseResult& b) {
   for (std::size_t q = 0; q < cmp::kQuantityCount; ++q) {
@@ -95,8 +101,11 @@ TEST_CASE("filter tier: the reproducer and fuzz corpora get the exact path's ver
     REQUIRE(c.has_value());
     const cmp::CaseResult f = cmp::cross_check(*c);
     const cmp::CaseResult x = cmp::cross_check(*c, exact_only());
+    const cmp::CaseResult t = cmp::cross_check(*c, with_twin());
     CHECK(verdict_difference(f, x).empty());
+    CHECK(verdict_difference(t, x).empty());
     CHECK(tier_counts_consistent(f));
+    CHECK(tier_counts_consistent(t));
     CHECK_FALSE(x.filtered);
     ++compared;
   }
@@ -114,19 +123,22 @@ TEST_CASE("filter tier: generated cases of every generator get the exact path's 
     const cmp::Case c = cmp::generate(3, i);
     const cmp::CaseResult f = cmp::cross_check(c);
     const cmp::CaseResult x = cmp::cross_check(c, exact_only());
-    const std::string d = verdict_difference(f, x);
+    const cmp::CaseResult t = cmp::cross_check(c, with_twin());
     INFO(compare_test::describe(c, x));
-    REQUIRE(d.empty());
+    REQUIRE(verdict_difference(f, x).empty());
+    REQUIRE(verdict_difference(t, x).empty());
     REQUIRE(tier_counts_consistent(f));
+    REQUIRE(tier_counts_consistent(t));
     REQUIRE_FALSE(x.filtered);
+    REQUIRE_FALSE(f.interval);
     filtered += f.filtered ? 1 : 0;
-    interval += f.interval ? 1 : 0;
+    interval += t.interval ? 1 : 0;
     fell_through += f.filtered ? 0 : 1;
     retried += x.bits > cmp::CrossCheckOptions{}.bits ? 1 : 0;
     if (f.filtered) ++per_generator[static_cast<std::size_t>(cmp::generator_of(i))];
   }
-  // The tier is not vacuous: it decides most cases, of every generator, and
-  // its interval twin (docs/certification.md §10.1) a good part of them.
+  // The tier is not vacuous: it decides most cases, of every generator; the
+  // interval twin (docs/certification.md §10.1, an option) a good part.
   CHECK(filtered >= n / 2);
   CHECK(interval >= n / 4);
   for (std::size_t g = 0; g < cmp::kGeneratorCount; ++g) {
@@ -146,7 +158,7 @@ TEST_CASE("filter tier: a report counts the tiers per quantity and keeps them th
   r.shards = {0};
   for (std::uint64_t i = 0; i < 40; ++i) {
     const cmp::Case c = cmp::generate(3, i);
-    r.add(c, cmp::cross_check(c));
+    r.add(c, cmp::cross_check(c, with_twin()));
   }
   const cmp::Tally all = r.total();
   CHECK(all.filtered > 0);

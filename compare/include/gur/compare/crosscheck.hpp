@@ -211,9 +211,12 @@ struct CrossCheckOptions {
   /// bounds from the filter's wider enclosures (§10).
   bool exact_only = false;
   unsigned filter_bits = exact::kMinBits;
-  /// The filter's first tier, the interval twin of the reference (§10.1):
-  /// false runs the 64-bit attempt alone (for measuring the twin).
-  bool interval_twin = true;
+  /// Before the 64-bit attempt, the interval twin of the reference
+  /// (docs/certification.md §10.1, `gur certify --interval-twin`): about a
+  /// third faster per case, but a case it decides reports upper bounds for
+  /// its ratios that are often near 1, so a campaign's worst ratios say
+  /// little; off by default.
+  bool interval_twin = false;
 };
 
 /// The cross-check of one case.
