@@ -115,7 +115,8 @@ TEST_CASE("filter tier: the reproducer and fuzz corpora get the exact path's ver
 TEST_CASE("filter tier: generated cases of every generator get the exact path's verdicts",
           "[filter]") {
   // 2 000 cases of seed 3 (100 of each generator's slot of the schedule);
-  // GUR_FILTER_CASES for more.
+  // GUR_FILTER_CASES for more, or fewer (the asan-ubsan test preset runs 600:
+  // three cross-checks of each case take 3 minutes under the sanitizers).
   const std::uint64_t n = compare_test::env_or("GUR_FILTER_CASES", 2000);
   std::uint64_t filtered = 0, interval = 0, fell_through = 0, retried = 0;
   std::array<std::uint64_t, cmp::kGeneratorCount> per_generator{};
